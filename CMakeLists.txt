@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(shader_playground VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(glm REQUIRED)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
+
+# One library per concern; target_link_libraries states who may use whom.
+add_library(sp_core STATIC app/core/atomic_file.cpp)
+target_include_directories(sp_core PUBLIC app)
+
+add_library(sp_scene STATIC app/scene/scene.cpp app/scene/preset.cpp)
+target_link_libraries(sp_scene PUBLIC sp_core PRIVATE PkgConfig::TOMLPP)
+
+add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp)
+target_link_libraries(sp_geometry PUBLIC sp_core glm::glm)
+
+add_library(sp_io STATIC
+  app/io/glsl_include.cpp app/io/model_loader.cpp app/io/mesh_source.cpp
+  app/io/png_writer.cpp app/io/resource_paths.cpp)
+target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry PRIVATE assimp::assimp ${STB_LIBRARY})
+target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
+# Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.
+target_compile_definitions(sp_io PRIVATE SP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_library(sp_gl STATIC app/gl/gl_objects.cpp app/gl/shader_program.cpp)
+target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
+
+add_library(sp_render STATIC
+  app/render/transforms.cpp app/render/gpu_mesh.cpp app/render/program_cache.cpp
+  app/render/offscreen_target.cpp app/render/renderer.cpp)
+target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io)
+
+add_library(sp_platform STATIC app/platform/egl_context.cpp)
+target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY)
+
+add_library(sp_headless STATIC app/headless/headless_runner.cpp)
+target_link_libraries(sp_headless PUBLIC sp_scene PRIVATE sp_render sp_platform sp_io)
+
+add_executable(playground app/main.cpp)
+target_link_libraries(playground PRIVATE sp_headless CLI11::CLI11)
+
+install(TARGETS playground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)
+
+option(SP_BUILD_TESTS "Build the tests" ON)
+if(SP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(SP_BUILD_BENCH "Build the benchmarks" OFF)
+if(SP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,85 @@
+#include "io/glsl_include.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#include "core/atomic_file.h"
+
+namespace sp {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Expander {
+    ShaderSource out;
+    std::vector<std::string> stack;  // files being expanded, for cycle detection
+    std::string prelude;             // the defines, emitted after #version
+
+    int indexOf(const std::string& file) {
+        auto it = std::find(out.files.begin(), out.files.end(), file);
+        if (it != out.files.end()) return int(it - out.files.begin());
+        out.files.push_back(file);
+        return int(out.files.size()) - 1;
+    }
+
+    void expand(const std::string& file, const std::string& from_file, int from_line) {
+        std::string text;
+        try {
+            text = readFile(file);
+        } catch (const std::exception&) {
+            if (from_file.empty()) throw IncludeError(file, 0, "cannot read shader file");
+            throw IncludeError(from_file, from_line, "cannot read included file \"" + file + "\"");
+        }
+        if (std::find(stack.begin(), stack.end(), file) != stack.end()) {
+            std::string chain;
+            for (auto& f : stack) chain += f + " -> ";
+            throw IncludeError(from_file, from_line, "include cycle: " + chain + file);
+        }
+        stack.push_back(file);
+        const int index = indexOf(file);
+        static const std::regex include_re(R"(^\s*#\s*include\s*"([^"]+)\"\s*(//.*)?$)");
+        static const std::regex bad_include_re(R"(^\s*#\s*include\b.*$)");
+        static const std::regex version_re(R"(^\s*#\s*version\b.*$)");
+        std::istringstream in(text);
+        std::string line;
+        int number = 0;
+        const bool top = from_file.empty();
+        if (!top) out.text += "#line 1 " + std::to_string(index) + "\n";
+        while (std::getline(in, line)) {
+            ++number;
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            std::smatch m;
+            if (std::regex_match(line, m, include_re)) {
+                fs::path target = fs::path(file).parent_path() / m[1].str();
+                expand(target.lexically_normal().string(), file, number);
+                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+            } else if (std::regex_match(line, bad_include_re)) {
+                throw IncludeError(file, number, "malformed #include: expected #include \"file.glsl\"");
+            } else if (top && std::regex_match(line, version_re)) {
+                out.text += line + "\n" + prelude;
+                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+            } else if (!top && std::regex_match(line, version_re)) {
+                throw IncludeError(file, number, "an included file must not have a #version line");
+            } else {
+                out.text += line + "\n";
+            }
+        }
+        stack.pop_back();
+    }
+};
+
+}  // namespace
+
+ShaderSource expandShaderFile(const std::string& path, const std::vector<std::string>& defines) {
+    Expander e;
+    for (const auto& d : defines) e.prelude += d + "\n";
+    e.expand(fs::path(path).lexically_normal().string(), "", 0);
+    if (e.out.text.find("#version") == std::string::npos)
+        throw IncludeError(path, 1, "a shader must start with a #version line");
+    return std::move(e.out);
+}
+
+}  // namespace sp

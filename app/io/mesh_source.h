@@ -1,0 +1,21 @@
+// From the preset's [mesh] to a MeshData: a built-in by name, or a model file
+// looked up relative to the preset's directory, then to assets/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometry/mesh_data.h"
+#include "scene/scene.h"
+
+namespace sp {
+
+// The file a mesh source names, or "" when none exists (or it is a built-in).
+std::string resolveMeshPath(const std::string& source, const std::string& preset_dir,
+                            const std::string& assets_dir);
+
+// Throws AssetError (io/model_loader.h) naming the file and what is wrong.
+MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
+                       const std::string& assets_dir, std::vector<std::string>& warnings);
+
+}  // namespace sp

@@ -1,0 +1,46 @@
+#include "io/resource_paths.h"
+
+#include <filesystem>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+#include <unistd.h>
+
+namespace sp {
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path executableDir() {
+    std::error_code ec;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : exe.parent_path();
+}
+}  // namespace
+
+ResourceDirs findResourceDirs(const std::string& shader_dir_override) {
+    std::vector<fs::path> candidates;
+    if (const char* env = std::getenv("SHADER_PLAYGROUND_ROOT")) candidates.emplace_back(env);
+    fs::path exe_dir = executableDir();
+    if (!exe_dir.empty()) candidates.push_back(exe_dir.parent_path() / "share" / "shader-playground");
+    candidates.emplace_back(SP_SOURCE_DIR);
+    std::error_code ec;
+    for (const fs::path& c : candidates) {
+        if (fs::is_directory(c / "shaders", ec)) {
+            ResourceDirs d;
+            d.root = c.lexically_normal().string();
+            d.shaders = shader_dir_override.empty() ? (c / "shaders").lexically_normal().string() : shader_dir_override;
+            d.presets = (c / "presets").lexically_normal().string();
+            d.assets = (c / "assets").lexically_normal().string();
+            return d;
+        }
+    }
+    if (!shader_dir_override.empty()) {
+        fs::path root = fs::path(shader_dir_override).parent_path();
+        return {root.string(), shader_dir_override, (root / "presets").string(), (root / "assets").string()};
+    }
+    throw std::runtime_error("cannot find the shaders/ folder beside " + exe_dir.string() + " or in " SP_SOURCE_DIR
+                             "; reinstall, or pass --shader-dir");
+}
+
+}  // namespace sp

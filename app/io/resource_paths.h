@@ -1,0 +1,22 @@
+// Where shaders/, presets/ and assets/ are: beside the installed program
+// (PREFIX/share/shader-playground) or in the source tree it was built from.
+// Shaders are never copied into the build folder, so a user edits the files
+// the program really reads.
+#pragma once
+
+#include <string>
+
+namespace sp {
+
+struct ResourceDirs {
+    std::string root;     // the folder holding the three below
+    std::string shaders;
+    std::string presets;
+    std::string assets;
+};
+
+// `shader_dir_override` (from --shader-dir) replaces only the shader folder.
+// Throws std::runtime_error when no folder with shaders/ is found.
+ResourceDirs findResourceDirs(const std::string& shader_dir_override = "");
+
+}  // namespace sp

@@ -1,0 +1,53 @@
+// playground: the command line, and the choice between the two front ends.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "headless/headless_runner.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};
+    app.name("playground");
+    sp::HeadlessOptions opt;
+    bool headless = false;
+    std::vector<std::string> sets;
+    app.add_flag("--headless", headless, "render without a window (EGL, no display needed)");
+    app.add_option("--preset", opt.preset, "the preset (TOML) to render");
+    app.add_option("--out", opt.out, "the PNG to write (headless)");
+    app.add_option("--all", opt.all_dir, "render every *.toml in this folder (headless)");
+    app.add_option("--out-dir", opt.out_dir, "where --all writes its PNGs");
+    app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 16384));
+    app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 16384));
+    app.add_option("--frames", opt.frames, "render N frames and write the last")->check(CLI::Range(1, 1000000));
+    app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)");
+    app.add_option("--shader-dir", opt.shader_dir, "read shaders from this folder instead of shaders/");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return sp::kExitBadInput;
+    }
+    try {
+        for (const auto& s : sets) opt.overrides.push_back(sp::parseOverride(s));
+    } catch (const sp::PresetError& e) {
+        std::cerr << e.what() << "\n";
+        return sp::kExitBadInput;
+    }
+    if (!headless) {
+        std::cerr << "playground: the window front end is not built yet; render with --headless --preset FILE "
+                     "--out IMAGE.png\n";
+        return sp::kExitBadInput;
+    }
+    const bool single = !opt.preset.empty() || !opt.out.empty();
+    const bool all = !opt.all_dir.empty() || !opt.out_dir.empty();
+    if (single == all || (single && (opt.preset.empty() || opt.out.empty())) ||
+        (all && (opt.all_dir.empty() || opt.out_dir.empty()))) {
+        std::cerr << "playground: --headless needs either --preset FILE --out IMAGE.png, or --all DIR --out-dir DIR\n";
+        return sp::kExitBadInput;
+    }
+    return sp::runHeadless(opt);
+}

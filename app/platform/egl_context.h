@@ -1,0 +1,28 @@
+// A headless OpenGL core context through EGL, with no window system: Mesa's
+// surfaceless platform first, then an EGL device, then the default display.
+// Needs no X server or Wayland; rendering goes to framebuffer objects.
+#pragma once
+
+#include <epoxy/egl.h>
+
+#include "platform/gl_context.h"
+
+namespace sp {
+
+class EglContext final : public GlContext {
+public:
+    // Throws EnvironmentError when no OpenGL 3.3 core context can be made.
+    EglContext();
+    ~EglContext() override;
+    EglContext(const EglContext&) = delete;
+    EglContext& operator=(const EglContext&) = delete;
+
+    std::string description() const override;
+
+private:
+    EGLDisplay display_ = EGL_NO_DISPLAY;
+    EGLContext context_ = EGL_NO_CONTEXT;
+    std::string platform_;
+};
+
+}  // namespace sp

@@ -1,0 +1,58 @@
+#include "render/gpu_mesh.h"
+
+#include <cstddef>
+
+namespace sp {
+
+GpuMesh::GpuMesh(const MeshData& mesh)
+    : vao_(gl::makeVertexArray("mesh")),
+      vertex_buffer_(gl::makeBuffer("mesh vertices")),
+      index_buffer_(gl::makeBuffer("mesh indices")),
+      vertices_(mesh.vertices.size()),
+      triangles_(mesh.indices.size()),
+      lines_(mesh.line_indices.size()),
+      points_(mesh.point_indices.size()) {
+    std::vector<uint32_t> all;
+    all.reserve(triangles_ + lines_ + points_);
+    all.insert(all.end(), mesh.indices.begin(), mesh.indices.end());
+    all.insert(all.end(), mesh.line_indices.begin(), mesh.line_indices.end());
+    all.insert(all.end(), mesh.point_indices.begin(), mesh.point_indices.end());
+
+    glBindVertexArray(vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(Vertex)), mesh.vertices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(all.size() * sizeof(uint32_t)), all.data(), GL_STATIC_DRAW);
+    auto attrib = [](GLuint loc, GLint size, size_t offset) {
+        glEnableVertexAttribArray(loc);
+        glVertexAttribPointer(loc, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offset));
+    };
+    attrib(0, 3, offsetof(Vertex, position));
+    attrib(1, 3, offsetof(Vertex, normal));
+    attrib(2, 2, offsetof(Vertex, uv));
+    attrib(4, 3, offsetof(Vertex, color));
+    glBindVertexArray(0);
+}
+
+void GpuMesh::drawTriangles() const {
+    if (!triangles_) return;
+    glBindVertexArray(vao_.id());
+    glDrawElements(GL_TRIANGLES, GLsizei(triangles_), GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::drawLines() const {
+    if (!lines_) return;
+    glBindVertexArray(vao_.id());
+    glDrawElements(GL_LINES, GLsizei(lines_), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(triangles_ * sizeof(uint32_t)));
+}
+
+void GpuMesh::drawPoints() const {
+    if (!points_) return;
+    glBindVertexArray(vao_.id());
+    glDrawElements(GL_POINTS, GLsizei(points_), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>((triangles_ + lines_) * sizeof(uint32_t)));
+}
+
+}  // namespace sp

@@ -1,0 +1,30 @@
+// A mesh on the GPU: one interleaved vertex buffer, one index buffer with the
+// triangles, then the line and point indices, and the vertex array that
+// binds them to attribute locations 0 position, 1 normal, 2 uv, 4 colour.
+#pragma once
+
+#include "geometry/mesh_data.h"
+#include "gl/gl_objects.h"
+
+namespace sp {
+
+class GpuMesh {
+public:
+    explicit GpuMesh(const MeshData& mesh);
+
+    void drawTriangles() const;
+    void drawLines() const;
+    void drawPoints() const;
+
+    size_t triangleCount() const { return triangles_ / 3; }
+    size_t vertexCount() const { return vertices_; }
+    bool hasLinesOrPoints() const { return lines_ + points_ > 0; }
+
+private:
+    gl::VertexArray vao_;
+    gl::Buffer vertex_buffer_;
+    gl::Buffer index_buffer_;
+    size_t vertices_ = 0, triangles_ = 0, lines_ = 0, points_ = 0;  // index counts
+};
+
+}  // namespace sp

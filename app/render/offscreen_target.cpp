@@ -1,0 +1,80 @@
+#include "render/offscreen_target.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace sp {
+
+namespace {
+void check(const char* what) {
+    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error(std::string(what) + " framebuffer incomplete (status 0x" +
+                                 std::to_string(status) + ")");
+}
+}  // namespace
+
+OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+    : width_(width), height_(height), samples_(0) {
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples_ = std::min(samples, int(max_samples));
+    if (samples_ < 2) samples_ = 0;
+
+    auto storage = [&](const gl::Renderbuffer& rb, GLenum format, int n) {
+        glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
+        if (n) glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, width_, height_);
+        else glRenderbufferStorage(GL_RENDERBUFFER, format, width_, height_);
+    };
+
+    resolve_fbo_ = gl::makeFramebuffer("output");
+    resolve_color_ = gl::makeRenderbuffer("output colour");
+    storage(resolve_color_, GL_RGBA8, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_.id());
+
+    if (samples_) {
+        draw_fbo_ = gl::makeFramebuffer("multisampled output");
+        draw_color_ = gl::makeRenderbuffer("multisampled colour");
+        storage(draw_color_, GL_RGBA8, samples_);
+        glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_.id());
+    }
+    draw_depth_ = gl::makeRenderbuffer("depth");
+    storage(draw_depth_, GL_DEPTH_COMPONENT24, samples_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth_.id());
+    check(samples_ ? "multisampled" : "output");
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void OffscreenTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, samples_ ? draw_fbo_.id() : resolve_fbo_.id());
+}
+
+std::vector<uint8_t> OffscreenTarget::readRgb() const {
+    if (samples_) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
+        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<uint8_t> rgb(size_t(width_) * size_t(height_) * 3);
+    glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    // GL's first row is the bottom one; images start at the top.
+    const size_t row = size_t(width_) * 3;
+    std::vector<uint8_t> tmp(row);
+    for (int y = 0; y < height_ / 2; ++y) {
+        uint8_t* a = rgb.data() + size_t(y) * row;
+        uint8_t* b = rgb.data() + size_t(height_ - 1 - y) * row;
+        std::memcpy(tmp.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, tmp.data(), row);
+    }
+    return rgb;
+}
+
+}  // namespace sp

@@ -1,0 +1,130 @@
+#include "render/renderer.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "io/mesh_source.h"
+#include "io/model_loader.h"
+#include "render/transforms.h"
+
+namespace sp {
+
+Renderer::Renderer(ResourcePaths paths) : paths_(std::move(paths)), programs_(paths_.shader_dir) {}
+
+PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
+    PrepareReport report;
+    MeshKey key{scene.mesh.source, resolveMeshPath(scene.mesh.source, preset_dir, paths_.assets_dir),
+                isBuiltinMesh(scene.mesh.source) ? scene.mesh.resolution : 0, effectiveFit(scene.mesh)};
+    if (!mesh_key_ || !(*mesh_key_ == key)) {
+        try {
+            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings);
+            mesh_ = std::make_unique<GpuMesh>(data);
+            mesh_key_ = key;
+        } catch (const AssetError& e) {
+            report.asset_errors.push_back(e.what());
+        }
+    }
+    ProgramVariant variant = variantFor(scene);
+    if (programs_.get(variant, &report.shader_errors)) variant_ = variant;
+    if (mesh_ && mesh_->hasLinesOrPoints()) {
+        ProgramVariant unlit = variant;
+        unlit.kind = ProgramKind::Unlit;
+        programs_.get(unlit, &report.shader_errors);
+    }
+    return report;
+}
+
+void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const FrameInput& frame) const {
+    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
+    const glm::mat4 model = modelMatrix(scene.transform);
+    const glm::mat4 view = viewMatrix(scene.camera);
+    const glm::mat4 projection = projectionMatrix(scene.camera, aspect);
+    const glm::mat3 normal_matrix = normalMatrix(model);
+    auto mat4 = [&](const char* n, const glm::mat4& m) { glUniformMatrix4fv(p.location(n), 1, GL_FALSE, glm::value_ptr(m)); };
+    auto vec3 = [&](const char* n, const Vec3& v) { glUniform3fv(p.location(n), 1, v.data()); };
+    auto f1 = [&](const char* n, float v) { glUniform1f(p.location(n), v); };
+    mat4("model", model);
+    mat4("view", view);
+    mat4("projection", projection);
+    glUniformMatrix3fv(p.location("normal_matrix"), 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    vec3("camera_position", scene.camera.position);
+    f1("camera_near", scene.camera.near);
+    f1("camera_far", scene.camera.far);
+    vec3("material_color", scene.material.color);
+    f1("material_ambient", scene.material.ambient);
+    f1("material_diffuse", scene.material.diffuse);
+    f1("material_specular", scene.material.specular);
+    f1("material_shininess", scene.material.shininess);
+    vec3("fog_color", scene.fog.color);
+    f1("fog_distance", scene.fog.distance);
+    f1("time", float(frame.time_seconds));
+    glUniform2f(p.location("resolution"), float(frame.width), float(frame.height));
+
+    // Only enabled lights reach the shader; NUM_LIGHTS is their count.
+    std::vector<float> positions, colors, distances;
+    for (const Light& l : scene.lights) {
+        if (!l.enabled) continue;
+        positions.insert(positions.end(), l.position.begin(), l.position.end());
+        colors.insert(colors.end(), l.color.begin(), l.color.end());
+        distances.push_back(l.attenuation_distance);
+    }
+    if (!distances.empty()) {
+        GLsizei n = GLsizei(distances.size());
+        glUniform3fv(p.location("light_position"), n, positions.data());
+        glUniform3fv(p.location("light_color"), n, colors.data());
+        glUniform1fv(p.location("light_attenuation_distance"), n, distances.data());
+    }
+}
+
+void Renderer::draw(const Scene& scene, const FrameInput& frame) {
+    glViewport(0, 0, frame.width, frame.height);
+    const Vec3& bg = scene.background.color;
+    glClearColor(bg[0], bg[1], bg[2], 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!mesh_ || !variant_) return;
+
+    // The last good variant: after a failed rebuild the scene may ask for a
+    // program that does not exist, and we keep drawing with the old one.
+    const CachedProgram* program = programs_.get(variant_.value());
+    if (!program) return;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    if (scene.shading.cull_backfaces) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    glPolygonMode(GL_FRONT_AND_BACK, scene.shading.wireframe ? GL_LINE : GL_FILL);
+    glUseProgram(program->id());
+    setUniforms(*program, scene, frame);
+    mesh_->drawTriangles();
+
+    if (mesh_->hasLinesOrPoints()) {
+        ProgramVariant unlit = *variant_;
+        unlit.kind = ProgramKind::Unlit;
+        if (const CachedProgram* u = programs_.get(unlit)) {
+            glUseProgram(u->id());
+            setUniforms(*u, scene, frame);
+            glPointSize(4.0f);
+            mesh_->drawLines();
+            mesh_->drawPoints();
+        }
+    }
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glUseProgram(0);
+    glBindVertexArray(0);
+}
+
+RenderStats Renderer::stats() const {
+    RenderStats s;
+    if (mesh_) {
+        s.triangles = mesh_->triangleCount();
+        s.vertices = mesh_->vertexCount();
+    }
+    if (variant_) s.program = variant_->name();
+    return s;
+}
+
+}  // namespace sp

@@ -1,0 +1,78 @@
+// The renderer: reads a Scene and draws it into the bound framebuffer.
+//
+// It owns the GPU side (mesh, programs) and reconciles it with the scene in
+// prepare(): a changed [mesh] reloads the mesh, a changed shading setting
+// picks another cached program variant. Time, frame index and framebuffer
+// size are inputs (FrameInput); nothing here reads a clock, GLFW or ImGui.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gl/shader_program.h"
+#include "render/gpu_mesh.h"
+#include "render/program_cache.h"
+#include "scene/scene.h"
+
+namespace sp {
+
+struct ResourcePaths {
+    std::string shader_dir;
+    std::string assets_dir;
+};
+
+struct FrameInput {
+    int width = 1;
+    int height = 1;
+    double time_seconds = 0.0;
+    uint64_t frame_index = 0;
+};
+
+// What prepare() found wrong or worth saying. On any error, the previous
+// good mesh and program stay in use.
+struct PrepareReport {
+    std::vector<gl::Diagnostic> shader_errors;
+    std::vector<std::string> asset_errors;  // "file: message"
+    std::vector<std::string> warnings;
+
+    bool ok() const { return shader_errors.empty() && asset_errors.empty(); }
+};
+
+struct RenderStats {
+    size_t triangles = 0;
+    size_t vertices = 0;
+    std::string program;  // the variant in use
+};
+
+class Renderer {
+public:
+    explicit Renderer(ResourcePaths paths);
+
+    // `preset_dir` anchors relative mesh paths.
+    PrepareReport prepare(const Scene& scene, const std::string& preset_dir);
+
+    // Draws with the last good mesh and program; clears to the background when
+    // there are none yet.
+    void draw(const Scene& scene, const FrameInput& frame);
+
+    RenderStats stats() const;
+
+private:
+    struct MeshKey {
+        std::string source, resolved_path;
+        int resolution;
+        bool fit;
+        bool operator==(const MeshKey&) const = default;
+    };
+    void setUniforms(const CachedProgram& program, const Scene& scene, const FrameInput& frame) const;
+
+    ResourcePaths paths_;
+    ProgramCache programs_;
+    std::unique_ptr<GpuMesh> mesh_;
+    std::optional<MeshKey> mesh_key_;
+    std::optional<ProgramVariant> variant_;  // last good one
+};
+
+}  // namespace sp

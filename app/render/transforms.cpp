@@ -1,0 +1,33 @@
+#include "render/transforms.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace sp {
+
+glm::mat4 modelMatrix(const TransformSettings& t) {
+    glm::mat4 T = glm::translate(glm::mat4(1.0f), toGlm(t.translate));
+    glm::mat4 R(1.0f);
+    R = glm::rotate(R, glm::radians(t.rotate[2]), glm::vec3(0, 0, 1));
+    R = glm::rotate(R, glm::radians(t.rotate[1]), glm::vec3(0, 1, 0));
+    R = glm::rotate(R, glm::radians(t.rotate[0]), glm::vec3(1, 0, 0));
+    glm::mat4 S = glm::scale(glm::mat4(1.0f), toGlm(t.scale));
+    return T * R * S;
+}
+
+glm::mat3 normalMatrix(const glm::mat4& model) {
+    return glm::transpose(glm::inverse(glm::mat3(model)));
+}
+
+glm::mat4 viewMatrix(const CameraSettings& c) {
+    return glm::lookAt(toGlm(c.position), toGlm(c.target), toGlm(c.up));
+}
+
+glm::mat4 projectionMatrix(const CameraSettings& c, float aspect) {
+    if (c.projection == Projection::Orthographic) {
+        float h = 0.5f * c.ortho_height, w = h * aspect;
+        return glm::ortho(-w, w, -h, h, c.near, c.far);
+    }
+    return glm::perspective(glm::radians(c.fov_y), aspect, c.near, c.far);
+}
+
+}  // namespace sp

@@ -1,0 +1,53 @@
+// Presets: TOML files that fill a Scene, and the Scene written back as TOML.
+//
+// Every key has a default (scene.h), unknown keys and wrong types are errors,
+// and values out of range (NaN and infinities included) are errors. An error
+// names where it is: `FILE:LINE:COL: key.path: what is wrong`, or
+// `--set KEY: what is wrong` for a command-line override.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace sp {
+
+struct PresetError : std::runtime_error {
+    std::string file;      // preset path, or empty for a --set override
+    int line = 0;          // 1-based; 0 when unknown
+    int column = 0;
+    std::string key;       // dotted key path, e.g. "lights.0.position"
+    std::string message;   // what is wrong
+    bool from_override = false;
+
+    PresetError(std::string file, int line, int column, std::string key, std::string message,
+                bool from_override);
+};
+
+// One `--set KEY=VALUE` override: a dotted key path (array elements by
+// index, `lights.0.color`) and a TOML value.
+struct Override {
+    std::string key;
+    std::string value;
+};
+
+// Splits "KEY=VALUE"; throws PresetError (from_override) when there is no '='.
+Override parseOverride(const std::string& text);
+
+// Reads a preset from TOML text; `file` is the name used in messages.
+// Overrides are applied on top, as if the file had said them.
+Scene loadPresetFromString(const std::string& toml_text, const std::string& file,
+                           const std::vector<Override>& overrides = {});
+
+// Reads a preset file. A file that cannot be read is a PresetError at line 0.
+Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides = {});
+
+// Writes every key of the scene as a preset that loads back to the same scene.
+std::string savePresetToString(const Scene& scene);
+
+// Writes the preset atomically: a temporary file beside `path`, then rename.
+void savePresetFile(const Scene& scene, const std::string& path);
+
+}  // namespace sp

@@ -1,0 +1,115 @@
+// The one scene state of Shader Playground.
+//
+// Presets load into it and save from it (preset.h), the UI edits it, and the
+// renderer only reads it. It holds no GL handles, no ImGui types, no clock:
+// plain values with the defaults that docs/presets.md documents.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sp {
+
+using Vec2 = std::array<float, 2>;
+using Vec3 = std::array<float, 3>;
+
+enum class Projection { Perspective, Orthographic };
+enum class ShadingModel { Flat, Gouraud, Phong };
+enum class DebugView { Shaded, Normals, Depth, Uv };
+
+struct CameraSettings {
+    Projection projection = Projection::Perspective;
+    Vec3 position{0.0f, 0.0f, 3.0f};
+    Vec3 target{0.0f, 0.0f, 0.0f};
+    Vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y = 50.0f;         // vertical field of view, degrees
+    float near = 0.1f;
+    float far = 100.0f;
+    float ortho_height = 4.0f;   // world height visible in orthographic mode
+};
+
+struct MeshSettings {
+    std::string source = "sphere";  // a built-in name or a model file path
+    int resolution = 64;            // grid size of the parametric built-ins
+    bool fit = false;               // centre and scale into the unit sphere
+    bool fit_given = false;         // whether the preset said `fit` (else: true for files, false for built-ins)
+};
+
+struct TransformSettings {
+    Vec3 translate{0.0f, 0.0f, 0.0f};
+    Vec3 rotate{0.0f, 0.0f, 0.0f};  // XYZ Euler angles, degrees
+    Vec3 scale{1.0f, 1.0f, 1.0f};
+};
+
+struct MaterialSettings {
+    Vec3 color{0.8f, 0.5f, 0.3f};   // C_o
+    float ambient = 0.1f;           // alpha_a
+    float diffuse = 0.7f;           // alpha_d
+    float specular = 0.5f;          // alpha_s
+    float shininess = 64.0f;        // s_exp
+    bool use_vertex_color = false;  // C_o from the mesh's vertex colours
+};
+
+struct ShadingSettings {
+    ShadingModel model = ShadingModel::Phong;
+    int toon_levels = 0;            // 0 = off, else N >= 2: C = floor(C N) / N
+    bool cull_backfaces = true;
+    bool wireframe = false;
+};
+
+struct Light {
+    Vec3 position{2.0f, 2.0f, 3.0f};
+    Vec3 color{1.0f, 1.0f, 1.0f};     // C_l
+    float attenuation_distance = 0.0f; // d_att; 0 = no attenuation
+    bool enabled = true;
+};
+
+inline constexpr int kMaxLights = 8;
+
+struct FogSettings {
+    bool enabled = false;
+    Vec3 color{0.6f, 0.6f, 0.65f};  // C_fog
+    float distance = 10.0f;         // d_fog
+};
+
+struct BackgroundSettings {
+    Vec3 color{0.1f, 0.1f, 0.12f};
+};
+
+struct OutputSettings {
+    int width = 1280;
+    int height = 720;
+    int msaa = 0;  // samples; 0 = off
+};
+
+struct DebugSettings {
+    DebugView view = DebugView::Shaded;
+};
+
+struct Scene {
+    std::string title;
+    std::string description;
+    CameraSettings camera;
+    MeshSettings mesh;
+    TransformSettings transform;
+    MaterialSettings material;
+    ShadingSettings shading;
+    std::vector<Light> lights{Light{}};  // a preset that lists lights replaces this
+    FogSettings fog;
+    BackgroundSettings background;
+    OutputSettings output;
+    DebugSettings debug;
+};
+
+// Whether a mesh source names a built-in rather than a file.
+bool isBuiltinMesh(const std::string& source);
+// The effective `fit`: as given, else true for files and false for built-ins.
+bool effectiveFit(const MeshSettings& mesh);
+
+// Names used in presets, the UI and messages.
+const char* toString(Projection p);
+const char* toString(ShadingModel m);
+const char* toString(DebugView v);
+
+}  // namespace sp

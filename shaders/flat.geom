@@ -1,0 +1,44 @@
+#version 330 core
+// Flat shading: one colour per triangle, lit once at its centroid with its
+// geometric normal n = normalize((p1 - p0) x (p2 - p0)).
+#include "lighting.glsl"
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+
+in vec3 v_world_position[];
+in vec3 v_normal[];
+in vec2 v_uv[];
+in vec3 v_color[];
+
+uniform vec3 material_color;  // C_o
+
+out vec3 g_world_position;
+out vec2 g_uv;
+flat out vec3 g_normal;
+flat out vec3 g_lit_color;
+
+void main()
+{
+    vec3 p0 = v_world_position[0], p1 = v_world_position[1], p2 = v_world_position[2];
+    vec3 n = normalize(cross(p1 - p0, p2 - p0));
+    // A mirroring model matrix flips the winding; the vertex normals say which side is out.
+    if (dot(n, v_normal[0] + v_normal[1] + v_normal[2]) < 0.0)
+        n = -n;
+    vec3 centroid = (p0 + p1 + p2) / 3.0;
+#if USE_VERTEX_COLOR
+    vec3 c_o = (v_color[0] + v_color[1] + v_color[2]) / 3.0;
+#else
+    vec3 c_o = material_color;
+#endif
+    vec3 lit = phongIllumination(centroid, n, c_o);
+    for (int i = 0; i < 3; ++i) {
+        g_world_position = v_world_position[i];
+        g_uv = v_uv[i];
+        g_normal = n;
+        g_lit_color = lit;
+        gl_Position = gl_in[i].gl_Position;
+        EmitVertex();
+    }
+    EndPrimitive();
+}

@@ -1,0 +1,36 @@
+#version 330 core
+// Gouraud shading: the lighting is computed per vertex, here, and the colour
+// is interpolated across the triangle. A highlight between vertices is missed.
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;
+layout(location = 4) in vec3 color;
+
+uniform mat4 model;
+uniform mat4 view;
+uniform mat4 projection;
+uniform mat3 normal_matrix;  // inverse transpose of the upper 3x3 of model
+uniform vec3 material_color; // C_o
+
+out vec3 v_world_position;
+out vec3 v_normal;
+out vec2 v_uv;
+out vec3 v_lit_color;
+
+void main()
+{
+    vec4 world = model * vec4(position, 1.0);
+    vec3 n = normalize(normal_matrix * normal);
+#if USE_VERTEX_COLOR
+    vec3 c_o = color;
+#else
+    vec3 c_o = material_color;
+#endif
+    v_lit_color = phongIllumination(world.xyz, n, c_o);
+    v_world_position = world.xyz;
+    v_normal = n;
+    v_uv = uv;
+    gl_Position = projection * view * world;
+}

@@ -1,0 +1,49 @@
+// The Phong illumination model of the course, shared by every shading model.
+//
+// Specialized at build time (see render/program_cache.cpp): NUM_LIGHTS is the
+// number of enabled lights, a compile-time constant so the loop unrolls.
+//
+//   C = sum_i ( alpha_a C_li C_o
+//             + alpha_d (n . u_li)+ C_li C_o
+//             + alpha_s (u_ri . u_v)+^s_exp C_li )
+//
+// with u_li the unit vector from p to light i, u_ri = reflect(-u_li, n),
+// u_v the unit vector from p to the camera and (x)+ = max(x, 0).
+// Specular does not take the surface colour C_o.
+//
+// Linear distance attenuation, when d_att > 0:
+//   C_li <- (1 - min(|p - p_li| / d_att, 1)) C_li
+
+uniform vec3 camera_position;      // p_eye, world space
+uniform float material_ambient;    // alpha_a
+uniform float material_diffuse;    // alpha_d
+uniform float material_specular;   // alpha_s
+uniform float material_shininess;  // s_exp
+
+#if NUM_LIGHTS > 0
+uniform vec3 light_position[NUM_LIGHTS];              // p_li, world space
+uniform vec3 light_color[NUM_LIGHTS];                 // C_li
+uniform float light_attenuation_distance[NUM_LIGHTS]; // d_att; 0 = none
+#endif
+
+// p: world position, n: unit normal, c_o: surface colour.
+vec3 phongIllumination(vec3 p, vec3 n, vec3 c_o)
+{
+    vec3 u_v = normalize(camera_position - p);
+    vec3 c = vec3(0.0);
+#if NUM_LIGHTS > 0
+    for (int i = 0; i < NUM_LIGHTS; ++i) {
+        vec3 to_light = light_position[i] - p;
+        vec3 u_l = normalize(to_light);
+        vec3 c_l = light_color[i];
+        float d_att = light_attenuation_distance[i];
+        if (d_att > 0.0)
+            c_l *= 1.0 - min(length(to_light) / d_att, 1.0);
+        vec3 u_r = reflect(-u_l, n);
+        c += material_ambient * c_l * c_o
+           + material_diffuse * max(dot(n, u_l), 0.0) * c_l * c_o
+           + material_specular * pow(max(dot(u_r, u_v), 0.0), material_shininess) * c_l;
+    }
+#endif
+    return c;
+}

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Helpers shared by the tests that run the real binary.
+add_library(sp_test_support STATIC test_support.cpp)
+target_link_libraries(sp_test_support PUBLIC GTest::gtest glm::glm PRIVATE ${STB_LIBRARY})
+target_include_directories(sp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})
+target_compile_definitions(sp_test_support PRIVATE
+  PLAYGROUND_BIN="$<TARGET_FILE:playground>"
+  SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+add_dependencies(sp_test_support playground)
+
+# Unit tests: no GL, no binary.
+add_executable(unit_tests
+  preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp)
+target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_render GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+# Tests of the headless program: pixels against the formulas, exit codes, messages.
+add_executable(headless_tests
+  shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp)
+target_link_libraries(headless_tests PRIVATE sp_test_support sp_render GTest::gtest_main)
+target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

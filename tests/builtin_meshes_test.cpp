@@ -1,0 +1,115 @@
+// The built-in meshes: sizes, counts, unit normals, UVs in [0,1], outward winding.
+#include <gtest/gtest.h>
+
+#include "geometry/builtin_meshes.h"
+
+namespace sp {
+namespace {
+
+void expectWellFormed(const MeshData& m, const char* name) {
+    SCOPED_TRACE(name);
+    ASSERT_FALSE(m.indices.empty());
+    ASSERT_EQ(m.indices.size() % 3, 0u);
+    for (uint32_t i : m.indices) ASSERT_LT(i, m.vertices.size());
+    for (const Vertex& v : m.vertices) {
+        EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-4f);
+        EXPECT_GE(v.uv.x, 0.0f);
+        EXPECT_LE(v.uv.x, 1.0f);
+        EXPECT_GE(v.uv.y, 0.0f);
+        EXPECT_LE(v.uv.y, 1.0f);
+    }
+    // Counter-clockwise from the front: the geometric normal agrees with the vertex normals.
+    int agree = 0, total = 0;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const Vertex &a = m.vertices[m.indices[t]], &b = m.vertices[m.indices[t + 1]], &c = m.vertices[m.indices[t + 2]];
+        glm::vec3 g = glm::cross(b.position - a.position, c.position - a.position);
+        if (glm::length(g) < 1e-9f) continue;  // pole triangles
+        ++total;
+        agree += glm::dot(g, a.normal + b.normal + c.normal) > 0.0f ? 1 : 0;
+    }
+    EXPECT_EQ(agree, total);
+}
+
+TEST(BuiltinMeshes, SphereIsAUnitGrid) {
+    MeshData m = makeSphere(16);
+    expectWellFormed(m, "sphere");
+    EXPECT_EQ(m.vertices.size(), 17u * 17u);
+    EXPECT_EQ(m.triangleCount(), 2u * 16u * 16u);
+    for (const Vertex& v : m.vertices) {
+        EXPECT_NEAR(glm::length(v.position), 1.0f, 1e-5f);
+        EXPECT_NEAR(glm::dot(v.normal, v.position), 1.0f, 1e-5f);
+    }
+    // 256 x 256 is the benchmark's ~130,000-triangle sphere.
+    EXPECT_EQ(makeSphere(256).triangleCount(), 131072u);
+}
+
+TEST(BuiltinMeshes, CubeHas24VerticesAndFaceNormals) {
+    MeshData m = makeCube();
+    expectWellFormed(m, "cube");
+    EXPECT_EQ(m.vertices.size(), 24u);
+    EXPECT_EQ(m.triangleCount(), 12u);
+    for (const Vertex& v : m.vertices) {
+        EXPECT_NEAR(std::max({std::fabs(v.position.x), std::fabs(v.position.y), std::fabs(v.position.z)}), 1.0f, 1e-6f);
+        EXPECT_NEAR(glm::dot(v.position, v.normal), 1.0f, 1e-6f);  // on the face the normal points out of
+    }
+}
+
+TEST(BuiltinMeshes, FlatShapes) {
+    MeshData plane = makePlane(4);
+    expectWellFormed(plane, "plane");
+    for (const Vertex& v : plane.vertices) {
+        EXPECT_EQ(v.position.y, 0.0f);
+        EXPECT_EQ(v.normal, glm::vec3(0, 1, 0));
+    }
+    MeshData quad = makeQuad();
+    expectWellFormed(quad, "quad");
+    EXPECT_EQ(quad.triangleCount(), 2u);
+    EXPECT_EQ(quad.vertices.size(), 4u);
+    MeshData tri = makeTriangle();
+    expectWellFormed(tri, "triangle");
+    EXPECT_EQ(tri.vertices[0].position, glm::vec3(-1, -1, 0));
+    EXPECT_EQ(tri.vertices[0].color, glm::vec3(1, 0, 0));
+    EXPECT_EQ(tri.vertices[1].color, glm::vec3(0, 1, 0));
+    EXPECT_EQ(tri.vertices[2].color, glm::vec3(0, 0, 1));
+}
+
+TEST(BuiltinMeshes, TorusAndCylinder) {
+    MeshData torus = makeTorus(24);
+    expectWellFormed(torus, "torus");
+    for (const Vertex& v : torus.vertices) {
+        float ring = std::sqrt(v.position.x * v.position.x + v.position.z * v.position.z) - 1.0f;
+        EXPECT_NEAR(ring * ring + v.position.y * v.position.y, 0.16f, 1e-4f);
+    }
+    MeshData cyl = makeCylinder(24);
+    expectWellFormed(cyl, "cylinder");
+    for (const Vertex& v : cyl.vertices) EXPECT_LE(std::fabs(v.position.y), 1.0f);
+}
+
+TEST(BuiltinMeshes, ComputedNormalsAreTheNormalizedSumOfFaceNormals) {
+    MeshData m = makeCube();
+    computeVertexNormals(m);
+    // A cube corner touches three faces: (1,1,1)/sqrt(3).
+    for (const Vertex& v : m.vertices)
+        EXPECT_NEAR(glm::dot(v.normal, glm::normalize(v.position)), 1.0f, 1e-5f);
+}
+
+TEST(BuiltinMeshes, FitCentresAndScalesIntoTheUnitSphere) {
+    MeshData m = makeCube();
+    for (Vertex& v : m.vertices) v.position = v.position * 3.0f + glm::vec3(10, 0, 0);
+    fitToUnitSphere(m);
+    float r = 0.0f;
+    glm::vec3 sum(0.0f);
+    for (const Vertex& v : m.vertices) {
+        r = std::max(r, glm::length(v.position));
+        sum += v.position;
+    }
+    EXPECT_NEAR(r, 1.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(sum), 0.0f, 1e-4f);
+}
+
+TEST(BuiltinMeshes, UnknownNameIsNotABuiltin) {
+    EXPECT_FALSE(makeBuiltinMesh("teapot", 8).has_value());
+}
+
+}  // namespace
+}  // namespace sp

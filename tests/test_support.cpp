@@ -1,0 +1,88 @@
+#include "test_support.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+
+namespace sp::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string quote(const std::string& s) {
+    std::string q = "'";
+    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+}  // namespace
+
+std::string sourceDir() { return SP_SOURCE_DIR; }
+std::string playgroundBin() { return PLAYGROUND_BIN; }
+std::string readText(const std::string& path) { return slurp(path); }
+
+RunResult runPlayground(const std::vector<std::string>& args) {
+    static int counter = 0;
+    std::string dir = scratchDir("runs");
+    std::string base = dir + "/run" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+    std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + quote(PLAYGROUND_BIN);
+    for (const auto& a : args) cmd += " " + quote(a);
+    cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
+    int status = std::system(cmd.c_str());
+    RunResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = slurp(base + ".out");
+    r.err = slurp(base + ".err");
+    return r;
+}
+
+glm::vec3 Image::at(int x, int y) const {
+    size_t i = (size_t(y) * size_t(width) + size_t(x)) * 3;
+    return glm::vec3(rgb[i], rgb[i + 1], rgb[i + 2]) / 255.0f;
+}
+
+Image loadPng(const std::string& path) {
+    Image img;
+    int comp = 0;
+    unsigned char* data = stbi_load(path.c_str(), &img.width, &img.height, &comp, 3);
+    if (!data) return img;
+    img.rgb.assign(data, data + size_t(img.width) * size_t(img.height) * 3);
+    stbi_image_free(data);
+    return img;
+}
+
+std::string scratchDir(const std::string& name) {
+    fs::path p = fs::path(SP_TEST_OUTPUT_DIR) / name;
+    fs::create_directories(p);
+    return p.string();
+}
+
+std::string writeFile(const std::string& dir, const std::string& name, const std::string& text) {
+    std::string path = (fs::path(dir) / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+Image render(const std::string& name, const std::string& preset_text, const std::vector<std::string>& extra) {
+    std::string dir = scratchDir("render");
+    std::string preset = writeFile(dir, name + ".toml", preset_text);
+    std::string png = dir + "/" + name + ".png";
+    std::vector<std::string> args = {"--headless", "--preset", preset, "--out", png};
+    args.insert(args.end(), extra.begin(), extra.end());
+    RunResult r = runPlayground(args);
+    EXPECT_EQ(r.exit_code, 0) << "rendering " << name << " failed:\n" << r.err;
+    return loadPng(png);
+}
+
+}  // namespace sp::test

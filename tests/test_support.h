@@ -1,0 +1,42 @@
+// Helpers for tests that run the real `playground` binary and read its PNGs.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace sp::test {
+
+struct RunResult {
+    int exit_code = -1;
+    std::string out;  // stdout
+    std::string err;  // stderr
+};
+
+// Runs build/playground with `args` (each already a single argument), with
+// DISPLAY and WAYLAND_DISPLAY unset.
+RunResult runPlayground(const std::vector<std::string>& args);
+
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgb;  // top row first
+    glm::vec3 at(int x, int y) const;  // in [0,1]
+    bool empty() const { return rgb.empty(); }
+};
+
+Image loadPng(const std::string& path);
+
+// A fresh folder for one test's files, under the build tree.
+std::string scratchDir(const std::string& name);
+std::string writeFile(const std::string& dir, const std::string& name, const std::string& text);
+
+// Renders the preset text; fails the test (ADD_FAILURE) if it does not exit 0.
+Image render(const std::string& name, const std::string& preset_text, const std::vector<std::string>& extra = {});
+
+std::string sourceDir();      // the project's source tree
+std::string playgroundBin();  // the built program
+std::string readText(const std::string& path);
+
+}  // namespace sp::test
