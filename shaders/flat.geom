@@ -25,13 +25,13 @@ void main()
     // A mirroring model matrix flips the winding; the vertex normals say which side is out.
     if (dot(n, v_normal[0] + v_normal[1] + v_normal[2]) < 0.0)
         n = -n;
-    vec3 centroid = (p0 + p1 + p2) / 3.0;
+    vec3 center = (p0 + p1 + p2) / 3.0;
 #if USE_VERTEX_COLOR
     vec3 c_o = (v_color[0] + v_color[1] + v_color[2]) / 3.0;
 #else
     vec3 c_o = material_color;
 #endif
-    vec3 lit = phongIllumination(centroid, n, c_o);
+    vec3 lit = phongIllumination(center, n, c_o);
     for (int i = 0; i < 3; ++i) {
         g_world_position = v_world_position[i];
         g_uv = v_uv[i];

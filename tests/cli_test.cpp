@@ -129,6 +129,7 @@ TEST(Cli, NoEglDriverExitsOne) {
 TEST(Cli, AllRendersEveryPresetWithProgress) {
     Case c;
     std::string in = scratchDir("cli_all_in"), out = c.dir + "/all_out";
+    std::filesystem::remove(in + "/c.toml");  // from an earlier run
     writeFile(in, "a.toml", "[output]\nwidth = 32\nheight = 32\n");
     writeFile(in, "b.toml", "[output]\nwidth = 32\nheight = 32\n[shading]\nmodel = \"flat\"\n");
     RunResult r = runPlayground({"--headless", "--all", in, "--out-dir", out});

@@ -18,7 +18,7 @@ std::string dir() {
 
 void put(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-TEST(GlslInclude, SplicesFilesWithLineDirectives) {
+TEST(GlslInclude, SplicesFilesWithASourceMap) {
     std::string d = dir();
     put(d + "/main.frag", "#version 330 core\n#include \"lib/a.glsl\"\nvoid main() {}\n");
     put(d + "/lib/a.glsl", "// a\n#include \"b.glsl\"\nfloat a;\n");
@@ -27,9 +27,15 @@ TEST(GlslInclude, SplicesFilesWithLineDirectives) {
     ASSERT_EQ(s.files.size(), 3u);
     EXPECT_EQ(s.files[1], d + "/lib/a.glsl");
     EXPECT_EQ(s.files[2], d + "/lib/b.glsl");
-    EXPECT_EQ(s.text,
-              "#version 330 core\n#define X 1\n#line 2 0\n"
-              "#line 1 1\n// a\n#line 1 2\nfloat b;\n#line 3 1\nfloat a;\n#line 3 0\nvoid main() {}\n");
+    EXPECT_EQ(s.text, "#version 330 core\n#define X 1\n// a\nfloat b;\nfloat a;\nvoid main() {}\n");
+    EXPECT_EQ(s.locate(1).line, 1);
+    EXPECT_EQ(s.locate(2).line, 0);  // the define
+    EXPECT_EQ(s.locate(4).file, d + "/lib/b.glsl");
+    EXPECT_EQ(s.locate(4).line, 1);
+    EXPECT_EQ(s.locate(5).file, d + "/lib/a.glsl");
+    EXPECT_EQ(s.locate(5).line, 3);
+    EXPECT_EQ(s.locate(6).file, d + "/main.frag");
+    EXPECT_EQ(s.locate(6).line, 3);
 }
 
 TEST(GlslInclude, CycleIsAnErrorAtTheInclude) {
@@ -60,10 +66,13 @@ TEST(GlslInclude, MissingIncludeNamesTheIncludingLine) {
 }
 
 TEST(GlslInclude, DriverMessagesMapBackToFiles) {
-    auto mesa = gl::parseInfoLog("1:7(12): error: `foo' undeclared\n", {"main.frag", "lighting.glsl"}, "main.frag");
+    ShaderSource src;
+    src.files = {"main.frag", "lighting.glsl"};
+    src.line_map = {{"main.frag", 1}, {"", 0}, {"lighting.glsl", 1}, {"lighting.glsl", 2}, {"main.frag", 3}};
+    auto mesa = gl::parseInfoLog("0:4(12): error: `foo' undeclared\n", &src, "main.frag");
     ASSERT_EQ(mesa.size(), 1u);
-    EXPECT_EQ(mesa[0].format(), "lighting.glsl:7: error: `foo' undeclared");
-    auto nv = gl::parseInfoLog("0(3) : error C1008: undefined variable \"x\"\n", {"main.frag"}, "main.frag");
+    EXPECT_EQ(mesa[0].format(), "lighting.glsl:2: error: `foo' undeclared");
+    auto nv = gl::parseInfoLog("0(5) : error C1008: undefined variable \"x\"\n", &src, "main.frag");
     ASSERT_EQ(nv.size(), 1u);
     EXPECT_EQ(nv[0].file, "main.frag");
     EXPECT_EQ(nv[0].line, 3);

@@ -26,7 +26,9 @@ RunResult renderModel(const std::string& obj, const std::string& png) {
     std::string dir = scratchDir("models");
     std::string preset = writeFile(dir, fs::path(obj).stem().string() + ".toml",
                                    "[mesh]\nsource = \"" + obj + "\"\n[output]\nwidth = 160\nheight = 120\n"
-                                   "[shading]\ncull_backfaces = false\n");
+                                   "[shading]\ncull_backfaces = false\n"
+                                   // Oblique, so that a planar model is not seen edge-on.
+                                   "[camera]\nposition = [2.0, 1.5, 2.0]\n");
     return runPlayground({"--headless", "--preset", preset, "--out", png});
 }
 
@@ -50,7 +52,10 @@ TEST(Models, ValidObjFilesRenderFramed) {
                 ++drawn;
                 on_border += (x == 0 || y == 0 || x == img.width - 1 || y == img.height - 1) ? 1 : 0;
             }
-        EXPECT_GT(drawn, 0);
+        // Only a file whose every triangle has zero area may draw nothing, and it says so.
+        if (r.err.find("have zero area") == std::string::npos) {
+            EXPECT_GT(drawn, 0);
+        }
         EXPECT_EQ(on_border, 0);
     }
 }

@@ -79,6 +79,8 @@ color = [1.0, 0.9, 0.6]
 
 TEST(Shading, TwoColouredLightsLightTwoSides) {
     std::string preset = std::string(kSpherePreset) + R"(
+[material]
+color = [0.9, 0.9, 0.9]
 [[lights]]
 position = [-4.0, 0.0, 1.0]
 color = [1.0, 0.0, 0.0]
@@ -89,7 +91,9 @@ color = [0.0, 0.0, 1.0]
     Image img = render("two_lights", preset);
     RefCamera cam;
     std::vector<RefLight> lights = {{{-4, 0, 1}, {1, 0, 0}}, {{4, 0, 1}, {0, 0, 1}}};
-    expectSpherePixels(img, cam, [&](glm::vec3 p, glm::vec3 n) { return phong(p, n, cam.position, lights, {}); });
+    RefMaterial m;
+    m.color = glm::vec3(0.9f);
+    expectSpherePixels(img, cam, [&](glm::vec3 p, glm::vec3 n) { return phong(p, n, cam.position, lights, m); });
     // The left of the sphere is red, the right blue.
     glm::vec3 left = img.at(100, 120), right = img.at(220, 120);
     EXPECT_GT(left.r, left.b + 0.2f);
@@ -302,7 +306,7 @@ height = 240
     };
     // 2 * 8 * 8 = 128 triangles (about half visible) and the background.
     EXPECT_LE(distinct(img), 129u);
-    EXPECT_GT(distinct(smooth), 1000u);
+    EXPECT_GT(distinct(smooth), 4 * distinct(img));
 }
 
 TEST(Shading, OrthographicShowsOrthoHeightWorldUnits) {

@@ -39,8 +39,8 @@ TEST(Transforms, ViewLooksFromPositionToTarget) {
     CameraSettings c;  // (0,0,3) looking at the origin
     expectVec(viewMatrix(c) * glm::vec4(0, 0, 0, 1), {0, 0, -3, 1});
     c.position = {3, 0, 0};
-    // Looking down -x: world +z is to the camera's right... (x_view = z_world).
-    expectVec(viewMatrix(c) * glm::vec4(0, 0, 1, 1), {1, 0, -3, 1});
+    // Looking down -x with +y up, the camera's right is world -z.
+    expectVec(viewMatrix(c) * glm::vec4(0, 0, 1, 1), {-1, 0, -3, 1});
 }
 
 TEST(Transforms, PerspectiveMapsNearAndFarToTheClipRange) {

@@ -61,7 +61,10 @@ MeshData makeSphere(int res) {
     // p(u,v) = (sin(pi v) sin(2 pi u), -cos(pi v), sin(pi v) cos(2 pi u)); n = p.
     appendGrid(m, res, res, [](float u, float v) {
         float theta = kPi * v, phi = 2.0f * kPi * u;
-        glm::vec3 p(std::sin(theta) * std::sin(phi), -std::cos(theta), std::sin(theta) * std::cos(phi));
+        // sin(pi) is -8.7e-8 in float: the top ring would be mirrored and its triangles inverted.
+        float ring = (v <= 0.0f || v >= 1.0f) ? 0.0f : std::sin(theta);
+        float y = v <= 0.0f ? -1.0f : v >= 1.0f ? 1.0f : -std::cos(theta);
+        glm::vec3 p(ring * std::sin(phi), y, ring * std::cos(phi));
         return SurfacePoint{p, p};
     });
     return m;

@@ -28,11 +28,12 @@ struct MeshData {
 
 // Vertex normals as the normalized sum of the unit normals of the faces around
 // each position (vertices at the same position share the sum, so a UV seam
-// does not crease the surface). Degenerate faces add nothing.
+// does not crease the surface). Coplanar triangles of one polygon count as one
+// face; degenerate faces add nothing.
 void computeVertexNormals(MeshData& mesh);
 
-// Centres the mesh on its bounding-box centre and scales it uniformly so that
-// the farthest vertex lies on the unit sphere.
+// Centres the mesh on the bounding-box centre of the vertices its faces use and
+// scales it uniformly so that the farthest of them lies on the unit sphere.
 void fitToUnitSphere(MeshData& mesh);
 
 }  // namespace sp

@@ -45,7 +45,7 @@ std::string programLog(GLuint program) {
 
 }  // namespace
 
-std::vector<Diagnostic> parseInfoLog(const std::string& log, const std::vector<std::string>& files,
+std::vector<Diagnostic> parseInfoLog(const std::string& log, const ShaderSource* source,
                                      const std::string& fallback_file) {
     static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(.*)$)");
     static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(.*)$)");
@@ -58,9 +58,14 @@ std::vector<Diagnostic> parseInfoLog(const std::string& log, const std::vector<s
         Diagnostic d;
         d.file = fallback_file;
         if (std::regex_match(text, m, mesa) || std::regex_match(text, m, nvidia)) {
-            size_t index = std::stoul(m[1].str());
-            if (index < files.size()) d.file = files[index];
-            d.line = std::stoi(m[2].str());
+            int line = std::stoi(m[2].str());
+            if (source) {
+                SourceLocation loc = source->locate(line);
+                d.file = loc.file.empty() ? fallback_file : loc.file;
+                d.line = loc.line;
+            } else {
+                d.line = line;
+            }
             d.message = m[m.size() - 1].str();
         } else {
             d.message = text;
@@ -84,7 +89,7 @@ BuildResult buildProgram(const std::vector<StageSource>& stages, const std::stri
         glCompileShader(shader.id());
         GLint status = 0;
         glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &status);
-        auto diags = parseInfoLog(shaderLog(shader.id()), s.source.files, main_file);
+        auto diags = parseInfoLog(shaderLog(shader.id()), &s.source, main_file);
         result.diagnostics.insert(result.diagnostics.end(), diags.begin(), diags.end());
         if (!status) {
             ok = false;
@@ -101,7 +106,7 @@ BuildResult buildProgram(const std::vector<StageSource>& stages, const std::stri
     glGetProgramiv(program.id(), GL_LINK_STATUS, &status);
     for (const Shader& s : shaders) glDetachShader(program.id(), s.id());
     if (!status) {
-        auto diags = parseInfoLog(programLog(program.id()), {}, name);
+        auto diags = parseInfoLog(programLog(program.id()), nullptr, name);
         if (diags.empty()) diags.push_back({name, 0, "failed to link", {}});
         result.diagnostics.insert(result.diagnostics.end(), diags.begin(), diags.end());
         return result;

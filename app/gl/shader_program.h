@@ -2,8 +2,8 @@
 //
 // A failed build returns diagnostics {file, line, message} and no program:
 // the caller keeps whatever program it was drawing with (hot reload relies
-// on this). Compiler messages are mapped back to files through the #line
-// source-string numbers that io/glsl_include.h emits.
+// on this). Compiler messages are mapped back to files and lines through the
+// source map that io/glsl_include.h keeps.
 #pragma once
 
 #include <optional>
@@ -38,8 +38,9 @@ struct BuildResult {
 
 BuildResult buildProgram(const std::vector<StageSource>& stages, const std::string& label);
 
-// Parses a driver's info log (Mesa "0:12(5): error: ...", NVIDIA "0(12) : error ...").
-std::vector<Diagnostic> parseInfoLog(const std::string& log, const std::vector<std::string>& files,
+// Parses a driver's info log (Mesa "0:12(5): error: ...", NVIDIA "0(12) : error ...")
+// and maps its line numbers through `source` (null: link log, no lines).
+std::vector<Diagnostic> parseInfoLog(const std::string& log, const ShaderSource* source,
                                      const std::string& fallback_file);
 
 }  // namespace sp::gl

@@ -16,13 +16,11 @@ namespace fs = std::filesystem;
 struct Expander {
     ShaderSource out;
     std::vector<std::string> stack;  // files being expanded, for cycle detection
-    std::string prelude;             // the defines, emitted after #version
+    std::vector<std::string> defines;  // emitted after #version
 
-    int indexOf(const std::string& file) {
-        auto it = std::find(out.files.begin(), out.files.end(), file);
-        if (it != out.files.end()) return int(it - out.files.begin());
-        out.files.push_back(file);
-        return int(out.files.size()) - 1;
+    void emit(const std::string& line, const std::string& file, int number) {
+        out.text += line + "\n";
+        out.line_map.push_back({file, number});
     }
 
     void expand(const std::string& file, const std::string& from_file, int from_line) {
@@ -39,7 +37,7 @@ struct Expander {
             throw IncludeError(from_file, from_line, "include cycle: " + chain + file);
         }
         stack.push_back(file);
-        const int index = indexOf(file);
+        if (std::find(out.files.begin(), out.files.end(), file) == out.files.end()) out.files.push_back(file);
         static const std::regex include_re(R"(^\s*#\s*include\s*"([^"]+)\"\s*(//.*)?$)");
         static const std::regex bad_include_re(R"(^\s*#\s*include\b.*$)");
         static const std::regex version_re(R"(^\s*#\s*version\b.*$)");
@@ -47,7 +45,6 @@ struct Expander {
         std::string line;
         int number = 0;
         const bool top = from_file.empty();
-        if (!top) out.text += "#line 1 " + std::to_string(index) + "\n";
         while (std::getline(in, line)) {
             ++number;
             if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -55,16 +52,15 @@ struct Expander {
             if (std::regex_match(line, m, include_re)) {
                 fs::path target = fs::path(file).parent_path() / m[1].str();
                 expand(target.lexically_normal().string(), file, number);
-                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
             } else if (std::regex_match(line, bad_include_re)) {
                 throw IncludeError(file, number, "malformed #include: expected #include \"file.glsl\"");
             } else if (top && std::regex_match(line, version_re)) {
-                out.text += line + "\n" + prelude;
-                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+                emit(line, file, number);
+                for (const std::string& d : defines) emit(d, "", 0);
             } else if (!top && std::regex_match(line, version_re)) {
                 throw IncludeError(file, number, "an included file must not have a #version line");
             } else {
-                out.text += line + "\n";
+                emit(line, file, number);
             }
         }
         stack.pop_back();
@@ -73,9 +69,14 @@ struct Expander {
 
 }  // namespace
 
+SourceLocation ShaderSource::locate(int line) const {
+    if (line >= 1 && size_t(line) <= line_map.size()) return line_map[size_t(line) - 1];
+    return {files.empty() ? std::string() : files.front(), line};
+}
+
 ShaderSource expandShaderFile(const std::string& path, const std::vector<std::string>& defines) {
     Expander e;
-    for (const auto& d : defines) e.prelude += d + "\n";
+    e.defines = defines;
     e.expand(fs::path(path).lexically_normal().string(), "", 0);
     if (e.out.text.find("#version") == std::string::npos)
         throw IncludeError(path, 1, "a shader must start with a #version line");

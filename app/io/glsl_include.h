@@ -1,9 +1,11 @@
 // GLSL `#include "file"` expansion with a line map.
 //
-// GL has no include; we splice files and emit `#line LINE FILE_INDEX` at each
-// boundary, so a compiler message `INDEX:LINE(COL): ...` names the right file
-// and line. Includes resolve relative to the including file; a cycle or a
-// missing file is an error naming the file and line of the `#include`.
+// GL has no include; we splice files and keep a source map from each line of
+// the spliced text back to its file and line, so that a compiler message
+// `0:LINE(COL): ...` names the right file and line. (A `#line L FILE` directive
+// cannot do it: Mesa keeps the line but ignores the file number.) Includes
+// resolve relative to the including file; a cycle or a missing file is an
+// error naming the file and line of the `#include`.
 #pragma once
 
 #include <stdexcept>
@@ -12,9 +14,18 @@
 
 namespace sp {
 
+struct SourceLocation {
+    std::string file;
+    int line = 0;  // 0: a line the expander added (the defines)
+};
+
 struct ShaderSource {
-    std::string text;                // ready for glShaderSource
-    std::vector<std::string> files;  // index = the source-string number used in #line
+    std::string text;                     // ready for glShaderSource
+    std::vector<std::string> files;       // every file spliced in, the main one first
+    std::vector<SourceLocation> line_map; // [n - 1]: where line n of `text` came from
+
+    // Where line `line` of the spliced text came from; {files[0], line} if unknown.
+    SourceLocation locate(int line) const;
 };
 
 struct IncludeError : std::runtime_error {

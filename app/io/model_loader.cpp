@@ -1,7 +1,11 @@
 #include "io/model_loader.h"
 
+#include "core/atomic_file.h"
+
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -25,6 +29,7 @@ struct Collector {
     const aiScene* scene;
     LoadedModel out;
     size_t skipped_faces = 0;
+    size_t degenerate_faces = 0;
 
     void addMesh(const aiMesh* mesh, const glm::mat4& transform) {
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(transform)));
@@ -50,6 +55,10 @@ struct Collector {
                 continue;
             }
             if (face.mNumIndices == 3) {
+                const glm::vec3 &a = part.vertices[face.mIndices[0]].position,
+                                &b = part.vertices[face.mIndices[1]].position,
+                                &c = part.vertices[face.mIndices[2]].position;
+                if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) ++degenerate_faces;
                 part.indices.insert(part.indices.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
             } else if (face.mNumIndices == 2) {
                 part.line_indices.insert(part.line_indices.end(), {face.mIndices[0], face.mIndices[1]});
@@ -57,6 +66,10 @@ struct Collector {
                 part.point_indices.push_back(face.mIndices[0]);
             }
         }
+        // A point cloud (vertices, no faces) is drawn as its points.
+        if (mesh->mNumFaces == 0)
+            for (unsigned i = 0; i < mesh->mNumVertices; ++i)
+                if (!bad[i]) part.point_indices.push_back(i);
         // Files without normals get the normalized sum of adjacent face normals.
         bool normals_ok = mesh->HasNormals();
         if (normals_ok) {
@@ -91,6 +104,46 @@ struct Collector {
     }
 };
 
+// UTF-16 text with a byte-order mark, as UTF-8; nullopt if `bytes` has no such mark.
+// assimp 5.2 reads such an OBJ as an empty scene, so we convert it first.
+std::optional<std::string> utf16ToUtf8(const std::string& bytes) {
+    if (bytes.size() < 2) return std::nullopt;
+    const auto b0 = uint8_t(bytes[0]), b1 = uint8_t(bytes[1]);
+    bool big = b0 == 0xFE && b1 == 0xFF, little = b0 == 0xFF && b1 == 0xFE;
+    if (!big && !little) return std::nullopt;
+    auto unit = [&](size_t i) {
+        uint8_t hi = uint8_t(bytes[big ? i : i + 1]), lo = uint8_t(bytes[big ? i + 1 : i]);
+        return uint32_t(hi) << 8 | lo;
+    };
+    std::string out;
+    for (size_t i = 2; i + 1 < bytes.size(); i += 2) {
+        uint32_t c = unit(i);
+        if (c >= 0xD800 && c < 0xDC00 && i + 3 < bytes.size()) {
+            uint32_t d = unit(i + 2);
+            if (d >= 0xDC00 && d < 0xE000) {
+                c = 0x10000 + ((c - 0xD800) << 10) + (d - 0xDC00);
+                i += 2;
+            }
+        }
+        if (c < 0x80) {
+            out += char(c);
+        } else if (c < 0x800) {
+            out += char(0xC0 | (c >> 6));
+            out += char(0x80 | (c & 0x3F));
+        } else if (c < 0x10000) {
+            out += char(0xE0 | (c >> 12));
+            out += char(0x80 | ((c >> 6) & 0x3F));
+            out += char(0x80 | (c & 0x3F));
+        } else {
+            out += char(0xF0 | (c >> 18));
+            out += char(0x80 | ((c >> 12) & 0x3F));
+            out += char(0x80 | ((c >> 6) & 0x3F));
+            out += char(0x80 | (c & 0x3F));
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 LoadedModel loadModelFile(const std::string& path) {
@@ -100,14 +153,35 @@ LoadedModel loadModelFile(const std::string& path) {
     // Triangulate polygons; keep lines and points (they are drawn unlit when
     // a file has nothing else); merge identical vertices so that computed
     // normals are smooth across shared corners.
-    const aiScene* scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindInvalidData);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindInvalidData;
+    const aiScene* scene = nullptr;
+    std::string converted;
+    {
+        std::ifstream in(path, std::ios::binary);
+        char bom[2] = {0, 0};
+        in.read(bom, 2);
+        if (in.gcount() == 2 && ((uint8_t(bom[0]) == 0xFE && uint8_t(bom[1]) == 0xFF) ||
+                                 (uint8_t(bom[0]) == 0xFF && uint8_t(bom[1]) == 0xFE))) {
+            converted = utf16ToUtf8(readFile(path)).value_or(std::string());
+        }
+    }
+    if (!converted.empty()) {
+        std::string hint = std::filesystem::path(path).extension().string();
+        if (!hint.empty()) hint.erase(0, 1);
+        scene = importer.ReadFileFromMemory(converted.data(), converted.size(), flags, hint.c_str());
+    } else {
+        scene = importer.ReadFile(path, flags);
+    }
     if (!scene) throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString());
     Collector c{scene, {}};
     if (scene->mRootNode) c.visit(scene->mRootNode, glm::mat4(1.0f));
     if (c.skipped_faces > 0)
         c.out.warnings.push_back(std::to_string(c.skipped_faces) +
                                  " faces skipped: they reference missing or non-finite vertices");
+    if (c.degenerate_faces > 0)
+        c.out.warnings.push_back(std::to_string(c.degenerate_faces) + " of " +
+                                 std::to_string(c.out.mesh.triangleCount()) +
+                                 " triangles have zero area and draw nothing");
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
         c.out.warnings.push_back("assimp marked the scene incomplete; drawing what it read");
     const MeshData& m = c.out.mesh;

@@ -573,7 +573,9 @@ std::string savePresetToString(const Scene& s) {
                                       {"msaa", s.output.msaa}});
     root.insert("debug", toml::table{{"view", toString(s.debug.view)}});
     std::ostringstream out;
-    out << toml::toml_formatter(root) << "\n";
+    // Floats were rounded to their shortest float form above; print them so.
+    out << toml::toml_formatter(root, toml::toml_formatter::default_flags | toml::format_flags::relaxed_float_precision)
+        << "\n";
     return out.str();
 }
 
