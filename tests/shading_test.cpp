@@ -341,10 +341,10 @@ TEST(Shading, DebugViews) {
         return glm::vec3(1.0f - (z - 0.1f) / (100.0f - 0.1f));
     });
     Image uv = render("debug_uv", base + "\"uv\"\n");
-    // At the front of the sphere u = 0 or 1 (the seam), v = 0.5 at the equator.
-    glm::vec3 c = uv.at(170, 120);
-    EXPECT_NEAR(c.g, 0.5f, 0.03f);
-    EXPECT_NEAR(c.b, 0.0f, 0.01f);
+    // The seam is at the back: facing the camera u = 0.5 + atan(x, z) / 2 pi, v = 0.5 + asin(y) / pi.
+    expectSpherePixels(uv, cam, [](glm::vec3 p, glm::vec3) {
+        return glm::vec3(0.5f + std::atan2(p.x, p.z) / (2.0f * float(M_PI)), 0.5f + std::asin(p.y) / float(M_PI), 0.0f);
+    }, 4.0f / 255.0f);
 }
 
 TEST(Shading, VertexColoursInterpolate) {

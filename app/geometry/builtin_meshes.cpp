@@ -58,13 +58,14 @@ void appendCap(MeshData& mesh, int res, float y) {
 
 MeshData makeSphere(int res) {
     MeshData m;
-    // p(u,v) = (sin(pi v) sin(2 pi u), -cos(pi v), sin(pi v) cos(2 pi u)); n = p.
+    // p(u,v) = (-sin(pi v) sin(2 pi u), -cos(pi v), -sin(pi v) cos(2 pi u)); n = p.
+    // The seam u = 0 is at the back (-Z), so a camera on +Z looks at u = 0.5.
     appendGrid(m, res, res, [](float u, float v) {
         float theta = kPi * v, phi = 2.0f * kPi * u;
         // sin(pi) is -8.7e-8 in float: the top ring would be mirrored and its triangles inverted.
         float ring = (v <= 0.0f || v >= 1.0f) ? 0.0f : std::sin(theta);
         float y = v <= 0.0f ? -1.0f : v >= 1.0f ? 1.0f : -std::cos(theta);
-        glm::vec3 p(ring * std::sin(phi), y, ring * std::cos(phi));
+        glm::vec3 p(-ring * std::sin(phi), y, -ring * std::cos(phi));
         return SurfacePoint{p, p};
     });
     return m;
@@ -120,12 +121,12 @@ MeshData makeTriangle() {
 MeshData makeTorus(int res) {
     MeshData m;
     const float R = 1.0f, r = 0.4f;
-    // alpha = 2 pi u around +Y, beta = 2 pi v around the tube:
-    // p = ((R + r cos beta) sin alpha, r sin beta, (R + r cos beta) cos alpha).
+    // alpha = 2 pi u around +Y from -Z (the seam at the back), beta = 2 pi v around the tube:
+    // p = (-(R + r cos beta) sin alpha, r sin beta, -(R + r cos beta) cos alpha).
     appendGrid(m, res, res, [&](float u, float v) {
         float a = 2.0f * kPi * u, b = 2.0f * kPi * v;
-        glm::vec3 n(std::cos(b) * std::sin(a), std::sin(b), std::cos(b) * std::cos(a));
-        glm::vec3 p((R + r * std::cos(b)) * std::sin(a), r * std::sin(b), (R + r * std::cos(b)) * std::cos(a));
+        glm::vec3 n(-std::cos(b) * std::sin(a), std::sin(b), -std::cos(b) * std::cos(a));
+        glm::vec3 p(-(R + r * std::cos(b)) * std::sin(a), r * std::sin(b), -(R + r * std::cos(b)) * std::cos(a));
         return SurfacePoint{p, n};
     });
     return m;
@@ -134,8 +135,8 @@ MeshData makeTorus(int res) {
 MeshData makeCylinder(int res) {
     MeshData m;
     appendGrid(m, res, res, [](float u, float v) {
-        float a = 2.0f * kPi * u;
-        glm::vec3 n(std::sin(a), 0.0f, std::cos(a));
+        float a = 2.0f * kPi * u;  // from -Z, like the sphere: the seam at the back
+        glm::vec3 n(-std::sin(a), 0.0f, -std::cos(a));
         return SurfacePoint{{n.x, 2.0f * v - 1.0f, n.z}, n};
     });
     appendCap(m, res, 1.0f);

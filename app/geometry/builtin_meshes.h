@@ -10,7 +10,7 @@
 
 namespace sp {
 
-MeshData makeSphere(int resolution);    // radius 1; u around +Y from +Z towards +X, v from -Y to +Y
+MeshData makeSphere(int resolution);    // radius 1; u around +Y from -Z (seam at the back), v from -Y to +Y
 MeshData makeCube();                    // [-1,1]^3, 24 vertices, one normal per face
 MeshData makePlane(int resolution);     // [-1,1]^2 in XZ facing +Y
 MeshData makeQuad();                    // [-1,1]^2 in XY facing +Z, two triangles
