@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     app.add_option("--frames", opt.frames, "render N frames and write the last")->check(CLI::Range(1, 1000000));
     app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)");
     app.add_option("--shader-dir", opt.shader_dir, "read shaders from this folder instead of shaders/");
+    bool gl_info = false;
+    app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets, and exit");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
                      "--out IMAGE.png\n";
         return sp::kExitBadInput;
     }
+    if (gl_info) return sp::printGlInfo();
     const bool single = !opt.preset.empty() || !opt.out.empty();
     const bool all = !opt.all_dir.empty() || !opt.out_dir.empty();
     if (single == all || (single && (opt.preset.empty() || opt.out.empty())) ||

@@ -53,7 +53,8 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         frame.time_seconds = double(i) / 60.0;
         target.bind();
         renderer.draw(scene, frame);
-        glFinish();
+        // Submit the frame as a swap would; the readback below waits for the last one.
+        glFlush();
     }
     GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error 0x" + std::to_string(err) + " while rendering");
@@ -66,6 +67,17 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
 }
 
 }  // namespace
+
+int printGlInfo() {
+    try {
+        EglContext context;
+        std::cout << context.description() << std::endl;
+        return kExitOk;
+    } catch (const EnvironmentError& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitEnvironment;
+    }
+}
 
 int runHeadless(const HeadlessOptions& opt) {
     ResourceDirs dirs;

@@ -25,4 +25,7 @@ enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2 };
 
 int runHeadless(const HeadlessOptions& options);
 
+// Prints the headless context's API, version and renderer; exit code as above.
+int printGlInfo();
+
 }  // namespace sp

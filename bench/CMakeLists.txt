@@ -1,0 +1,4 @@
+# Benchmarks (configure with -DSP_BUILD_BENCH=ON). See docs/performance.md.
+add_executable(minimal_egl minimal/minimal_egl.cpp)
+target_link_libraries(minimal_egl PRIVATE PkgConfig::EPOXY glm::glm ${STB_LIBRARY})
+target_include_directories(minimal_egl PRIVATE ${STB_INCLUDE_DIR})
