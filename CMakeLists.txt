@@ -13,6 +13,9 @@ include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+# Debian's libimgui.a already holds the GLFW and OpenGL3 backends.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -48,11 +51,23 @@ target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io)
 add_library(sp_platform STATIC app/platform/egl_context.cpp)
 target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY)
 
+add_library(sp_platform_window STATIC app/platform/glfw_window.cpp)
+target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE PkgConfig::GLFW)
+
+# Panels edit scene structs; the orbit camera is plain maths on CameraSettings.
+add_library(sp_ui STATIC
+  app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp)
+target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
+
 add_library(sp_headless STATIC app/headless/headless_runner.cpp)
 target_link_libraries(sp_headless PUBLIC sp_scene PRIVATE sp_render sp_platform sp_io)
 
+add_library(sp_window STATIC app/window/window_app.cpp)
+target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
+  PkgConfig::IMGUI PkgConfig::GLFW)
+
 add_executable(playground app/main.cpp)
-target_link_libraries(playground PRIVATE sp_headless CLI11::CLI11)
+target_link_libraries(playground PRIVATE sp_headless sp_window CLI11::CLI11)
 
 install(TARGETS playground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)

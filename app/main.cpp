@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "headless/headless_runner.h"
+#include "window/window_app.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};
@@ -18,9 +19,16 @@ int main(int argc, char** argv) {
     app.add_option("--out-dir", opt.out_dir, "where --all writes its PNGs");
     app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 16384));
     app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 16384));
-    app.add_option("--frames", opt.frames, "render N frames and write the last")->check(CLI::Range(1, 1000000));
+    int frames = 0;
+    app.add_option("--frames", frames, "headless: render N frames and write the last; window: close after N frames")
+        ->check(CLI::Range(1, 100000000));
     app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)");
     app.add_option("--shader-dir", opt.shader_dir, "read shaders from this folder instead of shaders/");
+    bool no_vsync = false, hide_ui = false;
+    std::string screenshot;
+    app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
+    app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing");
+    app.add_flag("--hide-ui", hide_ui, "window: start with the panels hidden (H shows them)");
     bool gl_info = false;
     app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets, and exit");
     try {
@@ -39,10 +47,21 @@ int main(int argc, char** argv) {
         std::cerr << e.what() << "\n";
         return sp::kExitBadInput;
     }
+    if (frames > 0) opt.frames = frames;
     if (!headless) {
-        std::cerr << "playground: the window front end is not built yet; render with --headless --preset FILE "
-                     "--out IMAGE.png\n";
-        return sp::kExitBadInput;
+        if (!opt.out.empty() || !opt.all_dir.empty() || !opt.out_dir.empty()) {
+            std::cerr << "playground: --out, --all and --out-dir need --headless\n";
+            return sp::kExitBadInput;
+        }
+        sp::WindowAppOptions w;
+        w.preset = opt.preset;
+        w.shader_dir = opt.shader_dir;
+        w.overrides = opt.overrides;
+        w.vsync = !no_vsync;
+        w.frames = frames;
+        w.screenshot = screenshot;
+        w.hide_ui = hide_ui;
+        return sp::runWindow(w);
     }
     if (gl_info) return sp::printGlInfo();
     const bool single = !opt.preset.empty() || !opt.out.empty();

@@ -54,12 +54,23 @@ void OffscreenTarget::bind() const {
     glBindFramebuffer(GL_FRAMEBUFFER, samples_ ? draw_fbo_.id() : resolve_fbo_.id());
 }
 
+void OffscreenTarget::resolve() const {
+    if (!samples_) return;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void OffscreenTarget::present(unsigned fbo) const {
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+}
+
 std::vector<uint8_t> OffscreenTarget::readRgb() const {
-    if (samples_) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
-        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
+    resolve();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     std::vector<uint8_t> rgb(size_t(width_) * size_t(height_) * 3);

@@ -23,7 +23,12 @@ public:
     // Resolves if multisampled, then the pixels as RGB8, top row first.
     std::vector<uint8_t> readRgb() const;
 
+    // Resolves if multisampled and copies the image to framebuffer `fbo`
+    // (0: the window's), over (0,0)-(width,height).
+    void present(unsigned fbo) const;
+
 private:
+    void resolve() const;
     int width_, height_, samples_;
     gl::Framebuffer draw_fbo_, resolve_fbo_;
     gl::Renderbuffer draw_color_, draw_depth_, resolve_color_;

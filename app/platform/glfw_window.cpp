@@ -1,0 +1,92 @@
+#include "platform/glfw_window.h"
+
+#include <cstdlib>
+#include <utility>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+namespace sp {
+
+namespace {
+std::string g_last_error;
+void onError(int, const char* message) { g_last_error = message ? message : ""; }
+}  // namespace
+
+GlfwWindow::GlfwWindow(const WindowOptions& o) {
+    glfwSetErrorCallback(onError);
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland))
+        throw NoDisplayError("no display to open a window on (DISPLAY is not set)");
+    if (!glfwInit()) throw NoDisplayError("cannot open the display: " + g_last_error);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    // The scene is drawn offscreen and blitted (render/offscreen_target.h): the
+    // window itself needs neither depth nor multisampling.
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    glfwWindowHint(GLFW_SAMPLES, 0);
+    window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
+    if (!window_) {
+        glfwTerminate();
+        throw EnvironmentError("cannot create an OpenGL 3.3 core window: " + g_last_error +
+                               " (install Mesa: apt-get install libgl1-mesa-dri libglx-mesa0)");
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(o.vsync ? 1 : 0);
+    // Installed before Dear ImGui's backend, which chains to them.
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetKeyCallback(window_, onKey);
+    glfwSetScrollCallback(window_, onScroll);
+}
+
+void GlfwWindow::onKey(GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.keys_pressed.push_back(key);
+}
+
+void GlfwWindow::onScroll(GLFWwindow* w, double, double dy) {
+    static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.scroll += dy;
+}
+
+InputEvents GlfwWindow::takeInput() { return std::exchange(input_, InputEvents{}); }
+
+void GlfwWindow::cursorPosition(double& x, double& y) const { glfwGetCursorPos(window_, &x, &y); }
+
+bool GlfwWindow::mouseButtonDown(int button) const { return glfwGetMouseButton(window_, button) == GLFW_PRESS; }
+
+GlfwWindow::~GlfwWindow() {
+    if (window_) glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+std::string GlfwWindow::description() const {
+    auto str = [](GLenum e) {
+        const GLubyte* s = glGetString(e);
+        return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
+    };
+    return "GLFW window, OpenGL " + str(GL_VERSION) + ", " + str(GL_RENDERER);
+}
+
+bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_); }
+void GlfwWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void GlfwWindow::pollEvents() { glfwPollEvents(); }
+void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+
+void GlfwWindow::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+
+float GlfwWindow::framebufferScale() const {
+    int fw = 0, fh = 0, ww = 0, wh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    glfwGetWindowSize(window_, &ww, &wh);
+    return ww > 0 ? float(fw) / float(ww) : 1.0f;
+}
+
+double GlfwWindow::time() const { return glfwGetTime(); }
+
+}  // namespace sp

@@ -1,0 +1,68 @@
+// The window platform layer: a GLFW window with an OpenGL 3.3 core context
+// and the raw input the front end asks for. Knows nothing of shading or UI.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "platform/gl_context.h"
+
+struct GLFWwindow;
+
+namespace sp {
+
+struct WindowOptions {
+    int width = 1280;
+    int height = 720;
+    std::string title = "Shader Playground";
+    bool vsync = true;
+};
+
+// Raised when there is no display to open a window on.
+struct NoDisplayError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Input since the last takeInput(): collected by GLFW callbacks during pollEvents().
+struct InputEvents {
+    std::vector<int> keys_pressed;  // GLFW key codes, in order
+    double scroll = 0.0;            // vertical scroll steps
+};
+
+class GlfwWindow final : public GlContext {
+public:
+    // Throws NoDisplayError without a display, EnvironmentError when no
+    // OpenGL 3.3 core context can be made.
+    explicit GlfwWindow(const WindowOptions& options);
+    ~GlfwWindow() override;
+    GlfwWindow(const GlfwWindow&) = delete;
+    GlfwWindow& operator=(const GlfwWindow&) = delete;
+
+    std::string description() const override;
+
+    GLFWwindow* handle() const { return window_; }
+    bool shouldClose() const;
+    void requestClose();
+    void pollEvents();
+    void swapBuffers();
+    void setTitle(const std::string& title);
+
+    // In pixels of the framebuffer (HiDPI: may exceed the window's size in screen units).
+    void framebufferSize(int& width, int& height) const;
+    // Framebuffer pixels per screen unit (cursor positions are in screen units).
+    float framebufferScale() const;
+    double time() const;  // seconds since GLFW started; the front end passes it on as an input
+
+    InputEvents takeInput();
+    void cursorPosition(double& x, double& y) const;  // screen units, from the top left
+    bool mouseButtonDown(int glfw_button) const;
+
+private:
+    static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
+    static void onScroll(GLFWwindow* w, double dx, double dy);
+
+    GLFWwindow* window_ = nullptr;
+    InputEvents input_;
+};
+
+}  // namespace sp

@@ -1,0 +1,66 @@
+// Presets, Stats and Problems: the panels about the program rather than the scene.
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "ui/panels.h"
+#include "ui/widgets.h"
+
+namespace sp {
+
+PresetAction drawPresetsPanel(PresetsView& v) {
+    PresetAction action;
+    ImGui::TextDisabled("%s", v.current.empty() ? "(no preset file)" : v.current.c_str());
+    if (ImGui::BeginListBox("##presets", ImVec2(-FLT_MIN, 8 * ImGui::GetTextLineHeightWithSpacing()))) {
+        for (const std::string& f : v.files) {
+            std::string name = std::filesystem::path(f).filename().string();
+            if (ImGui::Selectable(name.c_str(), f == v.current)) action = {PresetAction::Load, f};
+            ui::tip(f.c_str());
+        }
+        ImGui::EndListBox();
+    }
+    ImGui::BeginDisabled(v.current.empty());
+    if (ImGui::Button("Save")) action = {PresetAction::Save, v.current};
+    ImGui::EndDisabled();
+    ui::tip("Write the current state over the opened preset (temporary file + rename).");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
+    ImGui::InputTextWithHint("##saveas", "new_preset.toml", &v.save_as_name);
+    ImGui::SameLine();
+    ImGui::BeginDisabled(v.save_as_name.empty());
+    if (ImGui::Button("Save as")) action = {PresetAction::SaveAs, v.save_as_name};
+    ImGui::EndDisabled();
+    ui::tip("Write the current state as a new preset beside the opened one.");
+    if (!v.message.empty()) {
+        ImVec4 colour = v.message_is_error ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f) : ImVec4(0.6f, 1.0f, 0.6f, 1.0f);
+        ImGui::PushStyleColor(ImGuiCol_Text, colour);
+        ImGui::TextWrapped("%s", v.message.c_str());
+        ImGui::PopStyleColor();
+    }
+    return action;
+}
+
+void drawStatsPanel(const StatsView& s) {
+    std::vector<float> ms(s.frame_ms.begin(), s.frame_ms.end());
+    float mean = ms.empty() ? 0.0f : std::accumulate(ms.begin(), ms.end(), 0.0f) / float(ms.size());
+    ImGui::Text("%.2f ms/frame  %.1f FPS", mean, mean > 0.0f ? 1000.0f / mean : 0.0f);
+    if (!ms.empty()) {
+        float top = *std::max_element(ms.begin(), ms.end());
+        ImGui::PlotLines("##frametimes", ms.data(), int(ms.size()), 0, "frame time (ms)", 0.0f, std::max(top, 1.0f) * 1.1f,
+                         ImVec2(-FLT_MIN, 60.0f));
+    }
+    ImGui::Text("%zu triangles, %zu vertices", s.triangles, s.vertices);
+    ImGui::TextWrapped("program: %s", s.program.c_str());
+    ImGui::TextWrapped("%s", s.renderer.c_str());
+}
+
+void drawProblemsPanel(const std::vector<std::string>& problems) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.45f, 1.0f));
+    for (const std::string& p : problems) ImGui::TextWrapped("%s", p.c_str());
+    ImGui::PopStyleColor();
+}
+
+}  // namespace sp

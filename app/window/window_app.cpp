@@ -1,0 +1,340 @@
+#include "window/window_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "headless/headless_runner.h"
+#include "io/png_writer.h"
+#include "io/resource_paths.h"
+#include "platform/glfw_window.h"
+#include "render/offscreen_target.h"
+#include "render/renderer.h"
+#include "ui/orbit_camera.h"
+#include "ui/panels.h"
+
+namespace sp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Dear ImGui keeps its layout in an ini file: in the user's config folder,
+// never in the project tree.
+std::string imguiIniPath() {
+    fs::path dir;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) dir = xdg;
+    else if (const char* home = std::getenv("HOME"); home && *home) dir = fs::path(home) / ".config";
+    else return {};
+    dir /= "shader-playground";
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    return ec ? std::string() : (dir / "imgui.ini").string();
+}
+
+std::vector<std::string> listFiles(const std::vector<std::string>& dirs, const std::set<std::string>& extensions,
+                                   bool recursive) {
+    std::set<std::string> out;
+    std::error_code ec;
+    for (const std::string& d : dirs) {
+        if (d.empty() || !fs::is_directory(d, ec)) continue;
+        auto add = [&](const fs::directory_entry& e) {
+            if (e.is_regular_file() && extensions.count(e.path().extension().string()))
+                out.insert(e.path().lexically_normal().string());
+        };
+        if (recursive)
+            for (const auto& e : fs::recursive_directory_iterator(d, ec)) add(e);
+        else
+            for (const auto& e : fs::directory_iterator(d, ec)) add(e);
+    }
+    return {out.begin(), out.end()};
+}
+
+std::string timestampedName() {
+    std::time_t now = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "playground-%Y%m%d-%H%M%S.png", std::localtime(&now));
+    return buf;
+}
+
+// Everything the window keeps between frames, apart from the scene itself.
+struct WindowState {
+    Scene scene;
+    Scene loaded;             // as the preset file said: R resets the camera to loaded.camera
+    std::string preset_path;  // "" when none
+    int last_toon_levels = 4; // what T turns toon shading back on to
+    bool show_ui = true;
+    bool dirty = true;        // the renderer must reconcile with the scene
+    PresetsView presets;
+    StatsView stats;
+    std::vector<std::string> problems;
+    std::vector<std::string> mesh_files;
+};
+
+std::string presetDir(const WindowState& s) {
+    return s.preset_path.empty() ? std::string() : fs::path(s.preset_path).parent_path().string();
+}
+
+// Loads a preset into the state; on error the scene is left as it was.
+bool loadInto(WindowState& s, const std::string& path, const std::vector<Override>& overrides) {
+    try {
+        Scene scene = loadPresetFile(path, overrides);
+        s.scene = scene;
+        s.loaded = scene;
+        s.preset_path = path;
+        s.presets.current = path;
+        s.presets.message = "loaded " + path;
+        s.presets.message_is_error = false;
+        s.dirty = true;
+        return true;
+    } catch (const PresetError& e) {
+        s.presets.message = e.what();
+        s.presets.message_is_error = true;
+        return false;
+    }
+}
+
+void handleKeys(WindowState& s, const std::vector<int>& keys, bool imgui_wants_keyboard, GlfwWindow& window,
+                bool& screenshot_requested) {
+    if (imgui_wants_keyboard) return;
+    for (int key : keys) {
+        ShadingSettings& sh = s.scene.shading;
+        switch (key) {
+            case GLFW_KEY_1: sh.model = ShadingModel::Flat; break;
+            case GLFW_KEY_2: sh.model = ShadingModel::Gouraud; break;
+            case GLFW_KEY_3: sh.model = ShadingModel::Phong; break;
+            case GLFW_KEY_T:
+                if (sh.toon_levels) s.last_toon_levels = sh.toon_levels;
+                sh.toon_levels = sh.toon_levels ? 0 : s.last_toon_levels;
+                break;
+            case GLFW_KEY_W: sh.wireframe = !sh.wireframe; break;
+            case GLFW_KEY_F: s.scene.fog.enabled = !s.scene.fog.enabled; break;
+            case GLFW_KEY_R: s.scene.camera = s.loaded.camera; break;
+            case GLFW_KEY_H: s.show_ui = !s.show_ui; continue;
+            case GLFW_KEY_F12: screenshot_requested = true; continue;
+            case GLFW_KEY_ESCAPE: window.requestClose(); continue;
+            default: continue;
+        }
+        s.dirty = true;
+    }
+}
+
+void drawUi(WindowState& s, const std::vector<Override>& overrides) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 640), ImGuiCond_FirstUseEver);
+    bool changed = false;
+    if (ImGui::Begin("Scene controls")) {
+        if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawScenePanel(s.scene.mesh, s.scene.transform, s.mesh_files);
+        if (ImGui::CollapsingHeader("Camera")) changed |= drawCameraPanel(s.scene.camera);
+        if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawShadingPanel(s.scene.shading, s.scene.debug);
+        if (ImGui::CollapsingHeader("Lighting: material", ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawMaterialPanel(s.scene.material);
+        if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights);
+        if (ImGui::CollapsingHeader("Fog")) changed |= drawFogPanel(s.scene.fog);
+        if (ImGui::CollapsingHeader("Background")) changed |= drawBackgroundPanel(s.scene.background, s.scene.output);
+    }
+    ImGui::End();
+    if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;
+
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 370, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 560), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Preset")) {
+        if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfoPanel(s.scene);
+        if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
+            drawProblemsPanel(s.problems);
+        if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
+            PresetAction a = drawPresetsPanel(s.presets);
+            if (a.kind == PresetAction::Load) {
+                loadInto(s, a.path, overrides);
+            } else if (a.kind == PresetAction::Save || a.kind == PresetAction::SaveAs) {
+                std::string path = a.path;
+                if (a.kind == PresetAction::SaveAs) {
+                    if (fs::path(path).extension() != ".toml") path += ".toml";
+                    if (fs::path(path).is_relative()) {
+                        fs::path dir = s.preset_path.empty() ? fs::current_path() : fs::path(presetDir(s));
+                        path = (dir / path).lexically_normal().string();
+                    }
+                }
+                try {
+                    savePresetFile(s.scene, path);
+                    s.preset_path = s.presets.current = path;
+                    s.loaded = s.scene;
+                    s.presets.message = "saved " + path;
+                    s.presets.message_is_error = false;
+                    if (std::find(s.presets.files.begin(), s.presets.files.end(), path) == s.presets.files.end())
+                        s.presets.files.push_back(path);
+                } catch (const std::exception& e) {
+                    s.presets.message = e.what();
+                    s.presets.message_is_error = true;
+                }
+            }
+        }
+        if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);
+    }
+    ImGui::End();
+    s.dirty |= changed;
+}
+
+}  // namespace
+
+int runWindow(const WindowAppOptions& opt) {
+    ResourceDirs dirs;
+    try {
+        dirs = findResourceDirs(opt.shader_dir);
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitEnvironment;
+    }
+    WindowState s;
+    s.show_ui = !opt.hide_ui;
+    const std::string first = opt.preset.empty() ? (fs::path(dirs.presets) / "default.toml").string() : opt.preset;
+    if (!loadInto(s, first, opt.overrides)) {
+        std::cerr << s.presets.message << "\n";
+        return kExitBadInput;
+    }
+
+    std::unique_ptr<GlfwWindow> window;
+    try {
+        window = std::make_unique<GlfwWindow>(WindowOptions{1280, 720, "Shader Playground", opt.vsync});
+    } catch (const NoDisplayError& e) {
+        std::cerr << "playground: " << e.what() << "; to render without a window use --headless --preset FILE "
+                  << "--out IMAGE.png\n";
+        return kExitBadInput;
+    } catch (const EnvironmentError& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitEnvironment;
+    }
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    const std::string ini = imguiIniPath();
+    ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window->handle(), true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    int exit_code = kExitOk;
+    {
+        Renderer renderer({dirs.shaders, dirs.assets});
+        std::unique_ptr<OffscreenTarget> target;
+        s.stats.renderer = window->description();
+        s.presets.files = listFiles({dirs.presets, presetDir(s)}, {".toml"}, false);
+        s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
+        bool screenshot_requested = false;
+        double last_cursor_x = 0, last_cursor_y = 0;
+        window->cursorPosition(last_cursor_x, last_cursor_y);
+        double last_time = window->time();
+        std::string title;
+        for (uint64_t frame = 0; !window->shouldClose(); ++frame) {
+            window->pollEvents();
+            InputEvents input = window->takeInput();
+            ImGuiIO& io = ImGui::GetIO();
+
+            // Camera: drags and scroll that ImGui does not want.
+            double cx, cy;
+            window->cursorPosition(cx, cy);
+            float dx = float(cx - last_cursor_x), dy = float(cy - last_cursor_y);
+            last_cursor_x = cx;
+            last_cursor_y = cy;
+            int fb_w = 0, fb_h = 0;
+            window->framebufferSize(fb_w, fb_h);
+            if (!io.WantCaptureMouse) {
+                const float scale = window->framebufferScale();
+                if (window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) && (dx || dy)) {
+                    orbitCamera(s.scene.camera, dx, dy);
+                    s.dirty = true;
+                } else if ((window->mouseButtonDown(GLFW_MOUSE_BUTTON_RIGHT) ||
+                            window->mouseButtonDown(GLFW_MOUSE_BUTTON_MIDDLE)) && (dx || dy)) {
+                    panCamera(s.scene.camera, dx * scale, dy * scale, float(fb_h));
+                    s.dirty = true;
+                }
+                if (input.scroll != 0.0) {
+                    zoomCamera(s.scene.camera, float(input.scroll));
+                    s.dirty = true;
+                }
+            }
+            handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            if (s.show_ui) drawUi(s, opt.overrides);
+
+            if (s.dirty) {
+                PrepareReport report = renderer.prepare(s.scene, presetDir(s));
+                s.problems = report.asset_errors;
+                for (const auto& d : report.shader_errors) s.problems.push_back(d.format());
+                for (const auto& w : report.warnings) std::cerr << w << "\n";
+                RenderStats rs = renderer.stats();
+                s.stats.triangles = rs.triangles;
+                s.stats.vertices = rs.vertices;
+                s.stats.program = rs.program;
+                s.dirty = false;
+            }
+            std::string want_title = "Shader Playground - " + (s.scene.title.empty() ? first : s.scene.title);
+            if (want_title != title) window->setTitle(title = want_title);
+
+            // The 3D frame: the renderer into the offscreen target, as headless mode does.
+            if (fb_w > 0 && fb_h > 0) {
+                if (!target || target->width() != fb_w || target->height() != fb_h ||
+                    (s.scene.output.msaa >= 2) != (target->samples() >= 2))
+                    target = std::make_unique<OffscreenTarget>(fb_w, fb_h, s.scene.output.msaa);
+                const double now = window->time();
+                target->bind();
+                renderer.draw(s.scene, FrameInput{fb_w, fb_h, now, frame});
+                target->present(0);
+
+                const bool last = opt.frames > 0 && frame + 1 >= uint64_t(opt.frames);
+                if (screenshot_requested) {
+                    std::string name = timestampedName();
+                    try {
+                        writePng(name, fb_w, fb_h, target->readRgb());
+                        s.presets.message = "screenshot " + name;
+                        s.presets.message_is_error = false;
+                    } catch (const std::exception& e) {
+                        s.presets.message = e.what();
+                        s.presets.message_is_error = true;
+                    }
+                    screenshot_requested = false;
+                }
+                if (!opt.screenshot.empty() && (last || window->shouldClose())) {
+                    try {
+                        writePng(opt.screenshot, fb_w, fb_h, target->readRgb());
+                    } catch (const std::exception& e) {
+                        std::cerr << "playground: " << e.what() << "\n";
+                        exit_code = kExitBadInput;
+                    }
+                }
+                if (last) window->requestClose();
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                glViewport(0, 0, fb_w, fb_h);
+                if (frame > 0) s.stats.frame_ms.push_back(float((now - last_time) * 1000.0));
+                last_time = now;
+                while (s.stats.frame_ms.size() > 300) s.stats.frame_ms.pop_front();
+            }
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            window->swapBuffers();
+        }
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return exit_code;
+}
+
+}  // namespace sp

@@ -1,0 +1,27 @@
+// The window front end: a GLFW window, Dear ImGui panels over the scene
+// state, an orbit camera, presets loaded and saved from the UI. It drives the
+// same Renderer as the headless front end, into the same OffscreenTarget,
+// so the 3D frame is the headless image of the same scene.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/preset.h"
+
+namespace sp {
+
+struct WindowAppOptions {
+    std::string preset;             // "" = presets/default.toml
+    std::string shader_dir;
+    std::vector<Override> overrides;
+    bool vsync = true;
+    int frames = 0;                 // close after N frames; 0 = run until closed
+    std::string screenshot;         // write the last 3D frame (no UI) here on closing
+    bool hide_ui = false;
+};
+
+// Exit codes as headless mode: 0 ok, 2 bad input or no display, 1 environment.
+int runWindow(const WindowAppOptions& options);
+
+}  // namespace sp
