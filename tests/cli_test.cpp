@@ -118,6 +118,13 @@ TEST(Cli, BrokenShaderExitsTwoWithFileAndLine) {
     EXPECT_NE(r.err.find("undefined_name"), std::string::npos) << r.err;
 }
 
+TEST(Cli, WindowWithoutADisplayExitsTwoSuggestingHeadless) {
+    RunResult r = runPlayground({"--preset", sourceDir() + "/presets/default.toml"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--headless"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+}
+
 TEST(Cli, NoEglDriverExitsOne) {
     // glvnd finds no EGL vendor: the environment, not the input, is at fault.
     std::string cmd = "env -u DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + playgroundBin() +

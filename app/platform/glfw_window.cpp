@@ -44,9 +44,9 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     glfwSetScrollCallback(window_, onScroll);
 }
 
-void GlfwWindow::onKey(GLFWwindow* w, int key, int, int action, int) {
+void GlfwWindow::onKey(GLFWwindow* w, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
-    static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.keys_pressed.push_back(key);
+    static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.keys_pressed.push_back({key, mods});
 }
 
 void GlfwWindow::onScroll(GLFWwindow* w, double, double dy) {

@@ -24,8 +24,13 @@ struct NoDisplayError : std::runtime_error {
 };
 
 // Input since the last takeInput(): collected by GLFW callbacks during pollEvents().
+struct KeyPress {
+    int key;   // GLFW_KEY_*
+    int mods;  // GLFW_MOD_* bits
+};
+
 struct InputEvents {
-    std::vector<int> keys_pressed;  // GLFW key codes, in order
+    std::vector<KeyPress> keys_pressed;  // in order
     double scroll = 0.0;            // vertical scroll steps
 };
 

@@ -48,9 +48,9 @@ void drawStatsPanel(const StatsView& s) {
     float mean = ms.empty() ? 0.0f : std::accumulate(ms.begin(), ms.end(), 0.0f) / float(ms.size());
     ImGui::Text("%.2f ms/frame  %.1f FPS", mean, mean > 0.0f ? 1000.0f / mean : 0.0f);
     if (!ms.empty()) {
-        float top = *std::max_element(ms.begin(), ms.end());
-        ImGui::PlotLines("##frametimes", ms.data(), int(ms.size()), 0, "frame time (ms)", 0.0f, std::max(top, 1.0f) * 1.1f,
-                         ImVec2(-FLT_MIN, 60.0f));
+        // Twice the mean: a compile stall does not flatten the rest of the graph.
+        ImGui::PlotLines("##frametimes", ms.data(), int(ms.size()), 0, "frame time (ms)", 0.0f, std::max(2.0f * mean, 1.0f),
+                         ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
     }
     ImGui::Text("%zu triangles, %zu vertices", s.triangles, s.vertices);
     ImGui::TextWrapped("program: %s", s.program.c_str());

@@ -105,11 +105,31 @@ bool loadInto(WindowState& s, const std::string& path, const std::vector<Overrid
     }
 }
 
-void handleKeys(WindowState& s, const std::vector<int>& keys, bool imgui_wants_keyboard, GlfwWindow& window,
+// Writes the scene as a preset: temporary file + rename, so a failed save leaves the old file whole.
+void saveTo(WindowState& s, const std::string& path) {
+    try {
+        savePresetFile(s.scene, path);
+        s.preset_path = s.presets.current = path;
+        s.loaded = s.scene;
+        s.presets.message = "saved " + path;
+        s.presets.message_is_error = false;
+        if (std::find(s.presets.files.begin(), s.presets.files.end(), path) == s.presets.files.end())
+            s.presets.files.push_back(path);
+    } catch (const std::exception& e) {
+        s.presets.message = e.what();
+        s.presets.message_is_error = true;
+    }
+}
+
+void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wants_keyboard, GlfwWindow& window,
                 bool& screenshot_requested) {
     if (imgui_wants_keyboard) return;
-    for (int key : keys) {
+    for (auto [key, mods] : keys) {
         ShadingSettings& sh = s.scene.shading;
+        if (mods & GLFW_MOD_CONTROL) {
+            if (key == GLFW_KEY_S && !s.preset_path.empty()) saveTo(s, s.preset_path);
+            continue;
+        }
         switch (key) {
             case GLFW_KEY_1: sh.model = ShadingModel::Flat; break;
             case GLFW_KEY_2: sh.model = ShadingModel::Gouraud; break;
@@ -169,18 +189,7 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
                         path = (dir / path).lexically_normal().string();
                     }
                 }
-                try {
-                    savePresetFile(s.scene, path);
-                    s.preset_path = s.presets.current = path;
-                    s.loaded = s.scene;
-                    s.presets.message = "saved " + path;
-                    s.presets.message_is_error = false;
-                    if (std::find(s.presets.files.begin(), s.presets.files.end(), path) == s.presets.files.end())
-                        s.presets.files.push_back(path);
-                } catch (const std::exception& e) {
-                    s.presets.message = e.what();
-                    s.presets.message_is_error = true;
-                }
+                saveTo(s, path);
             }
         }
         if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);

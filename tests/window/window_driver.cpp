@@ -1,0 +1,106 @@
+#include "window_driver.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+namespace sp::test {
+
+namespace {
+std::string capture(const std::string& cmd) {
+    std::string out;
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return out;
+    char buf[256];
+    while (fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+    return out;
+}
+}  // namespace
+
+void settle(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
+
+PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args) {
+    static int counter = 0;
+    log_ = scratchDir("window_logs") + "/run" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".log";
+    pid_ = fork();
+    if (pid_ == 0) {
+        int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        std::vector<std::string> all = {playgroundBin()};
+        all.insert(all.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (auto& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    // The window's id, once it is mapped (xdotool --sync would wait forever on a crash).
+    for (int i = 0; i < 200 && !window_id_; ++i) {
+        int status;
+        if (waitpid(pid_, &status, WNOHANG) == pid_) {
+            exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+            pid_ = -1;
+            return;
+        }
+        std::string id = capture("xdotool search --onlyvisible --pid " + std::to_string(pid_) + " 2>/dev/null");
+        if (!id.empty()) window_id_ = std::stoul(id);
+        else settle(0.1);
+    }
+    settle(0.5);  // the first frames
+}
+
+PlaygroundWindow::~PlaygroundWindow() {
+    if (pid_ > 0) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+    }
+}
+
+void PlaygroundWindow::key(const std::string& keysym) {
+    std::system(("xdotool key --window " + std::to_string(window_id_) + " " + keysym).c_str());
+}
+
+void PlaygroundWindow::click(int x, int y) {
+    std::string w = std::to_string(window_id_);
+    std::system(("xdotool mousemove --window " + w + " " + std::to_string(x) + " " + std::to_string(y) +
+                 " sleep 0.2 click 1 sleep 0.2 mousemove --window " + w + " 640 700")
+                    .c_str());
+}
+
+Image PlaygroundWindow::photograph() {
+    static int counter = 0;
+    std::string png = scratchDir("window_photos") + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                      "_" + std::to_string(counter++) + ".png";
+    std::system(("import -window " + std::to_string(window_id_) + " " + png).c_str());
+    return loadPng(png);
+}
+
+int PlaygroundWindow::close(double timeout_s) {
+    if (pid_ <= 0) return exit_code_;
+    key("Escape");
+    auto start = std::chrono::steady_clock::now();
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < timeout_s) {
+        int status;
+        if (waitpid(pid_, &status, WNOHANG) == pid_) {
+            pid_ = -1;
+            return exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        }
+        settle(0.05);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    return -1;
+}
+
+std::string PlaygroundWindow::readLog() const { return readText(log_); }
+
+}  // namespace sp::test

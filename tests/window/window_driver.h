@@ -1,0 +1,37 @@
+// Drives the real playground window under Xvfb: start it, find it, send keys
+// and clicks with xdotool, photograph it with ImageMagick's import.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+
+namespace sp::test {
+
+class PlaygroundWindow {
+public:
+    // Starts `playground ARGS` with the current DISPLAY and waits for its window.
+    explicit PlaygroundWindow(const std::vector<std::string>& args);
+    ~PlaygroundWindow();
+
+    bool ok() const { return window_id_ != 0; }
+    void key(const std::string& keysym);  // xdotool key names: "1", "Escape", "ctrl+s"
+    void click(int x, int y);             // window coordinates
+    Image photograph();                   // import -window ID
+    // Sends Escape and waits for the exit code (-1 when it had to be killed).
+    int close(double timeout_s = 20.0);
+    const std::string& log() const { return log_; }
+    std::string readLog() const;
+
+private:
+    int pid_ = -1;
+    unsigned long window_id_ = 0;
+    std::string log_;
+    int exit_code_ = -1;
+};
+
+// Lets the program draw a few frames after input.
+void settle(double seconds = 0.7);
+
+}  // namespace sp::test

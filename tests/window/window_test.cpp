@@ -1,0 +1,193 @@
+// The real window under Xvfb (tests/window/with_xvfb.sh starts it): what it
+// shows against headless renders of the same scene, keys, and presets loaded
+// and saved from the UI.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "window_driver.h"
+
+namespace sp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The window and headless mode run the same renderer on the same llvmpipe
+// (GLX against EGL): at most 2/255 per channel on at most 0.1% of pixels.
+struct Difference {
+    double fraction = 1.0;  // of pixels off by more than the tolerance
+    int worst = 255;
+};
+
+Difference compare(const Image& a, const Image& b, int tolerance = 2) {
+    Difference d;
+    if (a.width != b.width || a.height != b.height || a.empty()) return d;
+    size_t off = 0;
+    d.worst = 0;
+    for (size_t i = 0; i < a.rgb.size(); i += 3) {
+        int m = 0;
+        for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])));
+        d.worst = std::max(d.worst, m);
+        off += m > tolerance ? 1 : 0;
+    }
+    d.fraction = double(off) / double(a.rgb.size() / 3);
+    return d;
+}
+
+void expectSame(const Image& a, const Image& b, const char* what) {
+    Difference d = compare(a, b);
+    EXPECT_LE(d.fraction, 0.001) << what << ": " << d.fraction * 100 << "% of pixels differ, worst " << d.worst;
+}
+
+Image headless(const std::string& preset, int w, int h, const std::vector<std::string>& sets = {}) {
+    static int n = 0;
+    std::string out = scratchDir("window_headless") + "/h" + std::to_string(n++) + ".png";
+    std::vector<std::string> args = {"--headless", "--preset", preset, "--out", out,
+                                     "--width", std::to_string(w), "--height", std::to_string(h)};
+    for (const auto& s : sets) {
+        args.push_back("--set");
+        args.push_back(s);
+    }
+    RunResult r = runPlayground(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return loadPng(out);
+}
+
+std::string presetFile(const std::string& name, const std::string& text) {
+    return writeFile(scratchDir("window_presets"), name, text);
+}
+
+const char* kCoarseSphere = "title = \"Coarse sphere\"\n[mesh]\nsource = \"sphere\"\nresolution = 10\n";
+
+TEST(Window, ThreeDFrameMatchesTheHeadlessRender) {
+    std::string shot = scratchDir("window") + "/default_3d.png";
+    fs::remove(shot);
+    std::string preset = sourceDir() + "/presets/default.toml";
+    PlaygroundWindow w({"--preset", preset, "--screenshot", shot, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    Image photo = w.photograph();  // the real window, with ImageMagick's import
+    ASSERT_EQ(w.close(), 0) << w.readLog();
+    Image frame = loadPng(shot);
+    ASSERT_FALSE(frame.empty());
+    Image reference = headless(preset, frame.width, frame.height);
+    expectSame(frame, reference, "--screenshot against headless");
+    ASSERT_EQ(photo.width, frame.width);
+    expectSame(photo, reference, "import -window against headless");
+}
+
+TEST(Window, ShadingKeysSwitchTheModel) {
+    std::string preset = presetFile("coarse.toml", kCoarseSphere);
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    Image phong = w.photograph();
+    Image expected[3];
+    const char* models[] = {"flat", "gouraud", "phong"};
+    for (int i = 0; i < 3; ++i)
+        expected[i] = headless(preset, phong.width, phong.height, {std::string("shading.model=") + models[i]});
+    expectSame(phong, expected[2], "at start (Phong)");
+    for (int i : {0, 1, 2}) {
+        w.key(std::to_string(i + 1));
+        settle();
+        Image now = w.photograph();
+        expectSame(now, expected[i], models[i]);
+        // ... and it is not one of the other models.
+        for (int j = 0; j < 3; ++j)
+            if (j != i) {
+                EXPECT_GT(compare(now, expected[j]).fraction, 0.01) << models[i] << " looks like " << models[j];
+            }
+    }
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(Window, OtherKeysToggleFogToonAndWireframe) {
+    std::string preset = presetFile("keys.toml", kCoarseSphere);
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    Image start = w.photograph();
+    struct Case {
+        const char* key;
+        std::string set;
+    } cases[] = {{"f", "fog.enabled=true"}, {"t", "shading.toon_levels=4"}, {"w", "shading.wireframe=true"}};
+    for (const Case& c : cases) {
+        w.key(c.key);
+        settle();
+        expectSame(w.photograph(), headless(preset, start.width, start.height, {c.set}), c.key);
+        w.key(c.key);  // and back
+        settle();
+        expectSame(w.photograph(), start, (std::string(c.key) + " twice").c_str());
+    }
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(Window, PresetSavedFromTheUiReloadsToTheSameImage) {
+    std::string preset = presetFile("to_save.toml", kCoarseSphere);
+    std::string shot = scratchDir("window") + "/saved_3d.png";
+    PlaygroundWindow w({"--preset", preset, "--hide-ui", "--screenshot", shot});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    w.key("2");
+    w.key("f");
+    w.key("t");
+    settle();
+    w.key("ctrl+s");
+    settle();
+    ASSERT_EQ(w.close(), 0) << w.readLog();
+    std::string saved = readText(preset);
+    EXPECT_NE(saved.find("gouraud"), std::string::npos) << saved;
+    Image frame = loadPng(shot);
+    ASSERT_FALSE(frame.empty());
+    expectSame(frame, headless(preset, frame.width, frame.height), "saved preset");
+    // No temporary file is left beside it.
+    for (auto& e : fs::directory_iterator(fs::path(preset).parent_path()))
+        EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+// The Presets panel at its default place (fresh XDG_CONFIG_HOME): the list's
+// first rows are the opened preset's folder, which sorts before presets/.
+constexpr int kListX = 960, kFirstRowY = 127, kRowHeight = 17;
+constexpr int kSaveAsFieldX = 1050, kSaveAsButtonX = 1178, kSaveRowY = 267;
+
+TEST(Window, BrokenPresetChosenInTheUiLeavesTheSceneAsItWas) {
+    std::string dir = scratchDir("window_ui_presets");
+    for (auto& e : fs::directory_iterator(dir)) fs::remove(e.path());
+    std::string good = writeFile(dir, "a_good.toml", "title = \"Good\"\n[mesh]\nsource = \"torus\"\n");
+    writeFile(dir, "b_broken.toml", "title = \"Broken\"\n[fog]\ndensity = 3\n");
+    std::string shot = scratchDir("window") + "/after_broken.png";
+    PlaygroundWindow w({"--preset", good, "--screenshot", shot});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    w.click(kListX, kFirstRowY + kRowHeight);  // b_broken.toml
+    settle();
+    Image photo = w.photograph();
+    ASSERT_EQ(w.close(), 0) << w.readLog();
+    Image frame = loadPng(shot);
+    ASSERT_FALSE(frame.empty());
+    expectSame(frame, headless(good, frame.width, frame.height), "scene after choosing a broken preset");
+    // The error is shown in the panel in red (the message's colour, 255,102,102).
+    int red = 0;
+    for (int y = kSaveRowY; y < kSaveRowY + 60; ++y)
+        for (int x = 915; x < 1265; ++x) {
+            glm::vec3 c = photo.at(x, y);
+            red += (c.r > 0.9f && c.g < 0.5f && c.b < 0.5f) ? 1 : 0;
+        }
+    EXPECT_GT(red, 20) << "no error text under the preset list";
+}
+
+TEST(Window, SaveAsWritesANewPresetThatReloads) {
+    std::string dir = scratchDir("window_ui_saveas");
+    for (auto& e : fs::directory_iterator(dir)) fs::remove(e.path());
+    std::string start = writeFile(dir, "a_start.toml", "title = \"Start\"\n[mesh]\nsource = \"cube\"\n[transform]\nrotate = [20, 30, 0]\n");
+    std::string shot = scratchDir("window") + "/saveas_3d.png";
+    PlaygroundWindow w({"--preset", start, "--screenshot", shot});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    w.click(kSaveAsFieldX, kSaveRowY);
+    std::system("xdotool type --delay 30 copy_of_start");
+    w.click(kSaveAsButtonX, kSaveRowY);
+    settle();
+    ASSERT_EQ(w.close(), 0) << w.readLog();
+    std::string copy = dir + "/copy_of_start.toml";
+    ASSERT_TRUE(fs::exists(copy)) << w.readLog();
+    Image frame = loadPng(shot);
+    expectSame(frame, headless(copy, frame.width, frame.height), "Save as");
+}
+
+}  // namespace
+}  // namespace sp::test
