@@ -26,9 +26,9 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    // The scene is drawn offscreen and blitted (render/offscreen_target.h): the
-    // window itself needs neither depth nor multisampling.
-    glfwWindowHint(GLFW_DEPTH_BITS, 0);
+    // Without MSAA the scene is drawn straight into the window (it needs a
+    // depth buffer); with MSAA into an offscreen target that is resolved here.
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_SAMPLES, 0);
     window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
     if (!window_) {

@@ -69,23 +69,27 @@ void OffscreenTarget::present(unsigned fbo) const {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
 }
 
-std::vector<uint8_t> OffscreenTarget::readRgb() const {
-    resolve();
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
+std::vector<uint8_t> readBoundRgb(int width, int height) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<uint8_t> rgb(size_t(width_) * size_t(height_) * 3);
-    glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    std::vector<uint8_t> rgb(size_t(width) * size_t(height) * 3);
+    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
     // GL's first row is the bottom one; images start at the top.
-    const size_t row = size_t(width_) * 3;
+    const size_t row = size_t(width) * 3;
     std::vector<uint8_t> tmp(row);
-    for (int y = 0; y < height_ / 2; ++y) {
+    for (int y = 0; y < height / 2; ++y) {
         uint8_t* a = rgb.data() + size_t(y) * row;
-        uint8_t* b = rgb.data() + size_t(height_ - 1 - y) * row;
+        uint8_t* b = rgb.data() + size_t(height - 1 - y) * row;
         std::memcpy(tmp.data(), a, row);
         std::memcpy(a, b, row);
         std::memcpy(b, tmp.data(), row);
     }
     return rgb;
+}
+
+std::vector<uint8_t> OffscreenTarget::readRgb() const {
+    resolve();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.id());
+    return readBoundRgb(width_, height_);
 }
 
 }  // namespace sp

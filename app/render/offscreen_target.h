@@ -9,6 +9,10 @@
 
 namespace sp {
 
+// The pixels of the bound read framebuffer's colour buffer (0,0)-(width,height)
+// as RGB8, top row first.
+std::vector<uint8_t> readBoundRgb(int width, int height);
+
 class OffscreenTarget {
 public:
     // Throws std::runtime_error when the framebuffer is incomplete. `samples`

@@ -1,6 +1,7 @@
 #include "window/window_app.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <ctime>
 #include <deque>
@@ -151,10 +152,12 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
 }
 
 void drawUi(WindowState& s, const std::vector<Override>& overrides) {
+    // The panels fit their contents: on llvmpipe every pixel of a panel is
+    // blended on the CPU, so empty panel area is frame time (docs/performance.md).
+    const ImGuiWindowFlags panel = ImGuiWindowFlags_AlwaysAutoResize;
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 640), ImGuiCond_FirstUseEver);
     bool changed = false;
-    if (ImGui::Begin("Scene controls")) {
+    if (ImGui::Begin("Scene controls", nullptr, panel)) {
         if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
             changed |= drawScenePanel(s.scene.mesh, s.scene.transform, s.mesh_files);
         if (ImGui::CollapsingHeader("Camera")) changed |= drawCameraPanel(s.scene.camera);
@@ -170,9 +173,9 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;
 
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 370, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 560), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Preset")) {
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, FLT_MAX));
+    if (ImGui::Begin("Preset", nullptr, panel)) {
         if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfoPanel(s.scene);
         if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
             drawProblemsPanel(s.problems);
@@ -233,6 +236,8 @@ int runWindow(const WindowAppOptions& opt) {
     const std::string ini = imguiIniPath();
     ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
     ImGui::StyleColorsDark();
+    // Solid shapes need no anti-aliased fringes; on llvmpipe each is CPU time.
+    ImGui::GetStyle().AntiAliasedFill = false;
     ImGui_ImplGlfw_InitForOpenGL(window->handle(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -279,6 +284,15 @@ int runWindow(const WindowAppOptions& opt) {
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
 
             ImGui_ImplOpenGL3_NewFrame();
+            if (frame == 0) {
+                // ImGui draws glyphs at whole pixels, so nearest sampling shows the
+                // same text as linear, and llvmpipe fetches one texel, not four.
+                GLuint font = GLuint(reinterpret_cast<uintptr_t>(ImGui::GetIO().Fonts->TexID));
+                glBindTexture(GL_TEXTURE_2D, font);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+                glBindTexture(GL_TEXTURE_2D, 0);
+            }
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
             if (s.show_ui) drawUi(s, opt.overrides);
@@ -297,21 +311,32 @@ int runWindow(const WindowAppOptions& opt) {
             std::string want_title = "Shader Playground - " + (s.scene.title.empty() ? first : s.scene.title);
             if (want_title != title) window->setTitle(title = want_title);
 
-            // The 3D frame: the renderer into the offscreen target, as headless mode does.
+            // The 3D frame. Without MSAA the renderer draws straight into the
+            // window: a blit from an offscreen target costs llvmpipe about 4 ms
+            // at 1280x720 (docs/performance.md). With MSAA it draws into the
+            // same multisampled OffscreenTarget as headless mode and resolves.
             if (fb_w > 0 && fb_h > 0) {
-                if (!target || target->width() != fb_w || target->height() != fb_h ||
-                    (s.scene.output.msaa >= 2) != (target->samples() >= 2))
+                const bool msaa = s.scene.output.msaa >= 2;
+                if (!msaa) target.reset();
+                else if (!target || target->width() != fb_w || target->height() != fb_h)
                     target = std::make_unique<OffscreenTarget>(fb_w, fb_h, s.scene.output.msaa);
                 const double now = window->time();
-                target->bind();
+                if (target) target->bind();
+                else glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 renderer.draw(s.scene, FrameInput{fb_w, fb_h, now, frame});
-                target->present(0);
+                if (target) target->present(0);
+                // The 3D frame without the UI, for screenshots.
+                auto pixels = [&] {
+                    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+                    glReadBuffer(GL_BACK);
+                    return readBoundRgb(fb_w, fb_h);
+                };
 
                 const bool last = opt.frames > 0 && frame + 1 >= uint64_t(opt.frames);
                 if (screenshot_requested) {
                     std::string name = timestampedName();
                     try {
-                        writePng(name, fb_w, fb_h, target->readRgb());
+                        writePng(name, fb_w, fb_h, pixels());
                         s.presets.message = "screenshot " + name;
                         s.presets.message_is_error = false;
                     } catch (const std::exception& e) {
@@ -322,7 +347,7 @@ int runWindow(const WindowAppOptions& opt) {
                 }
                 if (!opt.screenshot.empty() && (last || window->shouldClose())) {
                     try {
-                        writePng(opt.screenshot, fb_w, fb_h, target->readRgb());
+                        writePng(opt.screenshot, fb_w, fb_h, pixels());
                     } catch (const std::exception& e) {
                         std::cerr << "playground: " << e.what() << "\n";
                         exit_code = kExitBadInput;

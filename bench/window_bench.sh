@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Window benchmark of issue #3: frame time of the window with its panels open,
+# with --hide-ui, and of headless --frames, for the headless benchmark's scene
+# (bench/sphere_130k.toml) at 1280x720, under a private Xvfb, vsync off.
+# Per-frame time = (t(N2 frames) - t(N1 frames)) / (N2 - N1), medians of RUNS.
+#   bench/window_bench.sh [BUILD_DIR] [RUNS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-build-bench}
+RUNS=${2:-7}
+N1=10
+N2=310
+if [ ! -x "$BUILD/playground" ]; then
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSP_BUILD_BENCH=ON -DSP_BUILD_TESTS=OFF >/dev/null
+fi
+cmake --build "$BUILD" >/dev/null
+if [ -z "${SP_BENCH_UNDER_XVFB:-}" ]; then
+  SP_BENCH_UNDER_XVFB=1 exec tests/window/with_xvfb.sh "$0" "$@"
+fi
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+PRESET=bench/sphere_130k.toml
+
+median() { sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+seconds() { /usr/bin/time -f "%e" -o "$OUT/t" "$@" >/dev/null 2>&1; cat "$OUT/t"; }
+
+# per_frame CMD...: the command takes its frame count as the last argument
+per_frame() {
+  local diffs=()
+  for _ in $(seq "$RUNS"); do
+    local a b
+    a=$(seconds "$@" "$N1")
+    b=$(seconds "$@" "$N2")
+    diffs+=("$(awk -v a="$a" -v b="$b" -v n=$((N2 - N1)) 'BEGIN {print (b - a) / n * 1000}')")
+  done
+  printf '%s\n' "${diffs[@]}" | median
+}
+
+ui=$(per_frame "$BUILD/playground" --preset "$PRESET" --no-vsync --frames)
+hidden=$(per_frame "$BUILD/playground" --preset "$PRESET" --no-vsync --hide-ui --frames)
+headless=$(per_frame "$BUILD/playground" --headless --preset "$PRESET" --out "$OUT/h.png" --frames)
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), Xvfb 1280x800x24"
+echo "renderer: $("$BUILD/playground" --headless --gl-info)"
+echo "frames: ($N2 - $N1) per run, $RUNS runs, medians; Mesa shader cache warm"
+awk -v ui="$ui" -v hid="$hidden" -v hl="$headless" 'BEGIN {
+  printf "  window, panels open : %.2f ms/frame\n", ui;
+  printf "  window, --hide-ui   : %.2f ms/frame\n", hid;
+  printf "  headless --frames   : %.2f ms/frame\n", hl;
+  printf "  UI cost             : %.2f ms = %.1f%% of the frame with panels (goal <= 10%%)\n", ui - hid, (ui - hid) / ui * 100;
+}'
