@@ -62,7 +62,7 @@ target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
 add_library(sp_headless STATIC app/headless/headless_runner.cpp)
 target_link_libraries(sp_headless PUBLIC sp_scene PRIVATE sp_render sp_platform sp_io)
 
-add_library(sp_window STATIC app/window/window_app.cpp)
+add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
   PkgConfig::IMGUI PkgConfig::GLFW)
 

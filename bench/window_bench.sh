@@ -7,9 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
-RUNS=${2:-7}
+RUNS=${2:-11}
 N1=10
-N2=310
+N2=610
 if [ ! -x "$BUILD/playground" ]; then
   cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSP_BUILD_BENCH=ON -DSP_BUILD_TESTS=OFF >/dev/null
 fi

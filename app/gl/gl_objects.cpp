@@ -46,4 +46,13 @@ Renderbuffer makeRenderbuffer(std::string_view name) {
     return Renderbuffer(id);
 }
 
+Texture makeTexture2D(std::string_view name) {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    label(GL_TEXTURE, id, name);
+    return Texture(id);
+}
+
 }  // namespace sp::gl

@@ -60,6 +60,7 @@ Buffer makeBuffer(std::string_view label);
 VertexArray makeVertexArray(std::string_view label);
 Framebuffer makeFramebuffer(std::string_view label);
 Renderbuffer makeRenderbuffer(std::string_view label);
+Texture makeTexture2D(std::string_view label);
 
 // Names an object in GL debug output, where the driver supports labels.
 void label(GLenum kind, GLuint id, std::string_view name);

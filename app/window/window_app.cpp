@@ -24,6 +24,7 @@
 #include "render/renderer.h"
 #include "ui/orbit_camera.h"
 #include "ui/panels.h"
+#include "window/ui_layer.h"
 
 namespace sp {
 
@@ -78,7 +79,9 @@ struct WindowState {
     bool show_ui = true;
     bool dirty = true;        // the renderer must reconcile with the scene
     PresetsView presets;
-    StatsView stats;
+    StatsView stats;          // what the Stats panel shows: a snapshot of `live`, 4 times a second
+    StatsView live;
+    double stats_shown_at = -1.0;
     std::vector<std::string> problems;
     std::vector<std::string> mesh_files;
 };
@@ -236,8 +239,7 @@ int runWindow(const WindowAppOptions& opt) {
     const std::string ini = imguiIniPath();
     ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
     ImGui::StyleColorsDark();
-    // Solid shapes need no anti-aliased fringes; on llvmpipe each is CPU time.
-    ImGui::GetStyle().AntiAliasedFill = false;
+    UiLayer::setOpaqueStyle(ImGui::GetStyle());
     ImGui_ImplGlfw_InitForOpenGL(window->handle(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -245,7 +247,15 @@ int runWindow(const WindowAppOptions& opt) {
     {
         Renderer renderer({dirs.shaders, dirs.assets});
         std::unique_ptr<OffscreenTarget> target;
-        s.stats.renderer = window->description();
+        s.live.renderer = window->description();
+        // Panels change rarely; the layer re-renders them only when they do.
+        std::unique_ptr<UiLayer> ui_layer;
+        try {
+            ui_layer = std::make_unique<UiLayer>(dirs.shaders);
+        } catch (const std::exception& e) {
+            std::cerr << "playground: " << e.what() << "\n";
+            return kExitBadInput;
+        }
         s.presets.files = listFiles({dirs.presets, presetDir(s)}, {".toml"}, false);
         s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
         bool screenshot_requested = false;
@@ -303,9 +313,9 @@ int runWindow(const WindowAppOptions& opt) {
                 for (const auto& d : report.shader_errors) s.problems.push_back(d.format());
                 for (const auto& w : report.warnings) std::cerr << w << "\n";
                 RenderStats rs = renderer.stats();
-                s.stats.triangles = rs.triangles;
-                s.stats.vertices = rs.vertices;
-                s.stats.program = rs.program;
+                s.live.triangles = rs.triangles;
+                s.live.vertices = rs.vertices;
+                s.live.program = rs.program;
                 s.dirty = false;
             }
             std::string want_title = "Shader Playground - " + (s.scene.title.empty() ? first : s.scene.title);
@@ -356,12 +366,18 @@ int runWindow(const WindowAppOptions& opt) {
                 if (last) window->requestClose();
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 glViewport(0, 0, fb_w, fb_h);
-                if (frame > 0) s.stats.frame_ms.push_back(float((now - last_time) * 1000.0));
+                if (frame > 0) s.live.frame_ms.push_back(float((now - last_time) * 1000.0));
                 last_time = now;
-                while (s.stats.frame_ms.size() > 300) s.stats.frame_ms.pop_front();
+                while (s.live.frame_ms.size() > 300) s.live.frame_ms.pop_front();
+                // A display a person can read, and one that lets the UI layer
+                // keep its cache between updates.
+                if (now - s.stats_shown_at >= 0.25 || s.live.program != s.stats.program) {
+                    s.stats = s.live;
+                    s.stats_shown_at = now;
+                }
             }
             ImGui::Render();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            ui_layer->draw(ImGui::GetDrawData(), fb_w, fb_h);
             window->swapBuffers();
         }
     }

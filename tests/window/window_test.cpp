@@ -143,8 +143,8 @@ TEST(Window, PresetSavedFromTheUiReloadsToTheSameImage) {
 
 // The Presets panel at its default place (fresh XDG_CONFIG_HOME): the list's
 // first rows are the opened preset's folder, which sorts before presets/.
-constexpr int kListX = 960, kFirstRowY = 127, kRowHeight = 17;
-constexpr int kSaveAsFieldX = 1050, kSaveAsButtonX = 1178, kSaveRowY = 267;
+constexpr int kListX = 990, kFirstRowY = 127, kRowHeight = 17;
+constexpr int kSaveAsFieldX = 1060, kSaveAsButtonX = 1185, kSaveRowY = 267;
 
 TEST(Window, BrokenPresetChosenInTheUiLeavesTheSceneAsItWas) {
     std::string dir = scratchDir("window_ui_presets");
@@ -164,7 +164,7 @@ TEST(Window, BrokenPresetChosenInTheUiLeavesTheSceneAsItWas) {
     // The error is shown in the panel in red (the message's colour, 255,102,102).
     int red = 0;
     for (int y = kSaveRowY; y < kSaveRowY + 60; ++y)
-        for (int x = 915; x < 1265; ++x) {
+        for (int x = 935; x < 1265; ++x) {
             glm::vec3 c = photo.at(x, y);
             red += (c.r > 0.9f && c.g < 0.5f && c.b < 0.5f) ? 1 : 0;
         }

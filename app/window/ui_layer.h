@@ -1,0 +1,54 @@
+// Dear ImGui's output as a cached layer over the 3D frame.
+//
+// On llvmpipe every pixel of a panel is blended on the CPU: drawing the
+// panels costs about 2.4 ms of a 17 ms frame at 1280x720. Most frames show
+// the same panels as the frame before, so the layer keeps them in a texture
+// and re-renders it only when ImGui's draw data changes. The panels are
+// opaque (setOpaqueStyle), so every frame copies the texture into the
+// rectangles they cover, without blending.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <imgui.h>
+
+#include "gl/gl_objects.h"
+#include "gl/shader_program.h"
+
+namespace sp {
+
+class UiLayer {
+public:
+    // Throws std::runtime_error with the diagnostics if the composite program does not build.
+    explicit UiLayer(const std::string& shader_dir);
+
+    // Draws `data` over the bound framebuffer (0), of size width x height pixels.
+    void draw(ImDrawData* data, int width, int height);
+
+    uint64_t rerenders() const { return rerenders_; }  // how often the cache was refreshed
+
+    // Opaque window, popup and title backgrounds, square corners, no
+    // anti-aliased fringes: what lets the layer copy instead of blend.
+    static void setOpaqueStyle(ImGuiStyle& style);
+
+private:
+    struct Rect {
+        int x0, y0, x1, y1;  // framebuffer pixels, origin bottom left
+    };
+    static uint64_t hashDrawData(const ImDrawData* data, int width, int height);
+
+    gl::Program program_;
+    gl::Texture texture_;
+    gl::Framebuffer fbo_;
+    gl::VertexArray vao_;
+    gl::Buffer quads_;
+    int width_ = 0, height_ = 0;
+    uint64_t hash_ = 0;
+    bool valid_ = false;
+    std::vector<Rect> rects_;
+    GLsizei quad_vertices_ = 0;
+    uint64_t rerenders_ = 0;
+};
+
+}  // namespace sp
