@@ -75,6 +75,24 @@ void PlaygroundWindow::click(int x, int y) {
                     .c_str());
 }
 
+void PlaygroundWindow::drag(int x, int y, int dx, int dy, int button) {
+    std::string w = std::to_string(window_id_), b = std::to_string(button);
+    std::string cmd = "xdotool mousemove --window " + w + " " + std::to_string(x) + " " + std::to_string(y) +
+                      " sleep 0.2 mousedown " + b;
+    // In steps, as a hand moves: the program sees several frames of motion.
+    for (int i = 1; i <= 10; ++i)
+        cmd += " sleep 0.03 mousemove --window " + w + " " + std::to_string(x + dx * i / 10) + " " +
+               std::to_string(y + dy * i / 10);
+    cmd += " sleep 0.2 mouseup " + b;
+    std::system(cmd.c_str());
+}
+
+void PlaygroundWindow::resize(int width, int height) {
+    std::system(("xdotool windowsize --sync " + std::to_string(window_id_) + " " + std::to_string(width) + " " +
+                 std::to_string(height))
+                    .c_str());
+}
+
 Image PlaygroundWindow::photograph() {
     static int counter = 0;
     std::string png = scratchDir("window_photos") + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +

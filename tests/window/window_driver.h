@@ -18,6 +18,8 @@ public:
     bool ok() const { return window_id_ != 0; }
     void key(const std::string& keysym);  // xdotool key names: "1", "Escape", "ctrl+s"
     void click(int x, int y);             // window coordinates
+    void drag(int x, int y, int dx, int dy, int button = 1);  // press at (x,y), move by (dx,dy), release
+    void resize(int width, int height);
     Image photograph();                   // import -window ID
     // Sends Escape and waits for the exit code (-1 when it had to be killed).
     int close(double timeout_s = 20.0);

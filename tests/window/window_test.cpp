@@ -141,6 +141,39 @@ TEST(Window, PresetSavedFromTheUiReloadsToTheSameImage) {
         EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+TEST(Window, ResizingFollowsTheWindowsAspectRatio) {
+    std::string preset = presetFile("resize.toml", kCoarseSphere);
+    std::string shot = scratchDir("window") + "/resized_3d.png";
+    PlaygroundWindow w({"--preset", preset, "--hide-ui", "--screenshot", shot});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    w.resize(640, 640);
+    settle();
+    ASSERT_EQ(w.close(), 0) << w.readLog();
+    Image frame = loadPng(shot);
+    ASSERT_EQ(frame.width, 640);
+    ASSERT_EQ(frame.height, 640);
+    // A square window shows the sphere round, as headless does at 640x640.
+    expectSame(frame, headless(preset, 640, 640), "640x640");
+}
+
+TEST(Window, MouseOrbitsAndRResetsTheCamera) {
+    std::string preset = presetFile("orbit.toml", "[mesh]\nsource = \"cube\"\n[transform]\nrotate = [10, 20, 0]\n");
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    Image start = w.photograph();
+    w.drag(640, 360, 150, 40);
+    settle();
+    Image orbited = w.photograph();
+    EXPECT_GT(compare(orbited, start).fraction, 0.02) << "a left drag should orbit the camera";
+    w.key("r");
+    settle();
+    expectSame(w.photograph(), start, "after R");
+    w.drag(640, 360, 100, 0, 3);  // right drag pans
+    settle();
+    EXPECT_GT(compare(w.photograph(), start).fraction, 0.02) << "a right drag should pan";
+    EXPECT_EQ(w.close(), 0);
+}
+
 // The Presets panel at its default place (fresh XDG_CONFIG_HOME): the list's
 // first rows are the opened preset's folder, which sorts before presets/.
 constexpr int kListX = 990, kFirstRowY = 127, kRowHeight = 17;
