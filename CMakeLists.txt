@@ -19,6 +19,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
@@ -34,8 +35,8 @@ target_link_libraries(sp_geometry PUBLIC sp_core glm::glm)
 
 add_library(sp_io STATIC
   app/io/glsl_include.cpp app/io/model_loader.cpp app/io/mesh_source.cpp
-  app/io/png_writer.cpp app/io/resource_paths.cpp)
-target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry PRIVATE assimp::assimp ${STB_LIBRARY})
+  app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp)
+target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry Threads::Threads PRIVATE assimp::assimp ${STB_LIBRARY})
 target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
 # Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.
 target_compile_definitions(sp_io PRIVATE SP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

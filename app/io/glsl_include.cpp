@@ -17,6 +17,20 @@ struct Expander {
     ShaderSource out;
     std::vector<std::string> stack;  // files being expanded, for cycle detection
     std::vector<std::string> defines;  // emitted after #version
+    std::vector<std::string> library_dirs;
+    std::vector<std::string>* touched = nullptr;
+
+    // Beside the including file first, then the library folders.
+    std::string resolve(const std::string& including, const std::string& name) const {
+        fs::path beside = (fs::path(including).parent_path() / name).lexically_normal();
+        std::error_code ec;
+        if (fs::exists(beside, ec) || fs::path(name).is_absolute()) return beside.string();
+        for (const std::string& d : library_dirs) {
+            fs::path p = (fs::path(d) / name).lexically_normal();
+            if (fs::exists(p, ec)) return p.string();
+        }
+        return beside.string();
+    }
 
     void emit(const std::string& line, const std::string& file, int number) {
         out.text += line + "\n";
@@ -24,12 +38,17 @@ struct Expander {
     }
 
     void expand(const std::string& file, const std::string& from_file, int from_line) {
+        if (touched && std::find(touched->begin(), touched->end(), file) == touched->end()) touched->push_back(file);
         std::string text;
         try {
             text = readFile(file);
         } catch (const std::exception&) {
-            if (from_file.empty()) throw IncludeError(file, 0, "cannot read shader file");
-            throw IncludeError(from_file, from_line, "cannot read included file \"" + file + "\"");
+            std::error_code ec;
+            const bool gone = !fs::exists(file, ec);
+            if (from_file.empty())
+                throw IncludeError(file, 0, gone ? "shader file is gone (deleted or renamed)" : "cannot read shader file");
+            throw IncludeError(from_file, from_line,
+                               "included file \"" + file + "\" " + (gone ? "does not exist" : "cannot be read"));
         }
         if (std::find(stack.begin(), stack.end(), file) != stack.end()) {
             std::string chain;
@@ -50,8 +69,7 @@ struct Expander {
             if (!line.empty() && line.back() == '\r') line.pop_back();
             std::smatch m;
             if (std::regex_match(line, m, include_re)) {
-                fs::path target = fs::path(file).parent_path() / m[1].str();
-                expand(target.lexically_normal().string(), file, number);
+                expand(resolve(file, m[1].str()), file, number);
             } else if (std::regex_match(line, bad_include_re)) {
                 throw IncludeError(file, number, "malformed #include: expected #include \"file.glsl\"");
             } else if (top && std::regex_match(line, version_re)) {
@@ -74,9 +92,12 @@ SourceLocation ShaderSource::locate(int line) const {
     return {files.empty() ? std::string() : files.front(), line};
 }
 
-ShaderSource expandShaderFile(const std::string& path, const std::vector<std::string>& defines) {
+ShaderSource expandShaderFile(const std::string& path, const std::vector<std::string>& defines,
+                              const std::vector<std::string>& library_dirs, std::vector<std::string>* touched) {
     Expander e;
     e.defines = defines;
+    e.library_dirs = library_dirs;
+    e.touched = touched;
     e.expand(fs::path(path).lexically_normal().string(), "", 0);
     if (e.out.text.find("#version") == std::string::npos)
         throw IncludeError(path, 1, "a shader must start with a #version line");

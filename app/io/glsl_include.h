@@ -40,7 +40,13 @@ struct IncludeError : std::runtime_error {
 };
 
 // Reads `path`, expands its includes, and puts `defines` (lines such as
-// "#define NUM_LIGHTS 2") right after its `#version` line.
-ShaderSource expandShaderFile(const std::string& path, const std::vector<std::string>& defines);
+// "#define NUM_LIGHTS 2") right after its `#version` line. An include is
+// looked up beside the including file, then in each of `library_dirs` (the
+// shader folder, so a custom shader can include "lighting.glsl"). Every file
+// it reads or fails to find is added to `touched`, when given, so a watcher
+// can rebuild when a missing file appears.
+ShaderSource expandShaderFile(const std::string& path, const std::vector<std::string>& defines,
+                              const std::vector<std::string>& library_dirs = {},
+                              std::vector<std::string>* touched = nullptr);
 
 }  // namespace sp

@@ -28,10 +28,12 @@ ResourceDirs findResourceDirs(const std::string& shader_dir_override) {
     for (const fs::path& c : candidates) {
         if (fs::is_directory(c / "shaders", ec)) {
             ResourceDirs d;
-            d.root = c.lexically_normal().string();
-            d.shaders = shader_dir_override.empty() ? (c / "shaders").lexically_normal().string() : shader_dir_override;
-            d.presets = (c / "presets").lexically_normal().string();
-            d.assets = (c / "assets").lexically_normal().string();
+            d.root = fs::absolute(c).lexically_normal().string();
+            d.shaders = (shader_dir_override.empty() ? fs::absolute(c / "shaders") : fs::absolute(shader_dir_override))
+                            .lexically_normal()
+                            .string();
+            d.presets = fs::absolute(c / "presets").lexically_normal().string();
+            d.assets = fs::absolute(c / "assets").lexically_normal().string();
             return d;
         }
     }

@@ -1,8 +1,12 @@
 #include "render/program_cache.h"
 
 #include <filesystem>
+#include <regex>
+#include <sstream>
 
 namespace sp {
+
+namespace fs = std::filesystem;
 
 std::vector<std::string> ProgramVariant::defines() const {
     return {
@@ -15,25 +19,36 @@ std::vector<std::string> ProgramVariant::defines() const {
 }
 
 std::string ProgramVariant::name() const {
-    const char* kinds[] = {"flat", "gouraud", "phong", "unlit"};
-    return std::string(kinds[static_cast<int>(kind)]) + " (lights " + std::to_string(num_lights) +
-           (vertex_color ? ", vertex colour" : "") + (toon_levels ? ", toon " + std::to_string(toon_levels) : "") +
-           (fog ? ", fog" : "") + (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") +
-           ")";
+    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom"};
+    std::string n = kinds[static_cast<int>(kind)];
+    if (kind == ProgramKind::Custom)
+        n += " " + fs::path(vertex_path).filename().string() + " + " + fs::path(fragment_path).filename().string();
+    return n + " (lights " + std::to_string(num_lights) + (vertex_color ? ", vertex colour" : "") +
+           (toon_levels ? ", toon " + std::to_string(toon_levels) : "") + (fog ? ", fog" : "") +
+           (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") + ")";
 }
 
 std::string ProgramVariant::key() const {
-    std::string k = std::to_string(static_cast<int>(kind));
+    std::string k = std::to_string(static_cast<int>(kind)) + "|" + vertex_path + "|" + fragment_path;
     for (const auto& d : defines()) k += "|" + d;
     return k;
 }
 
-ProgramVariant variantFor(const Scene& scene) {
+ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir) {
     ProgramVariant v;
     switch (scene.shading.model) {
         case ShadingModel::Flat: v.kind = ProgramKind::Flat; break;
         case ShadingModel::Gouraud: v.kind = ProgramKind::Gouraud; break;
         case ShadingModel::Phong: v.kind = ProgramKind::Phong; break;
+        case ShadingModel::Custom: v.kind = ProgramKind::Custom; break;
+    }
+    if (v.kind == ProgramKind::Custom) {
+        auto resolve = [&](const std::string& p) {
+            fs::path path(p);
+            return (path.is_absolute() ? path : fs::path(preset_dir) / path).lexically_normal().string();
+        };
+        v.vertex_path = resolve(scene.shading.vertex);
+        v.fragment_path = resolve(scene.shading.fragment);
     }
     v.num_lights = 0;
     for (const Light& l : scene.lights) v.num_lights += l.enabled ? 1 : 0;
@@ -44,6 +59,48 @@ ProgramVariant variantFor(const Scene& scene) {
     return v;
 }
 
+bool isRendererUniform(const std::string& name) {
+    static const std::set<std::string> kNames = {
+        "model", "view", "projection", "normal_matrix", "camera_position", "camera_near", "camera_far",
+        "material_color", "material_ambient", "material_diffuse", "material_specular", "material_shininess",
+        "fog_color", "fog_distance", "time", "resolution", "light_position", "light_color",
+        "light_attenuation_distance"};
+    return kNames.count(name) > 0;
+}
+
+std::map<std::string, CustomUniform> parseUniformAnnotations(const std::string& glsl) {
+    static const std::regex decl(R"(^\s*uniform\s+\w+\s+(\w+)\s*(?:=[^;]*)?;\s*//\s*ui:\s*(.*)$)");
+    std::map<std::string, CustomUniform> out;
+    std::istringstream in(glsl);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::smatch m;
+        if (!std::regex_match(line, m, decl)) continue;
+        CustomUniform u;
+        u.name = m[1].str();
+        std::istringstream words(m[2].str());
+        std::vector<float> numbers;
+        std::string w;
+        while (words >> w) {
+            if (w == "color" || w == "colour") {
+                u.color = true;
+                continue;
+            }
+            try {
+                numbers.push_back(std::stof(w));
+            } catch (const std::exception&) {
+            }
+        }
+        if (numbers.size() >= 2) {
+            u.min = numbers[0];
+            u.max = numbers[1];
+        }
+        u.defaults.assign(numbers.begin() + std::min<size_t>(2, numbers.size()), numbers.end());
+        out[u.name] = u;
+    }
+    return out;
+}
+
 GLint CachedProgram::location(const std::string& uniform) const {
     auto it = locations_.find(uniform);
     if (it != locations_.end()) return it->second;
@@ -52,42 +109,128 @@ GLint CachedProgram::location(const std::string& uniform) const {
     return loc;
 }
 
-std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(ProgramKind kind) {
-    switch (kind) {
+std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(const ProgramVariant& v) const {
+    auto in = [&](const char* f) { return (fs::path(shader_dir_) / f).string(); };
+    switch (v.kind) {
         case ProgramKind::Flat:
-            return {{GL_VERTEX_SHADER, "mesh.vert"}, {GL_GEOMETRY_SHADER, "flat.geom"}, {GL_FRAGMENT_SHADER, "flat.frag"}};
+            return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_GEOMETRY_SHADER, in("flat.geom")},
+                    {GL_FRAGMENT_SHADER, in("flat.frag")}};
         case ProgramKind::Gouraud:
-            return {{GL_VERTEX_SHADER, "gouraud.vert"}, {GL_FRAGMENT_SHADER, "gouraud.frag"}};
+            return {{GL_VERTEX_SHADER, in("gouraud.vert")}, {GL_FRAGMENT_SHADER, in("gouraud.frag")}};
         case ProgramKind::Phong:
-            return {{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "phong.frag"}};
+            return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_FRAGMENT_SHADER, in("phong.frag")}};
         case ProgramKind::Unlit:
-            return {{GL_VERTEX_SHADER, "mesh.vert"}, {GL_FRAGMENT_SHADER, "unlit.frag"}};
+            return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_FRAGMENT_SHADER, in("unlit.frag")}};
+        case ProgramKind::Custom:
+            return {{GL_VERTEX_SHADER, v.vertex_path}, {GL_FRAGMENT_SHADER, v.fragment_path}};
     }
     return {};
+}
+
+namespace {
+
+// The uniforms of a custom program the renderer does not set, with their annotations.
+std::vector<CustomUniform> introspect(GLuint program, const std::map<std::string, CustomUniform>& notes) {
+    std::vector<CustomUniform> out;
+    GLint count = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        char name[256];
+        GLsizei len = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, GLuint(i), sizeof name, &len, &size, &type, name);
+        std::string n(name, size_t(len));
+        if (n.rfind("gl_", 0) == 0 || size != 1 || n.find('[') != std::string::npos || n.find('.') != std::string::npos ||
+            isRendererUniform(n))
+            continue;
+        int components = 0;
+        switch (type) {
+            case GL_FLOAT: case GL_INT: case GL_BOOL: components = 1; break;
+            case GL_FLOAT_VEC2: components = 2; break;
+            case GL_FLOAT_VEC3: components = 3; break;
+            case GL_FLOAT_VEC4: components = 4; break;
+            default: continue;  // samplers, matrices: no widget
+        }
+        CustomUniform u;
+        if (auto it = notes.find(n); it != notes.end()) u = it->second;
+        u.name = n;
+        u.type = type;
+        u.components = components;
+        if (type == GL_BOOL) {
+            u.min = 0.0f;
+            u.max = 1.0f;
+        }
+        u.defaults.resize(size_t(components), u.defaults.empty() ? 0.0f : u.defaults.back());
+        u.location = glGetUniformLocation(program, n.c_str());
+        out.push_back(u);
+    }
+    return out;
+}
+
+}  // namespace
+
+void ProgramCache::build(Entry& entry) {
+    ++builds_;
+    entry.diagnostics.clear();
+    std::vector<std::string> files;
+    std::vector<gl::StageSource> stages;
+    std::string all_text;
+    try {
+        for (auto& [stage, path] : stageFiles(entry.variant)) {
+            stages.push_back({stage, expandShaderFile(path, entry.variant.defines(), {shader_dir_}, &files)});
+            all_text += stages.back().source.text;
+        }
+    } catch (const IncludeError& e) {
+        entry.diagnostics.push_back({e.file, e.line, e.message, {}});
+    }
+    // Keep watching what the last good program read, as well as what this try touched.
+    for (const std::string& f : entry.files)
+        if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+    entry.files = files;
+    if (!entry.diagnostics.empty()) return;
+    gl::BuildResult built = gl::buildProgram(stages, entry.variant.name());
+    if (!built.program) {
+        entry.diagnostics = std::move(built.diagnostics);
+        return;
+    }
+    auto program = std::make_unique<CachedProgram>(std::move(*built.program));
+    if (entry.variant.kind == ProgramKind::Custom)
+        program->custom_uniforms = introspect(program->id(), parseUniformAnnotations(all_text));
+    entry.program = std::move(program);
 }
 
 const CachedProgram* ProgramCache::get(const ProgramVariant& variant, std::vector<gl::Diagnostic>* errors) {
     const std::string key = variant.key();
     auto it = entries_.find(key);
     if (it == entries_.end()) {
-        Entry entry;
-        std::vector<gl::StageSource> stages;
-        try {
-            for (auto& [stage, file] : stageFiles(variant.kind)) {
-                auto path = (std::filesystem::path(shader_dir_) / file).string();
-                stages.push_back({stage, expandShaderFile(path, variant.defines())});
-            }
-            gl::BuildResult built = gl::buildProgram(stages, variant.name());
-            if (built.program) entry.program = std::make_unique<CachedProgram>(std::move(*built.program));
-            else entry.diagnostics = std::move(built.diagnostics);
-        } catch (const IncludeError& e) {
-            entry.diagnostics.push_back({e.file, e.line, e.message, {}});
-        }
-        it = entries_.emplace(key, std::move(entry)).first;
+        it = entries_.emplace(key, Entry{variant, nullptr, {}, {}}).first;
+        build(it->second);
     }
-    if (!it->second.program && errors)
-        errors->insert(errors->end(), it->second.diagnostics.begin(), it->second.diagnostics.end());
+    if (errors) errors->insert(errors->end(), it->second.diagnostics.begin(), it->second.diagnostics.end());
     return it->second.program.get();
+}
+
+int ProgramCache::rebuildUsing(const std::set<std::string>& changed) {
+    int n = 0;
+    for (auto& [key, entry] : entries_) {
+        bool uses = std::any_of(entry.files.begin(), entry.files.end(), [&](const std::string& f) { return changed.count(f); });
+        if (!uses) continue;
+        build(entry);
+        ++n;
+    }
+    return n;
+}
+
+int ProgramCache::rebuildAll() {
+    for (auto& [key, entry] : entries_) build(entry);
+    return int(entries_.size());
+}
+
+std::set<std::string> ProgramCache::files() const {
+    std::set<std::string> out;
+    for (const auto& [key, entry] : entries_) out.insert(entry.files.begin(), entry.files.end());
+    return out;
 }
 
 }  // namespace sp

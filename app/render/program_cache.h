@@ -1,12 +1,15 @@
-// Shader programs specialized per scene, built on first use and kept.
+// Shader programs specialized per scene, built on first use and kept, and
+// rebuilt when their files change.
 //
 // On llvmpipe every shader instruction is CPU time, so rather than branch on
 // uniforms each program is compiled for one combination of: shading model,
 // number of enabled lights, vertex colours, toon levels, fog, debug view.
+// A rebuild that fails keeps the last good program in use and reports why.
 #pragma once
 
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -16,7 +19,7 @@
 
 namespace sp {
 
-enum class ProgramKind { Flat, Gouraud, Phong, Unlit };
+enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom };
 
 struct ProgramVariant {
     ProgramKind kind = ProgramKind::Phong;
@@ -25,14 +28,35 @@ struct ProgramVariant {
     int toon_levels = 0;
     bool fog = false;
     DebugView debug = DebugView::Shaded;
+    std::string vertex_path, fragment_path;  // Custom only, resolved
 
     std::vector<std::string> defines() const;  // "#define NUM_LIGHTS 2", ...
     std::string key() const;                   // unique per variant
     std::string name() const;                  // for labels and messages
 };
 
-// The variant that draws `scene`'s triangles.
-ProgramVariant variantFor(const Scene& scene);
+// The variant that draws `scene`'s triangles; custom shader paths are taken
+// relative to `preset_dir`.
+ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir);
+
+// An active uniform of a custom program that the renderer does not set: the
+// UI shows a widget for it. Range and default come from an annotation on its
+// declaration line: `uniform float wave; // ui: MIN MAX [DEFAULT...] [color]`.
+struct CustomUniform {
+    std::string name;
+    GLenum type = GL_FLOAT;  // GL_FLOAT, GL_FLOAT_VEC2..4, GL_INT, GL_BOOL
+    int components = 1;
+    float min = 0.0f, max = 1.0f;
+    std::vector<float> defaults;  // `components` values
+    bool color = false;           // vec3/vec4 shown as a colour picker
+    GLint location = -1;
+};
+
+// Reads `// ui:` annotations from GLSL text: name -> {min, max, defaults, color}.
+std::map<std::string, CustomUniform> parseUniformAnnotations(const std::string& glsl);
+
+// The uniforms every program may use, set by the renderer from the scene.
+bool isRendererUniform(const std::string& name);
 
 // A linked program and the locations of its uniforms, looked up once.
 class CachedProgram {
@@ -40,6 +64,7 @@ public:
     explicit CachedProgram(gl::Program program) : program_(std::move(program)) {}
     GLuint id() const { return program_.id(); }
     GLint location(const std::string& uniform) const;
+    std::vector<CustomUniform> custom_uniforms;
 
 private:
     gl::Program program_;
@@ -50,24 +75,38 @@ class ProgramCache {
 public:
     explicit ProgramCache(std::string shader_dir) : shader_dir_(std::move(shader_dir)) {}
 
-    // The program for `variant`, or null with its diagnostics when it does not
-    // build. A failure is remembered too, so a broken shader is not rebuilt
-    // every frame.
+    // The program for `variant`: the last one that built. Null when none ever
+    // did. `errors` gets the diagnostics of the latest build if it failed,
+    // even when an older program is returned.
     const CachedProgram* get(const ProgramVariant& variant, std::vector<gl::Diagnostic>* errors = nullptr);
 
-    // Which files a variant is built from, relative to the shader directory.
-    static std::vector<std::pair<GLenum, std::string>> stageFiles(ProgramKind kind);
+    // Rebuilds every program that read one of `files` (or failed to find
+    // one); returns how many. Built lazily otherwise.
+    int rebuildUsing(const std::set<std::string>& files);
+    int rebuildAll();
+
+    // Every file a program was built from or looked for: what to watch.
+    std::set<std::string> files() const;
+
+    // Which files a variant is built from.
+    std::vector<std::pair<GLenum, std::string>> stageFiles(const ProgramVariant& variant) const;
 
     const std::string& shaderDir() const { return shader_dir_; }
     size_t size() const { return entries_.size(); }
+    uint64_t builds() const { return builds_; }
 
 private:
     struct Entry {
-        std::unique_ptr<CachedProgram> program;
-        std::vector<gl::Diagnostic> diagnostics;
+        ProgramVariant variant;
+        std::unique_ptr<CachedProgram> program;  // the last good one
+        std::vector<gl::Diagnostic> diagnostics; // of the latest build, if it failed
+        std::vector<std::string> files;
     };
+    void build(Entry& entry);
+
     std::string shader_dir_;
     std::map<std::string, Entry> entries_;
+    uint64_t builds_ = 0;
 };
 
 }  // namespace sp

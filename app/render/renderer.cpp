@@ -1,5 +1,7 @@
 #include "render/renderer.h"
 
+#include <cmath>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "io/mesh_source.h"
@@ -19,11 +21,12 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings);
             mesh_ = std::make_unique<GpuMesh>(data);
             mesh_key_ = key;
+            mesh_path_ = key.resolved_path;
         } catch (const AssetError& e) {
             report.asset_errors.push_back(e.what());
         }
     }
-    ProgramVariant variant = variantFor(scene);
+    ProgramVariant variant = variantFor(scene, preset_dir);
     if (programs_.get(variant, &report.shader_errors)) variant_ = variant;
     if (mesh_ && mesh_->hasLinesOrPoints()) {
         ProgramVariant unlit = variant;
@@ -58,6 +61,24 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Fra
     f1("fog_distance", scene.fog.distance);
     f1("time", float(frame.time_seconds));
     glUniform2f(p.location("resolution"), float(frame.width), float(frame.height));
+
+    // A custom program's own uniforms: the scene's [uniforms] value, else the annotation's default.
+    for (const CustomUniform& u : p.custom_uniforms) {
+        float v[4] = {0, 0, 0, 0};
+        auto it = scene.uniforms.find(u.name);
+        for (int i = 0; i < u.components; ++i)
+            v[i] = it != scene.uniforms.end() && size_t(i) < it->second.values.size() ? float(it->second.values[size_t(i)])
+                                                                                     : u.defaults[size_t(i)];
+        switch (u.type) {
+            case GL_FLOAT: glUniform1f(u.location, v[0]); break;
+            case GL_FLOAT_VEC2: glUniform2fv(u.location, 1, v); break;
+            case GL_FLOAT_VEC3: glUniform3fv(u.location, 1, v); break;
+            case GL_FLOAT_VEC4: glUniform4fv(u.location, 1, v); break;
+            case GL_INT: glUniform1i(u.location, int(std::lround(v[0]))); break;
+            case GL_BOOL: glUniform1i(u.location, v[0] != 0.0f ? 1 : 0); break;
+            default: break;
+        }
+    }
 
     // Only enabled lights reach the shader; NUM_LIGHTS is their count.
     std::vector<float> positions, colors, distances;
@@ -115,6 +136,32 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glUseProgram(0);
     glBindVertexArray(0);
+}
+
+bool Renderer::reloadChanged(const std::set<std::string>& files) {
+    bool any = programs_.rebuildUsing(files) > 0;
+    if (!mesh_path_.empty() && files.count(mesh_path_)) {
+        mesh_key_.reset();
+        any = true;
+    }
+    return any;
+}
+
+void Renderer::reloadAll() {
+    programs_.rebuildAll();
+    mesh_key_.reset();
+}
+
+std::set<std::string> Renderer::watchedFiles() const {
+    std::set<std::string> files = programs_.files();
+    if (!mesh_path_.empty()) files.insert(mesh_path_);
+    return files;
+}
+
+std::vector<CustomUniform> Renderer::customUniforms() {
+    if (!variant_ || variant_->kind != ProgramKind::Custom) return {};
+    const CachedProgram* p = programs_.get(*variant_);
+    return p ? p->custom_uniforms : std::vector<CustomUniform>{};
 }
 
 RenderStats Renderer::stats() const {

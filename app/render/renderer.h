@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,17 @@ public:
 
     RenderStats stats() const;
 
+    // Live reload: rebuild the programs that read any of `files`, and reload
+    // the mesh if it is one of them; the next prepare() reconciles. Returns
+    // whether anything was affected.
+    bool reloadChanged(const std::set<std::string>& files);
+    void reloadAll();
+    // Every file the current programs and mesh came from (or looked for).
+    std::set<std::string> watchedFiles() const;
+    // The custom program's own uniforms, for the UI; empty for built-in models.
+    std::vector<CustomUniform> customUniforms();
+    uint64_t programBuilds() const { return programs_.builds(); }
+
 private:
     struct MeshKey {
         std::string source, resolved_path;
@@ -73,6 +85,7 @@ private:
     std::unique_ptr<GpuMesh> mesh_;
     std::optional<MeshKey> mesh_key_;
     std::optional<ProgramVariant> variant_;  // last good one
+    std::string mesh_path_;                  // the model file of the mesh, "" for built-ins
 };
 
 }  // namespace sp

@@ -237,7 +237,8 @@ private:
 const std::pair<const char*, Projection> kProjections[] = {
     {"perspective", Projection::Perspective}, {"orthographic", Projection::Orthographic}};
 const std::pair<const char*, ShadingModel> kShadingModels[] = {
-    {"flat", ShadingModel::Flat}, {"gouraud", ShadingModel::Gouraud}, {"phong", ShadingModel::Phong}};
+    {"flat", ShadingModel::Flat}, {"gouraud", ShadingModel::Gouraud}, {"phong", ShadingModel::Phong},
+    {"custom", ShadingModel::Custom}};
 const std::pair<const char*, DebugView> kDebugViews[] = {{"shaded", DebugView::Shaded},
                                                          {"normals", DebugView::Normals},
                                                          {"depth", DebugView::Depth},
@@ -304,6 +305,36 @@ void readShading(TableReader& r, ShadingSettings& s) {
         r.fail(r.get("toon_levels"), "toon_levels", "must be 0 (off) or at least 2, got 1");
     r.read("cull_backfaces", s.cull_backfaces);
     r.read("wireframe", s.wireframe);
+    r.read("vertex", s.vertex);
+    r.read("fragment", s.fragment);
+    if (s.model == ShadingModel::Custom && (s.vertex.empty() || s.fragment.empty()))
+        r.fail(r.get(s.vertex.empty() ? "vertex" : "fragment"), s.vertex.empty() ? "vertex" : "fragment",
+               "shading.model = \"custom\" needs shading.vertex and shading.fragment (shader files, relative to the preset)");
+    r.finish();
+}
+
+// [uniforms]: name = number, bool, or an array of 2 to 4 numbers.
+void readUniforms(TableReader& r, const toml::table& t, std::map<std::string, UniformValue>& out) {
+    for (auto&& [k, v] : t) {
+        const std::string name(k.str());
+        const toml::node* n = r.get(name);
+        UniformValue u;
+        if (auto b = n->as_boolean()) {
+            u.values = {b->get() ? 1.0 : 0.0};
+            u.is_bool = true;
+        } else if (auto a = n->as_array()) {
+            if (a->size() < 2 || a->size() > 4)
+                r.fail(n, name, "expected a number, a boolean or an array of 2 to 4 numbers");
+            for (size_t i = 0; i < a->size(); ++i) {
+                const toml::node* e = a->get(i);
+                if (!e->is_number()) r.fail(n, name, "element " + std::to_string(i) + ": expected a number");
+                u.values.push_back(r.number(e, name, Range{-kHuge, kHuge}));
+            }
+        } else {
+            u.values = {r.number(n, name, Range{-kHuge, kHuge})};
+        }
+        out[name] = u;
+    }
     r.finish();
 }
 
@@ -359,6 +390,10 @@ Scene readScene(const Context& ctx, const toml::table& root) {
         s.readEnum("view", scene.debug.view, kDebugViews);
         s.finish();
     });
+    if (auto t = r.table("uniforms")) {
+        TableReader sub(ctx, *t, "uniforms");
+        readUniforms(sub, *t, scene.uniforms);
+    }
 
     if (auto n = r.get("lights")) {
         auto arr = n->as_array();
@@ -553,10 +588,13 @@ std::string savePresetToString(const Scene& s) {
                                         {"specular", num(s.material.specular)},
                                         {"shininess", num(s.material.shininess)},
                                         {"use_vertex_color", s.material.use_vertex_color}});
-    root.insert("shading", toml::table{{"model", toString(s.shading.model)},
-                                       {"toon_levels", s.shading.toon_levels},
-                                       {"cull_backfaces", s.shading.cull_backfaces},
-                                       {"wireframe", s.shading.wireframe}});
+    toml::table shading{{"model", toString(s.shading.model)},
+                        {"toon_levels", s.shading.toon_levels},
+                        {"cull_backfaces", s.shading.cull_backfaces},
+                        {"wireframe", s.shading.wireframe}};
+    if (!s.shading.vertex.empty()) shading.insert("vertex", s.shading.vertex);
+    if (!s.shading.fragment.empty()) shading.insert("fragment", s.shading.fragment);
+    root.insert("shading", std::move(shading));
     toml::array lights;
     for (const Light& l : s.lights)
         lights.push_back(toml::table{{"position", toArray(l.position)},
@@ -572,6 +610,21 @@ std::string savePresetToString(const Scene& s) {
                                       {"height", s.output.height},
                                       {"msaa", s.output.msaa}});
     root.insert("debug", toml::table{{"view", toString(s.debug.view)}});
+    if (!s.uniforms.empty()) {
+        toml::table uniforms;
+        for (const auto& [name, u] : s.uniforms) {
+            if (u.is_bool) {
+                uniforms.insert(name, !u.values.empty() && u.values[0] != 0.0);
+            } else if (u.values.size() == 1) {
+                uniforms.insert(name, num(float(u.values[0])));
+            } else {
+                toml::array a;
+                for (double x : u.values) a.push_back(num(float(x)));
+                uniforms.insert(name, std::move(a));
+            }
+        }
+        root.insert("uniforms", std::move(uniforms));
+    }
     std::ostringstream out;
     // Floats were rounded to their shortest float form above; print them so.
     out << toml::toml_formatter(root, toml::toml_formatter::default_flags | toml::format_flags::relaxed_float_precision)

@@ -23,6 +23,7 @@ const char* toString(ShadingModel m) {
         case ShadingModel::Flat: return "flat";
         case ShadingModel::Gouraud: return "gouraud";
         case ShadingModel::Phong: return "phong";
+        case ShadingModel::Custom: return "custom";
     }
     return "phong";
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ using Vec2 = std::array<float, 2>;
 using Vec3 = std::array<float, 3>;
 
 enum class Projection { Perspective, Orthographic };
-enum class ShadingModel { Flat, Gouraud, Phong };
+enum class ShadingModel { Flat, Gouraud, Phong, Custom };
 enum class DebugView { Shaded, Normals, Depth, Uv };
 
 struct CameraSettings {
@@ -53,6 +54,8 @@ struct MaterialSettings {
 
 struct ShadingSettings {
     ShadingModel model = ShadingModel::Phong;
+    std::string vertex;             // custom model: vertex shader, relative to the preset
+    std::string fragment;           // custom model: fragment shader, relative to the preset
     int toon_levels = 0;            // 0 = off, else N >= 2: C = floor(C N) / N
     bool cull_backfaces = true;
     bool wireframe = false;
@@ -87,6 +90,15 @@ struct DebugSettings {
     DebugView view = DebugView::Shaded;
 };
 
+// The value of one custom-shader uniform, as the preset's [uniforms] gives it:
+// one to four numbers (a bool is 0 or 1). Its GLSL type comes from the shader.
+struct UniformValue {
+    std::vector<double> values;
+    bool is_bool = false;
+
+    bool operator==(const UniformValue&) const = default;
+};
+
 struct Scene {
     std::string title;
     std::string description;
@@ -100,6 +112,7 @@ struct Scene {
     BackgroundSettings background;
     OutputSettings output;
     DebugSettings debug;
+    std::map<std::string, UniformValue> uniforms;  // custom shaders' own uniforms, by name
 };
 
 // Whether a mesh source names a built-in rather than a file.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <deque>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,7 +50,25 @@ struct PresetAction {
 };
 PresetAction drawPresetsPanel(PresetsView& view);
 
-// Problems of the current scene (shader, asset), shown until fixed.
-void drawProblemsPanel(const std::vector<std::string>& problems);
+// Problems of the current scene (shader, asset), shown until fixed: each a
+// `file:line: message` and, when known, the offending source line.
+struct Problem {
+    std::string text;
+    std::string source_line;
+};
+// Returns true when "Reload all (F5)" was pressed.
+bool drawProblemsPanel(const std::vector<Problem>& problems);
+
+// A custom shader's own uniform, as the UI shows it (from GL introspection
+// and the `// ui: MIN MAX DEFAULT` annotation).
+struct UniformWidget {
+    std::string name;
+    enum Kind { Float, Int, Bool } kind = Float;
+    int components = 1;
+    float min = 0.0f, max = 1.0f;
+    std::vector<float> defaults;
+    bool color = false;
+};
+bool drawCustomUniformsPanel(const std::vector<UniformWidget>& widgets, std::map<std::string, UniformValue>& values);
 
 }  // namespace sp

@@ -92,6 +92,11 @@ bool drawShadingPanel(ShadingSettings& s, DebugSettings& d) {
     ImGui::SameLine();
     c |= ImGui::RadioButton("Phong", &model, int(ShadingModel::Phong));
     ui::tip("Normal interpolated, lighting per fragment.  Key: 3");
+    if (!s.vertex.empty() && !s.fragment.empty()) {
+        ImGui::SameLine();
+        c |= ImGui::RadioButton("custom", &model, int(ShadingModel::Custom));
+        ui::tip("The preset's own shaders: shading.vertex and shading.fragment.");
+    }
     s.model = ShadingModel(model);
     c |= ImGui::SliderInt("toon levels N", &s.toon_levels, 0, 16, s.toon_levels == 1 ? "1 (use 0 or >= 2)" : "%d");
     if (s.toon_levels == 1) s.toon_levels = 2;

@@ -1,5 +1,6 @@
 // Presets, Stats and Problems: the panels about the program rather than the scene.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -57,10 +58,61 @@ void drawStatsPanel(const StatsView& s) {
     ImGui::TextWrapped("%s", s.renderer.c_str());
 }
 
-void drawProblemsPanel(const std::vector<std::string>& problems) {
+bool drawProblemsPanel(const std::vector<Problem>& problems) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.45f, 1.0f));
-    for (const std::string& p : problems) ImGui::TextWrapped("%s", p.c_str());
+    for (const Problem& p : problems) {
+        ImGui::TextWrapped("%s", p.text.c_str());
+        if (!p.source_line.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.85f, 0.85f, 0.85f, 1.0f));
+            ImGui::TextWrapped("    %s", p.source_line.c_str());
+            ImGui::PopStyleColor();
+        }
+    }
     ImGui::PopStyleColor();
+    if (!problems.empty()) ImGui::TextDisabled("the last good program keeps drawing");
+    bool reload = ImGui::Button("Reload all (F5)");
+    ui::tip("Rebuild every shader and reload the mesh from disk.");
+    return reload;
+}
+
+bool drawCustomUniformsPanel(const std::vector<UniformWidget>& widgets, std::map<std::string, UniformValue>& values) {
+    bool c = false;
+    if (widgets.empty()) ImGui::TextDisabled("the custom shaders have no uniforms of their own");
+    for (const UniformWidget& w : widgets) {
+        UniformValue& u = values[w.name];
+        if (u.values.size() != size_t(w.components)) {
+            u.values.assign(w.defaults.begin(), w.defaults.end());
+            u.values.resize(size_t(w.components), 0.0);
+        }
+        float v[4] = {0, 0, 0, 0};
+        for (int i = 0; i < w.components; ++i) v[i] = float(u.values[size_t(i)]);
+        bool changed = false;
+        if (w.kind == UniformWidget::Bool) {
+            bool b = v[0] != 0.0f;
+            changed = ImGui::Checkbox(w.name.c_str(), &b);
+            v[0] = b ? 1.0f : 0.0f;
+            u.is_bool = true;
+        } else if (w.kind == UniformWidget::Int) {
+            int i = int(std::lround(v[0]));
+            changed = ImGui::SliderInt(w.name.c_str(), &i, int(w.min), int(w.max));
+            v[0] = float(i);
+        } else if (w.color && w.components == 3) {
+            changed = ImGui::ColorEdit3(w.name.c_str(), v);
+        } else if (w.color && w.components == 4) {
+            changed = ImGui::ColorEdit4(w.name.c_str(), v);
+        } else if (w.components == 1) {
+            changed = ImGui::SliderFloat(w.name.c_str(), v, w.min, w.max);
+        } else {
+            changed = ImGui::SliderScalarN(w.name.c_str(), ImGuiDataType_Float, v, w.components, &w.min, &w.max);
+        }
+        if (changed) {
+            for (int i = 0; i < w.components; ++i) u.values[size_t(i)] = double(v[i]);
+            c = true;
+        }
+        ui::tip("A uniform of the custom shader; range and default from its `// ui: MIN MAX DEFAULT` comment.\n"
+                "Saved in the preset under [uniforms].");
+    }
+    return c;
 }
 
 }  // namespace sp

@@ -17,6 +17,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "headless/headless_runner.h"
+#include "io/file_watcher.h"
 #include "io/png_writer.h"
 #include "io/resource_paths.h"
 #include "platform/glfw_window.h"
@@ -82,7 +83,9 @@ struct WindowState {
     StatsView stats;          // what the Stats panel shows: a snapshot of `live`, 4 times a second
     StatsView live;
     double stats_shown_at = -1.0;
-    std::vector<std::string> problems;
+    std::vector<Problem> problems;
+    std::vector<UniformWidget> uniform_widgets;  // of the custom program, if any
+    bool reload_all = false;                     // F5 or the button
     std::vector<std::string> mesh_files;
 };
 
@@ -91,7 +94,9 @@ std::string presetDir(const WindowState& s) {
 }
 
 // Loads a preset into the state; on error the scene is left as it was.
-bool loadInto(WindowState& s, const std::string& path, const std::vector<Override>& overrides) {
+bool loadInto(WindowState& s, const std::string& given, const std::vector<Override>& overrides) {
+    // Absolute, so that it compares with the paths the file watcher reports.
+    const std::string path = fs::absolute(given).lexically_normal().string();
     try {
         Scene scene = loadPresetFile(path, overrides);
         s.scene = scene;
@@ -147,6 +152,7 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_R: s.scene.camera = s.loaded.camera; break;
             case GLFW_KEY_H: s.show_ui = !s.show_ui; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
+            case GLFW_KEY_F5: s.reload_all = true; continue;
             case GLFW_KEY_ESCAPE: window.requestClose(); continue;
             default: continue;
         }
@@ -158,7 +164,9 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     // The panels fit their contents: on llvmpipe every pixel of a panel is
     // blended on the CPU, so empty panel area is frame time (docs/performance.md).
     const ImGuiWindowFlags panel = ImGuiWindowFlags_AlwaysAutoResize;
+    const float max_height = std::max(100.0f, ImGui::GetMainViewport()->WorkSize.y - 20.0f);
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, max_height));
     bool changed = false;
     if (ImGui::Begin("Scene controls", nullptr, panel)) {
         if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
@@ -166,6 +174,9 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
         if (ImGui::CollapsingHeader("Camera")) changed |= drawCameraPanel(s.scene.camera);
         if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen))
             changed |= drawShadingPanel(s.scene.shading, s.scene.debug);
+        if (s.scene.shading.model == ShadingModel::Custom &&
+            ImGui::CollapsingHeader("Custom uniforms", ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawCustomUniformsPanel(s.uniform_widgets, s.scene.uniforms);
         if (ImGui::CollapsingHeader("Lighting: material", ImGuiTreeNodeFlags_DefaultOpen))
             changed |= drawMaterialPanel(s.scene.material);
         if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights);
@@ -177,11 +188,12 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
 
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, FLT_MAX));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, max_height));
     if (ImGui::Begin("Preset", nullptr, panel)) {
         if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfoPanel(s.scene);
-        if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
-            drawProblemsPanel(s.problems);
+        if (ImGui::CollapsingHeader(s.problems.empty() ? "Problems (none)###Problems" : "Problems###Problems",
+                                    s.problems.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
+            s.reload_all |= drawProblemsPanel(s.problems);
         if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
             PresetAction a = drawPresetsPanel(s.presets);
             if (a.kind == PresetAction::Load) {
@@ -259,6 +271,14 @@ int runWindow(const WindowAppOptions& opt) {
         s.presets.files = listFiles({dirs.presets, presetDir(s)}, {".toml"}, false);
         s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
         bool screenshot_requested = false;
+        std::set<std::string> reported;  // problems already printed
+        std::unique_ptr<FileWatcher> watcher;
+        try {
+            watcher = std::make_unique<FileWatcher>();
+            watcher->setWakeup([] { glfwPostEmptyEvent(); });
+        } catch (const std::exception& e) {
+            std::cerr << "playground: live reload is off: " << e.what() << "\n";
+        }
         double last_cursor_x = 0, last_cursor_y = 0;
         window->cursorPosition(last_cursor_x, last_cursor_y);
         double last_time = window->time();
@@ -307,11 +327,60 @@ int runWindow(const WindowAppOptions& opt) {
             ImGui::NewFrame();
             if (s.show_ui) drawUi(s, opt.overrides);
 
+            // Live reload: what changed on disk since the last frame, settled.
+            if (watcher) {
+                std::set<std::string> changed;
+                for (const FileWatcher::Change& c : watcher->takeSettled(FileWatcher::Clock::now())) {
+                    std::cerr << "reload: " << c.path << (c.exists ? "" : " (gone)") << "\n";
+                    if (c.path == s.preset_path) {
+                        if (c.exists) loadInto(s, s.preset_path, opt.overrides);
+                        else s.presets.message = s.preset_path + ": the preset file is gone; the scene stays";
+                    } else {
+                        changed.insert(c.path);
+                    }
+                }
+                if (!changed.empty() && renderer.reloadChanged(changed)) s.dirty = true;
+            }
+            if (s.reload_all) {
+                renderer.reloadAll();
+                s.reload_all = false;
+                s.dirty = true;
+                std::cerr << "reload: everything (F5)\n";
+            }
             if (s.dirty) {
                 PrepareReport report = renderer.prepare(s.scene, presetDir(s));
-                s.problems = report.asset_errors;
-                for (const auto& d : report.shader_errors) s.problems.push_back(d.format());
+                s.problems.clear();
+                for (const auto& e : report.asset_errors) s.problems.push_back({e, {}});
+                for (size_t i = 0; i < report.shader_errors.size(); ++i) {
+                    const gl::Diagnostic& d = report.shader_errors[i];
+                    // The offending line once per line, not under each of its messages.
+                    bool same_line = i > 0 && report.shader_errors[i - 1].file == d.file &&
+                                     report.shader_errors[i - 1].line == d.line;
+                    s.problems.push_back({d.format(), same_line ? std::string() : d.source_line});
+                }
                 for (const auto& w : report.warnings) std::cerr << w << "\n";
+                // Say each new error once on the terminal too, for the editor beside the window.
+                for (const auto& p : s.problems)
+                    if (!reported.count(p.text)) std::cerr << p.text << "\n";
+                reported.clear();
+                for (const auto& p : s.problems) reported.insert(p.text);
+                s.uniform_widgets.clear();
+                for (const CustomUniform& u : renderer.customUniforms()) {
+                    UniformWidget w;
+                    w.name = u.name;
+                    w.kind = u.type == GL_BOOL ? UniformWidget::Bool : u.type == GL_INT ? UniformWidget::Int : UniformWidget::Float;
+                    w.components = u.components;
+                    w.min = u.min;
+                    w.max = u.max;
+                    w.defaults = u.defaults;
+                    w.color = u.color;
+                    s.uniform_widgets.push_back(w);
+                }
+                if (watcher) {
+                    std::set<std::string> files = renderer.watchedFiles();
+                    files.insert(s.preset_path);
+                    watcher->setFiles(files);
+                }
                 RenderStats rs = renderer.stats();
                 s.live.triangles = rs.triangles;
                 s.live.vertices = rs.vertices;

@@ -1,0 +1,215 @@
+// Live reload in the real window: every way an editor saves shows within a
+// second, a broken save keeps the last picture and the process alive, a burst
+// of saves ends on the last, include errors name the included file and line.
+#include <chrono>
+#include <functional>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "window_driver.h"
+
+namespace sp::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// A preset whose custom fragment shader paints one colour, taken from an
+// included file, so each save is visible as the window's centre pixel.
+struct ShaderProject {
+    std::string dir, preset, frag, include;
+
+    explicit ShaderProject(const std::string& name) {
+        dir = scratchDir("live_reload/" + name);
+        for (auto& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
+        writeFile(dir, "solid.vert",
+                  "#version 330 core\nlayout(location = 0) in vec3 position;\nuniform mat4 model;\n"
+                  "uniform mat4 view;\nuniform mat4 projection;\n"
+                  "void main() { gl_Position = projection * view * model * vec4(position, 1.0); }\n");
+        include = writeFile(dir, "colour.glsl", colourFile(0.2f, 0.4f, 0.6f));
+        frag = writeFile(dir, "solid.frag", fragmentFile(""));
+        preset = writeFile(dir, "live.toml",
+                           "[mesh]\nsource = \"quad\"\n[camera]\nposition = [0, 0, 1.5]\n"
+                           "[shading]\nmodel = \"custom\"\nvertex = \"solid.vert\"\nfragment = \"solid.frag\"\n");
+    }
+    static std::string colourFile(float r, float g, float b) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "// the colour the quad is painted\nconst vec3 paint = vec3(%.3f, %.3f, %.3f);\n", r, g,
+                      b);
+        return buf;
+    }
+    static std::string fragmentFile(const std::string& extra) {
+        return "#version 330 core\n#include \"colour.glsl\"\nlayout(location = 0) out vec4 FragColor;\n"
+               "void main() { FragColor = vec4(paint, 1.0)" + extra + "; }\n";
+    }
+};
+
+bool near(const glm::vec3& a, const glm::vec3& b) { return glm::all(glm::lessThan(glm::abs(a - b), glm::vec3(2.5f / 255.0f))); }
+
+// Photographs until the centre shows `want`; the seconds it took, or -1 after `limit`.
+double waitForColour(PlaygroundWindow& w, const glm::vec3& want, double limit = 3.0) {
+    auto start = Clock::now();
+    for (;;) {
+        Image img = w.photograph();
+        double t = std::chrono::duration<double>(Clock::now() - start).count();
+        if (!img.empty() && near(img.at(img.width / 2, img.height / 2), want)) return t;
+        if (t > limit) return -1.0;
+        settle(0.05);
+    }
+}
+
+glm::vec3 centre(PlaygroundWindow& w) {
+    Image img = w.photograph();
+    return img.empty() ? glm::vec3(-1) : img.at(img.width / 2, img.height / 2);
+}
+
+TEST(LiveReload, EverySaveStyleShowsWithinOneSecond) {
+    ShaderProject p("styles");
+    std::system(("cd '" + p.dir + "' && git init -q . && git add -A && git -c user.email=t@t -c user.name=t commit -qm base")
+                    .c_str());
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
+
+    struct Style {
+        const char* name;
+        std::function<void(const std::string& path, const std::string& text)> save;
+    };
+    const Style styles[] = {
+        {"in place", [](const std::string& path, const std::string& text) {
+             std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);  // no truncation
+             f.write(text.data(), std::streamsize(text.size()));
+         }},
+        {"truncate + write", [](const std::string& path, const std::string& text) {
+             std::ofstream f(path, std::ios::trunc | std::ios::binary);
+             f << text;
+         }},
+        {"rename over", [](const std::string& path, const std::string& text) {
+             std::string tmp = path + ".new";
+             std::ofstream(tmp, std::ios::binary) << text;
+             fs::rename(tmp, path);
+         }},
+        {"sed -i", [](const std::string& path, const std::string& text) {
+             std::regex number(R"(vec3\(([0-9.]+), ([0-9.]+), ([0-9.]+)\))");
+             std::smatch m;
+             ASSERT_TRUE(std::regex_search(text, m, number));
+             std::string cmd = "sed -i 's/const vec3 paint = .*/const vec3 paint = " + m[0].str() + ";/' '" + path + "'";
+             std::system(cmd.c_str());
+         }},
+        {"delete + recreate", [](const std::string& path, const std::string& text) {
+             fs::remove(path);
+             settle(0.1);
+             std::ofstream(path, std::ios::binary) << text;
+         }},
+        {"cp over", [](const std::string& path, const std::string& text) {
+             std::string other = fs::path(path).parent_path().string() + "/elsewhere.txt";
+             std::ofstream(other, std::ios::binary) << text;
+             std::system(("cp '" + other + "' '" + path + "'").c_str());
+         }},
+    };
+    float shade = 0.1f;
+    for (const Style& s : styles) {
+        shade += 0.1f;
+        glm::vec3 want(shade, 0.9f - shade, 0.5f);
+        s.save(p.include, ShaderProject::colourFile(want.r, want.g, want.b));
+        double t = waitForColour(w, want);
+        EXPECT_GE(t, 0.0) << s.name << ": the new colour never showed\n" << w.readLog();
+        EXPECT_LE(t, 1.0) << s.name << ": took " << t << " s";
+    }
+    // git checkout brings back the committed colour.
+    std::system(("cd '" + p.dir + "' && git checkout -q -- colour.glsl").c_str());
+    double t = waitForColour(w, {0.2f, 0.4f, 0.6f});
+    EXPECT_GE(t, 0.0) << "git checkout: never showed\n" << w.readLog();
+    EXPECT_LE(t, 1.0) << "git checkout: took " << t << " s";
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(LiveReload, BrokenSaveKeepsThePictureAndTheFixShows) {
+    ShaderProject p("broken");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0);
+    writeFile(p.dir, "solid.frag", ShaderProject::fragmentFile(" * undefined_name"));
+    settle(1.0);
+    EXPECT_TRUE(near(centre(w), {0.2f, 0.4f, 0.6f})) << "the last good program should keep drawing";
+    std::string log = w.readLog();
+    EXPECT_NE(log.find(p.frag + ":4: error:"), std::string::npos) << log;  // main() is line 4
+    EXPECT_NE(log.find("undefined_name"), std::string::npos) << log;
+    writeFile(p.dir, "solid.frag", ShaderProject::fragmentFile(" * vec4(0.5, 0.5, 0.5, 1.0)"));
+    EXPECT_GE(waitForColour(w, {0.1f, 0.2f, 0.3f}), 0.0) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(LiveReload, IncludeErrorsNameTheIncludedFileAndLine) {
+    ShaderProject p("include_error");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0);
+    writeFile(p.dir, "colour.glsl", "// the colour\n\nconst vec3 paint = vec3(0.1, 0.2) + nope;\n");
+    settle(1.0);
+    EXPECT_TRUE(near(centre(w), {0.2f, 0.4f, 0.6f}));
+    std::string log = w.readLog();
+    EXPECT_NE(log.find(p.include + ":3: error:"), std::string::npos) << log;
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(LiveReload, DeletedFileKeepsTheProgramAndSaysItIsGone) {
+    ShaderProject p("deleted");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0);
+    fs::remove(p.frag);
+    settle(1.0);
+    EXPECT_TRUE(near(centre(w), {0.2f, 0.4f, 0.6f}));
+    EXPECT_NE(w.readLog().find("gone"), std::string::npos) << w.readLog();
+    writeFile(p.dir, "solid.frag", ShaderProject::fragmentFile(" * vec4(0.5, 0.5, 0.5, 1.0)"));
+    EXPECT_GE(waitForColour(w, {0.1f, 0.2f, 0.3f}), 0.0) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(LiveReload, ABurstOfSavesEndsOnTheLast) {
+    ShaderProject p("burst");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0);
+    const std::string before = w.readLog();
+    // 100 saves as fast as they can go, each a complete file (rename over).
+    for (int i = 1; i <= 100; ++i) {
+        std::string tmp = p.include + ".tmp";
+        std::ofstream(tmp) << ShaderProject::colourFile(i / 100.0f, 0.5f, 1.0f - i / 100.0f);
+        fs::rename(tmp, p.include);
+    }
+    double t = waitForColour(w, {1.0f, 0.5f, 0.0f});
+    EXPECT_GE(t, 0.0) << w.readLog();
+    EXPECT_LE(t, 1.0);
+    settle(0.5);
+    EXPECT_TRUE(near(centre(w), {1.0f, 0.5f, 0.0f}));
+    std::string log = w.readLog().substr(before.size());
+    int reloads = 0;
+    for (size_t at = 0; (at = log.find("reload: " + p.include, at)) != std::string::npos; ++at) ++reloads;
+    EXPECT_GE(reloads, 1);
+    EXPECT_LE(reloads, 5) << "a burst should be one reload (or a few), not one per save:\n" << log;
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(LiveReload, PresetEditsReloadAndABrokenPresetKeepsTheScene) {
+    ShaderProject p("preset_edit");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0);
+    // Move the camera away: the quad no longer covers the centre... after a broken edit it still does.
+    std::string text = readText(p.preset);
+    writeFile(p.dir, "live.toml", text + "[fog]\ndensity = 1\n");
+    settle(1.0);
+    EXPECT_TRUE(near(centre(w), {0.2f, 0.4f, 0.6f}));
+    writeFile(p.dir, "live.toml", text + "[background]\ncolor = [1.0, 0.0, 1.0]\n[transform]\ntranslate = [5, 0, 0]\n");
+    EXPECT_GE(waitForColour(w, {1.0f, 0.0f, 1.0f}), 0.0) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
+}  // namespace
+}  // namespace sp::test
