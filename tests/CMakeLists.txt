@@ -13,7 +13,8 @@ add_dependencies(sp_test_support playground)
 
 # Unit tests: no GL, no binary.
 add_executable(unit_tests
-  preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp orbit_camera_test.cpp)
+  preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp orbit_camera_test.cpp
+  file_watcher_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_render sp_ui GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -21,7 +22,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of the headless program: pixels against the formulas, exit codes, messages.
 add_executable(headless_tests
-  shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp)
+  shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp custom_shader_test.cpp)
 target_link_libraries(headless_tests PRIVATE sp_test_support sp_render GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -34,3 +35,10 @@ target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/wind
 add_test(NAME window_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/with_xvfb.sh $<TARGET_FILE:window_tests>)
 set_tests_properties(window_tests PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# 1,000 program rebuilds against a real (EGL) context: memory and GL objects stay flat.
+add_executable(reload_soak_tests reload_soak_test.cpp)
+target_link_libraries(reload_soak_tests PRIVATE sp_render sp_platform GTest::gtest_main)
+target_compile_definitions(reload_soak_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+gtest_discover_tests(reload_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "DISPLAY=")

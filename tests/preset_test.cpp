@@ -261,6 +261,31 @@ TEST(Preset, SaveIsAtomicAndLeavesNoTemporaryFile) {
     EXPECT_EQ(files, 1);
 }
 
+TEST(Preset, CustomShadingAndUniformsRoundTrip) {
+    Scene s = loadPresetFromString(R"(
+[shading]
+model = "custom"
+vertex = "a.vert"
+fragment = "a.frag"
+[uniforms]
+wave = 0.5
+tint = [1, 0.5, 0]
+enabled = true
+)", "p.toml");
+    EXPECT_EQ(s.shading.model, ShadingModel::Custom);
+    EXPECT_EQ(s.shading.fragment, "a.frag");
+    ASSERT_EQ(s.uniforms.size(), 3u);
+    EXPECT_EQ(s.uniforms["tint"].values, (std::vector<double>{1, 0.5, 0}));
+    EXPECT_TRUE(s.uniforms["enabled"].is_bool);
+    Scene back = loadPresetFromString(savePresetToString(s), "saved.toml");
+    EXPECT_EQ(back.uniforms, s.uniforms);
+    EXPECT_EQ(back.shading.vertex, "a.vert");
+    EXPECT_EQ(errorOf("[uniforms]\nwave = \"big\"\n").key, "uniforms.wave");
+    EXPECT_EQ(errorOf("[uniforms]\nv = [1, 2, 3, 4, 5]\n").key, "uniforms.v");
+    EXPECT_EQ(errorOf("[uniforms]\nv = nan\n").key, "uniforms.v");
+    EXPECT_EQ(errorOf("[shading]\nmodel = \"custom\"\n").key, "shading.vertex");
+}
+
 TEST(Preset, MissingFileIsAnError) {
     EXPECT_THROW(loadPresetFile("/nonexistent/preset.toml"), PresetError);
 }
