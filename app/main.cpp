@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
     app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
     app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing");
     app.add_flag("--hide-ui", hide_ui, "window: start with the panels hidden (H shows them)");
+    bool reload_timing = false;
+    app.add_flag("--log-reload-timing", reload_timing,
+                 "window: print when each reload was detected, built and first presented (for benchmarks)");
     bool gl_info = false;
     app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets, and exit");
     try {
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
         w.frames = frames;
         w.screenshot = screenshot;
         w.hide_ui = hide_ui;
+        w.log_reload_timing = reload_timing;
         return sp::runWindow(w);
     }
     if (gl_info) return sp::printGlInfo();

@@ -2,3 +2,5 @@
 add_executable(minimal_egl minimal/minimal_egl.cpp)
 target_link_libraries(minimal_egl PRIVATE PkgConfig::EPOXY glm::glm ${STB_LIBRARY})
 target_include_directories(minimal_egl PRIVATE ${STB_INCLUDE_DIR})
+
+add_executable(reload_latency reload_latency.cpp)

@@ -47,7 +47,7 @@ public:
     void setFiles(const std::set<std::string>& files);
 
     // Changes that have settled by `now`.
-    std::vector<Change> takeSettled(Clock::time_point now, Clock::duration quiet = std::chrono::milliseconds(10));
+    std::vector<Change> takeSettled(Clock::time_point now, Clock::duration quiet = std::chrono::milliseconds(5));
 
     // Called on the reader thread after each event (e.g. to wake a waiting loop).
     void setWakeup(std::function<void()> wakeup);

@@ -272,6 +272,10 @@ int runWindow(const WindowAppOptions& opt) {
         s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
         bool screenshot_requested = false;
         std::set<std::string> reported;  // problems already printed
+        struct {
+            bool pending = false;
+            FileWatcher::Clock::time_point event, taken, built;
+        } timing;  // of the reload in flight, for --log-reload-timing
         std::unique_ptr<FileWatcher> watcher;
         try {
             watcher = std::make_unique<FileWatcher>();
@@ -330,7 +334,13 @@ int runWindow(const WindowAppOptions& opt) {
             // Live reload: what changed on disk since the last frame, settled.
             if (watcher) {
                 std::set<std::string> changed;
-                for (const FileWatcher::Change& c : watcher->takeSettled(FileWatcher::Clock::now())) {
+                auto settled = watcher->takeSettled(FileWatcher::Clock::now());
+                if (!settled.empty()) {
+                    timing.pending = true;
+                    timing.event = settled.front().first_event;
+                    timing.taken = FileWatcher::Clock::now();
+                }
+                for (const FileWatcher::Change& c : settled) {
                     std::cerr << "reload: " << c.path << (c.exists ? "" : " (gone)") << "\n";
                     if (c.path == s.preset_path) {
                         if (c.exists) loadInto(s, s.preset_path, opt.overrides);
@@ -376,6 +386,7 @@ int runWindow(const WindowAppOptions& opt) {
                     w.color = u.color;
                     s.uniform_widgets.push_back(w);
                 }
+                if (timing.pending) timing.built = FileWatcher::Clock::now();
                 if (watcher) {
                     std::set<std::string> files = renderer.watchedFiles();
                     files.insert(s.preset_path);
@@ -448,6 +459,17 @@ int runWindow(const WindowAppOptions& opt) {
             ImGui::Render();
             ui_layer->draw(ImGui::GetDrawData(), fb_w, fb_h);
             window->swapBuffers();
+            if (timing.pending) {
+                // glFinish would change what is measured; the swap has waited for the frame.
+                auto ns = [](FileWatcher::Clock::time_point t) {
+                    return (long long)std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+                };
+                if (opt.log_reload_timing)
+                    std::cerr << "reload-timing: event_ns=" << ns(timing.event) << " taken_ns=" << ns(timing.taken)
+                              << " built_ns=" << ns(timing.built) << " presented_ns=" << ns(FileWatcher::Clock::now())
+                              << std::endl;
+                timing.pending = false;
+            }
         }
     }
     ImGui_ImplOpenGL3_Shutdown();

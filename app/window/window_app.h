@@ -19,6 +19,7 @@ struct WindowAppOptions {
     int frames = 0;                 // close after N frames; 0 = run until closed
     std::string screenshot;         // write the last 3D frame (no UI) here on closing
     bool hide_ui = false;
+    bool log_reload_timing = false;  // one "reload-timing:" line per reload, for bench/reload_latency
 };
 
 // Exit codes as headless mode: 0 ok, 2 bad input or no display, 1 environment.
