@@ -45,7 +45,7 @@ struct PresetsView {
     std::string save_as_name;        // edited by the panel
 };
 struct PresetAction {
-    enum Kind { None, Load, Save, SaveAs } kind = None;
+    enum Kind { None, Load, Save, SaveAs, ReloadAll } kind = None;
     std::string path;  // for Load and SaveAs
 };
 PresetAction drawPresetsPanel(PresetsView& view);

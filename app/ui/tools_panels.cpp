@@ -36,11 +36,13 @@ PresetAction drawPresetsPanel(PresetsView& v) {
     ImGui::EndDisabled();
     ui::tip("Write the current state as a new preset beside the opened one.");
     if (!v.message.empty()) {
-        ImVec4 colour = v.message_is_error ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f) : ImVec4(0.6f, 1.0f, 0.6f, 1.0f);
+        const ImVec4 colour = v.message_is_error ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f) : ImVec4(0.6f, 1.0f, 0.6f, 1.0f);
         ImGui::PushStyleColor(ImGuiCol_Text, colour);
         ImGui::TextWrapped("%s", v.message.c_str());
         ImGui::PopStyleColor();
     }
+    if (ImGui::Button("Reload all (F5)")) action = {PresetAction::ReloadAll, {}};
+    ui::tip("Rebuild every shader and reload the mesh from disk (they also reload by themselves when saved).");
     return action;
 }
 

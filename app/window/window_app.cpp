@@ -191,11 +191,11 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, max_height));
     if (ImGui::Begin("Preset", nullptr, panel)) {
         if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfoPanel(s.scene);
-        if (ImGui::CollapsingHeader(s.problems.empty() ? "Problems (none)###Problems" : "Problems###Problems",
-                                    s.problems.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
+        if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
             s.reload_all |= drawProblemsPanel(s.problems);
         if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
             PresetAction a = drawPresetsPanel(s.presets);
+            if (a.kind == PresetAction::ReloadAll) s.reload_all = true;
             if (a.kind == PresetAction::Load) {
                 loadInto(s, a.path, overrides);
             } else if (a.kind == PresetAction::Save || a.kind == PresetAction::SaveAs) {

@@ -50,7 +50,7 @@ PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args) {
             pid_ = -1;
             return;
         }
-        std::string id = capture("xdotool search --onlyvisible --pid " + std::to_string(pid_) + " 2>/dev/null");
+        std::string id = capture("timeout 5 xdotool search --onlyvisible --pid " + std::to_string(pid_) + " 2>/dev/null");
         if (!id.empty()) window_id_ = std::stoul(id);
         else settle(0.1);
     }
@@ -65,19 +65,19 @@ PlaygroundWindow::~PlaygroundWindow() {
 }
 
 void PlaygroundWindow::key(const std::string& keysym) {
-    std::system(("xdotool key --window " + std::to_string(window_id_) + " " + keysym).c_str());
+    std::system(("timeout 10 xdotool key --window " + std::to_string(window_id_) + " " + keysym).c_str());
 }
 
 void PlaygroundWindow::click(int x, int y) {
     std::string w = std::to_string(window_id_);
-    std::system(("xdotool mousemove --window " + w + " " + std::to_string(x) + " " + std::to_string(y) +
+    std::system(("timeout 10 xdotool mousemove --window " + w + " " + std::to_string(x) + " " + std::to_string(y) +
                  " sleep 0.2 click 1 sleep 0.2 mousemove --window " + w + " 640 700")
                     .c_str());
 }
 
 void PlaygroundWindow::drag(int x, int y, int dx, int dy, int button) {
     std::string w = std::to_string(window_id_), b = std::to_string(button);
-    std::string cmd = "xdotool mousemove --window " + w + " " + std::to_string(x) + " " + std::to_string(y) +
+    std::string cmd = "timeout 20 xdotool mousemove --window " + w + " " + std::to_string(x) + " " + std::to_string(y) +
                       " sleep 0.2 mousedown " + b;
     // In steps, as a hand moves: the program sees several frames of motion.
     for (int i = 1; i <= 10; ++i)
@@ -88,7 +88,7 @@ void PlaygroundWindow::drag(int x, int y, int dx, int dy, int button) {
 }
 
 void PlaygroundWindow::resize(int width, int height) {
-    std::system(("xdotool windowsize --sync " + std::to_string(window_id_) + " " + std::to_string(width) + " " +
+    std::system(("timeout 10 xdotool windowsize --sync " + std::to_string(window_id_) + " " + std::to_string(width) + " " +
                  std::to_string(height))
                     .c_str());
 }
@@ -97,7 +97,7 @@ Image PlaygroundWindow::photograph() {
     static int counter = 0;
     std::string png = scratchDir("window_photos") + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
                       "_" + std::to_string(counter++) + ".png";
-    std::system(("import -window " + std::to_string(window_id_) + " " + png).c_str());
+    std::system(("timeout 20 import -window " + std::to_string(window_id_) + " " + png).c_str());
     return loadPng(png);
 }
 

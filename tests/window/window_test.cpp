@@ -212,7 +212,7 @@ TEST(Window, SaveAsWritesANewPresetThatReloads) {
     PlaygroundWindow w({"--preset", start, "--screenshot", shot});
     ASSERT_TRUE(w.ok()) << w.readLog();
     w.click(kSaveAsFieldX, kSaveRowY);
-    std::system("xdotool type --delay 30 copy_of_start");
+    std::system("timeout 10 xdotool type --delay 30 copy_of_start");
     w.click(kSaveAsButtonX, kSaveRowY);
     settle();
     ASSERT_EQ(w.close(), 0) << w.readLog();
