@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
     bool reload_timing = false;
     app.add_flag("--log-reload-timing", reload_timing,
                  "window: print when each reload was detected, built and first presented (for benchmarks)");
+    bool frame_times = false;
+    app.add_flag("--log-frame-times", frame_times,
+                 "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
     bool gl_info = false;
     app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets, and exit");
     try {
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
         w.screenshot = screenshot;
         w.hide_ui = hide_ui;
         w.log_reload_timing = reload_timing;
+        w.log_frame_times = frame_times;
         return sp::runWindow(w);
     }
     if (gl_info) return sp::printGlInfo();

@@ -2,7 +2,8 @@
 # Window benchmark of issue #3: frame time of the window with its panels open,
 # with --hide-ui, and of headless --frames, for the headless benchmark's scene
 # (bench/sphere_130k.toml) at 1280x720, under a private Xvfb, vsync off.
-# Per-frame time = (t(N2 frames) - t(N1 frames)) / (N2 - N1), medians of RUNS.
+# Window: the median interval between swaps it logs itself (--log-frame-times);
+# headless: (t(N2 frames) - t(N1 frames)) / (N2 - N1). Medians of RUNS runs.
 #   bench/window_bench.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,26 +24,25 @@ PRESET=bench/sphere_130k.toml
 
 median() { sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 seconds() { /usr/bin/time -f "%e" -o "$OUT/t" "$@" >/dev/null 2>&1; cat "$OUT/t"; }
+# The window measures itself: the median interval between swaps over N2 frames.
+window_ms() { "$BUILD/playground" --preset "$PRESET" --no-vsync --log-frame-times --frames "$N2" "$@" 2>/dev/null |
+              awk '/frame-time-median-ms/ {print $2}'; }
 
-# per_frame CMD...: the command takes its frame count as the last argument
-per_frame() {
-  local diffs=()
-  for _ in $(seq "$RUNS"); do
-    local a b
-    a=$(seconds "$@" "$N1")
-    b=$(seconds "$@" "$N2")
-    diffs+=("$(awk -v a="$a" -v b="$b" -v n=$((N2 - N1)) 'BEGIN {print (b - a) / n * 1000}')")
-  done
-  printf '%s\n' "${diffs[@]}" | median
-}
-
-ui=$(per_frame "$BUILD/playground" --preset "$PRESET" --no-vsync --frames)
-hidden=$(per_frame "$BUILD/playground" --preset "$PRESET" --no-vsync --hide-ui --frames)
-headless=$(per_frame "$BUILD/playground" --headless --preset "$PRESET" --out "$OUT/h.png" --frames)
+ui_runs=(); hidden_runs=(); headless_runs=()
+for _ in $(seq "$RUNS"); do  # interleaved, so drifts of the machine hit all three alike
+  ui_runs+=("$(window_ms)")
+  hidden_runs+=("$(window_ms --hide-ui)")
+  a=$(seconds "$BUILD/playground" --headless --preset "$PRESET" --out "$OUT/h.png" --frames "$N1")
+  b=$(seconds "$BUILD/playground" --headless --preset "$PRESET" --out "$OUT/h.png" --frames "$N2")
+  headless_runs+=("$(awk -v a="$a" -v b="$b" -v n=$((N2 - N1)) 'BEGIN {print (b - a) / n * 1000}')")
+done
+ui=$(printf '%s\n' "${ui_runs[@]}" | median)
+hidden=$(printf '%s\n' "${hidden_runs[@]}" | median)
+headless=$(printf '%s\n' "${headless_runs[@]}" | median)
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), Xvfb 1280x800x24"
 echo "renderer: $("$BUILD/playground" --headless --gl-info)"
-echo "frames: ($N2 - $N1) per run, $RUNS runs, medians; Mesa shader cache warm"
+echo "window: median swap interval over $N2 frames (from frame 10); headless: (t($N2) - t($N1)) / $((N2 - N1)); $RUNS interleaved runs, medians; Mesa shader cache warm"
 awk -v ui="$ui" -v hid="$hidden" -v hl="$headless" 'BEGIN {
   printf "  window, panels open : %.2f ms/frame\n", ui;
   printf "  window, --hide-ui   : %.2f ms/frame\n", hid;

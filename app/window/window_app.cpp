@@ -276,6 +276,8 @@ int runWindow(const WindowAppOptions& opt) {
             bool pending = false;
             FileWatcher::Clock::time_point event, taken, built;
         } timing;  // of the reload in flight, for --log-reload-timing
+        std::vector<double> swap_intervals;  // for --log-frame-times
+        FileWatcher::Clock::time_point last_swap;
         std::unique_ptr<FileWatcher> watcher;
         try {
             watcher = std::make_unique<FileWatcher>();
@@ -459,6 +461,11 @@ int runWindow(const WindowAppOptions& opt) {
             ImGui::Render();
             ui_layer->draw(ImGui::GetDrawData(), fb_w, fb_h);
             window->swapBuffers();
+            if (opt.log_frame_times) {
+                const auto t = FileWatcher::Clock::now();
+                if (frame >= 10) swap_intervals.push_back(std::chrono::duration<double, std::milli>(t - last_swap).count());
+                last_swap = t;
+            }
             if (timing.pending) {
                 // glFinish would change what is measured; the swap has waited for the frame.
                 auto ns = [](FileWatcher::Clock::time_point t) {
@@ -470,6 +477,11 @@ int runWindow(const WindowAppOptions& opt) {
                               << std::endl;
                 timing.pending = false;
             }
+        }
+        if (opt.log_frame_times && !swap_intervals.empty()) {
+            std::sort(swap_intervals.begin(), swap_intervals.end());
+            std::cout << "frame-time-median-ms: " << swap_intervals[swap_intervals.size() / 2] << " over "
+                      << swap_intervals.size() << " frames" << std::endl;
         }
     }
     ImGui_ImplOpenGL3_Shutdown();

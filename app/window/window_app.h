@@ -20,6 +20,7 @@ struct WindowAppOptions {
     std::string screenshot;         // write the last 3D frame (no UI) here on closing
     bool hide_ui = false;
     bool log_reload_timing = false;  // one "reload-timing:" line per reload, for bench/reload_latency
+    bool log_frame_times = false;    // on closing, the median interval between swaps (frames 10 on)
 };
 
 // Exit codes as headless mode: 0 ok, 2 bad input or no display, 1 environment.
