@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     app.add_option("--frames", frames, "headless: render N frames and write the last; window: close after N frames")
         ->check(CLI::Range(1, 100000000));
     app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)");
-    app.add_option("--shader-dir", opt.shader_dir, "read shaders from this folder instead of shaders/");
+    std::string shader_dir;
+    app.add_option("--shader-dir", shader_dir, "read shaders from this folder instead of shaders/");
     bool no_vsync = false, hide_ui = false;
     std::string screenshot;
     app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     app.add_flag("--log-frame-times", frame_times,
                  "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
     bool gl_info = false;
-    app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets, and exit");
+    app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -54,6 +55,14 @@ int main(int argc, char** argv) {
         return sp::kExitBadInput;
     }
     if (frames > 0) opt.frames = frames;
+    if (gl_info) return sp::printGlInfo();
+    sp::ResourceDirs dirs;
+    try {
+        dirs = sp::findResourceDirs(shader_dir);
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return sp::kExitEnvironment;
+    }
     if (!headless) {
         if (!opt.out.empty() || !opt.all_dir.empty() || !opt.out_dir.empty()) {
             std::cerr << "playground: --out, --all and --out-dir need --headless\n";
@@ -61,7 +70,6 @@ int main(int argc, char** argv) {
         }
         sp::WindowAppOptions w;
         w.preset = opt.preset;
-        w.shader_dir = opt.shader_dir;
         w.overrides = opt.overrides;
         w.vsync = !no_vsync;
         w.frames = frames;
@@ -69,9 +77,8 @@ int main(int argc, char** argv) {
         w.hide_ui = hide_ui;
         w.log_reload_timing = reload_timing;
         w.log_frame_times = frame_times;
-        return sp::runWindow(w);
+        return sp::runWindow(w, dirs);
     }
-    if (gl_info) return sp::printGlInfo();
     const bool single = !opt.preset.empty() || !opt.out.empty();
     const bool all = !opt.all_dir.empty() || !opt.out_dir.empty();
     if (single == all || (single && (opt.preset.empty() || opt.out.empty())) ||
@@ -79,5 +86,5 @@ int main(int argc, char** argv) {
         std::cerr << "playground: --headless needs either --preset FILE --out IMAGE.png, or --all DIR --out-dir DIR\n";
         return sp::kExitBadInput;
     }
-    return sp::runHeadless(opt);
+    return sp::runHeadless(opt, dirs);
 }

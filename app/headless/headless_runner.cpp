@@ -79,14 +79,7 @@ int printGlInfo() {
     }
 }
 
-int runHeadless(const HeadlessOptions& opt) {
-    ResourceDirs dirs;
-    try {
-        dirs = findResourceDirs(opt.shader_dir);
-    } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
-        return kExitEnvironment;
-    }
+int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     // Jobs: one preset, or every *.toml of a folder in name order.
     std::vector<std::pair<std::string, std::string>> jobs;
     if (!opt.all_dir.empty()) {

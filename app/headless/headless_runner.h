@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/resource_paths.h"
 #include "scene/preset.h"
 
 namespace sp {
@@ -17,13 +18,13 @@ struct HeadlessOptions {
     std::string out_dir;       // --out-dir DIR
     int width = 0, height = 0; // 0 = from the preset
     int frames = 1;
-    std::string shader_dir;
     std::vector<Override> overrides;
 };
 
 enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2 };
 
-int runHeadless(const HeadlessOptions& options);
+// `dirs`: where shaders/, presets/ and assets/ are (io/resource_paths.h).
+int runHeadless(const HeadlessOptions& options, const ResourceDirs& dirs);
 
 // Prints the headless context's API, version and renderer; exit code as above.
 int printGlInfo();

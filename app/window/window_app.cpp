@@ -218,14 +218,7 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
 
 }  // namespace
 
-int runWindow(const WindowAppOptions& opt) {
-    ResourceDirs dirs;
-    try {
-        dirs = findResourceDirs(opt.shader_dir);
-    } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
-        return kExitEnvironment;
-    }
+int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
     WindowState s;
     s.show_ui = !opt.hide_ui;
     const std::string first = opt.preset.empty() ? (fs::path(dirs.presets) / "default.toml").string() : opt.preset;

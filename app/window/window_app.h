@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "io/resource_paths.h"
 #include "scene/preset.h"
 
 namespace sp {
 
 struct WindowAppOptions {
     std::string preset;             // "" = presets/default.toml
-    std::string shader_dir;
     std::vector<Override> overrides;
     bool vsync = true;
     int frames = 0;                 // close after N frames; 0 = run until closed
@@ -24,6 +24,6 @@ struct WindowAppOptions {
 };
 
 // Exit codes as headless mode: 0 ok, 2 bad input or no display, 1 environment.
-int runWindow(const WindowAppOptions& options);
+int runWindow(const WindowAppOptions& options, const ResourceDirs& dirs);
 
 }  // namespace sp

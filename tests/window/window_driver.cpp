@@ -27,6 +27,7 @@ std::string capture(const std::string& cmd) {
 void settle(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
 
 PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args) {
+    releaseKeys();
     static int counter = 0;
     log_ = scratchDir("window_logs") + "/run" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".log";
     pid_ = fork();
@@ -55,6 +56,10 @@ PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args) {
         else settle(0.1);
     }
     settle(0.5);  // the first frames
+}
+
+void PlaygroundWindow::releaseKeys() {
+    std::system("timeout 10 xdotool keyup Escape keyup ctrl keyup shift 2>/dev/null");
 }
 
 PlaygroundWindow::~PlaygroundWindow() {
@@ -94,6 +99,14 @@ void PlaygroundWindow::resize(int width, int height) {
 }
 
 Image PlaygroundWindow::photograph() {
+    if (pid_ > 0) {
+        int status;
+        if (waitpid(pid_, &status, WNOHANG) == pid_) {
+            exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+            ADD_FAILURE() << "playground exited early with status " << exit_code_ << ":\n" << readLog();
+            pid_ = -1;
+        }
+    }
     static int counter = 0;
     std::string png = scratchDir("window_photos") + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
                       "_" + std::to_string(counter++) + ".png";
@@ -104,6 +117,9 @@ Image PlaygroundWindow::photograph() {
 int PlaygroundWindow::close(double timeout_s) {
     if (pid_ <= 0) return exit_code_;
     key("Escape");
+    // The window is gone before xdotool sends the release, and xdotool gives
+    // up: the X server would keep Escape pressed and close the next window.
+    releaseKeys();
     auto start = std::chrono::steady_clock::now();
     while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < timeout_s) {
         int status;

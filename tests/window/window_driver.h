@@ -27,6 +27,7 @@ public:
     std::string readLog() const;
 
 private:
+    static void releaseKeys();  // keys left pressed in the X server by an earlier xdotool
     int pid_ = -1;
     unsigned long window_id_ = 0;
     std::string log_;
