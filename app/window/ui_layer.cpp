@@ -170,3 +170,16 @@ void UiLayer::setOpaqueStyle(ImGuiStyle& style) {
 }
 
 }  // namespace sp
+
+namespace sp {
+
+void UiLayer::sampleFontNearest() {
+    const GLuint font = GLuint(reinterpret_cast<uintptr_t>(ImGui::GetIO().Fonts->TexID));
+    if (!font) return;
+    glBindTexture(GL_TEXTURE_2D, font);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+}  // namespace sp

@@ -32,6 +32,11 @@ public:
     // anti-aliased fringes: what lets the layer copy instead of blend.
     static void setOpaqueStyle(ImGuiStyle& style);
 
+    // ImGui draws glyphs at whole pixels, so nearest sampling of its font
+    // texture shows the same text as linear, and llvmpipe fetches one texel,
+    // not four. Call once the backend has made the texture.
+    static void sampleFontNearest();
+
 private:
     struct Rect {
         int x0, y0, x1, y1;  // framebuffer pixels, origin bottom left

@@ -313,15 +313,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
 
             ImGui_ImplOpenGL3_NewFrame();
-            if (frame == 0) {
-                // ImGui draws glyphs at whole pixels, so nearest sampling shows the
-                // same text as linear, and llvmpipe fetches one texel, not four.
-                GLuint font = GLuint(reinterpret_cast<uintptr_t>(ImGui::GetIO().Fonts->TexID));
-                glBindTexture(GL_TEXTURE_2D, font);
-                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-                glBindTexture(GL_TEXTURE_2D, 0);
-            }
+            if (frame == 0) UiLayer::sampleFontNearest();  // the font texture exists from here
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
             if (s.show_ui) drawUi(s, opt.overrides);
