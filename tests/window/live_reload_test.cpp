@@ -211,5 +211,34 @@ TEST(LiveReload, PresetEditsReloadAndABrokenPresetKeepsTheScene) {
     EXPECT_EQ(w.close(), 0);
 }
 
+TEST(LiveReload, SoakThroughTheWindowKeepsMemoryFlat) {
+    ShaderProject p("soak");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0);
+    auto save = [&](int i) {
+        std::string tmp = p.include + ".tmp";
+        std::ofstream(tmp) << ShaderProject::colourFile((i % 50) / 50.0f, 0.5f, 0.25f) << "// save " << i << "\n";
+        fs::rename(tmp, p.include);
+        settle(0.04);  // each save its own reload
+    };
+    for (int i = 0; i < 50; ++i) save(i);
+    settle(0.3);
+    const long warm = w.residentKiB();
+    for (int i = 50; i < 250; ++i) save(i);
+    settle(0.3);
+    const long after = w.residentKiB();
+    ASSERT_GT(warm, 0);
+    RecordProperty("rss_warm_kib", int(warm));
+    RecordProperty("rss_after_kib", int(after));
+    // 200 reloads through the watcher, the renderer and the UI: within 8 MiB.
+    EXPECT_LT(after - warm, 8192) << "RSS grew from " << warm << " to " << after << " KiB";
+    std::string log = w.readLog();
+    int reloads = 0;
+    for (size_t at = 0; (at = log.find("reload: " + p.include, at)) != std::string::npos; ++at) ++reloads;
+    EXPECT_GE(reloads, 200) << "each spaced save should reload";
+    EXPECT_EQ(w.close(), 0);
+}
+
 }  // namespace
 }  // namespace sp::test

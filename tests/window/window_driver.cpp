@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fcntl.h>
+#include <fstream>
 #include <sys/wait.h>
 #include <thread>
 
@@ -56,6 +57,15 @@ PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args) {
         else settle(0.1);
     }
     settle(0.5);  // the first frames
+}
+
+long PlaygroundWindow::residentKiB() const {
+    if (pid_ <= 0) return -1;
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+    return -1;
 }
 
 void PlaygroundWindow::releaseKeys() {

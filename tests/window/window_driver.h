@@ -16,6 +16,7 @@ public:
     ~PlaygroundWindow();
 
     bool ok() const { return window_id_ != 0; }
+    long residentKiB() const;  // VmRSS of the playground process, -1 if gone
     void key(const std::string& keysym);  // xdotool key names: "1", "Escape", "ctrl+s"
     void click(int x, int y);             // window coordinates
     void drag(int x, int y, int dx, int dy, int button = 1);  // press at (x,y), move by (dx,dy), release
