@@ -35,7 +35,8 @@ target_link_libraries(sp_geometry PUBLIC sp_core glm::glm)
 
 add_library(sp_io STATIC
   app/io/glsl_include.cpp app/io/model_loader.cpp app/io/mesh_source.cpp
-  app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp)
+  app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
+  app/io/file_listing.cpp)
 target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry Threads::Threads PRIVATE assimp::assimp ${STB_LIBRARY})
 target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
 # Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.

@@ -32,6 +32,12 @@ std::string sourceDir() { return SP_SOURCE_DIR; }
 std::string playgroundBin() { return PLAYGROUND_BIN; }
 std::string readText(const std::string& path) { return slurp(path); }
 
+int countOccurrences(const std::string& text, const std::string& needle) {
+    int n = 0;
+    for (size_t at = 0; (at = text.find(needle, at)) != std::string::npos; at += needle.size()) ++n;
+    return n;
+}
+
 RunResult runPlayground(const std::vector<std::string>& args) {
     static int counter = 0;
     std::string dir = scratchDir("runs");

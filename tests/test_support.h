@@ -38,5 +38,6 @@ Image render(const std::string& name, const std::string& preset_text, const std:
 std::string sourceDir();      // the project's source tree
 std::string playgroundBin();  // the built program
 std::string readText(const std::string& path);
+int countOccurrences(const std::string& text, const std::string& needle);
 
 }  // namespace sp::test

@@ -9,50 +9,43 @@ void label(GLenum kind, GLuint id, std::string_view name) {
         glObjectLabel(kind, id, GLsizei(name.size()), name.data());
 }
 
-Buffer makeBuffer(std::string_view name) {
+namespace {
+// glGen* gives a name; it only becomes an object once bound, and only an
+// object can be labelled. So: generate, bind, unbind, label.
+template <typename H, typename Gen, typename Bind>
+H make(Gen gen, Bind bind, GLenum kind, std::string_view name) {
     GLuint id = 0;
-    glGenBuffers(1, &id);
-    // A buffer name only becomes an object once bound; bind so it can be labelled.
-    glBindBuffer(GL_ARRAY_BUFFER, id);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
-    label(GL_BUFFER, id, name);
-    return Buffer(id);
+    gen(&id);
+    bind(id);
+    bind(0);
+    label(kind, id, name);
+    return H(id);
+}
+}  // namespace
+
+Buffer makeBuffer(std::string_view name) {
+    return make<Buffer>([](GLuint* id) { glGenBuffers(1, id); },
+                        [](GLuint id) { glBindBuffer(GL_ARRAY_BUFFER, id); }, GL_BUFFER, name);
 }
 
 VertexArray makeVertexArray(std::string_view name) {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    glBindVertexArray(id);
-    glBindVertexArray(0);
-    label(GL_VERTEX_ARRAY, id, name);
-    return VertexArray(id);
+    return make<VertexArray>([](GLuint* id) { glGenVertexArrays(1, id); },
+                             [](GLuint id) { glBindVertexArray(id); }, GL_VERTEX_ARRAY, name);
 }
 
 Framebuffer makeFramebuffer(std::string_view name) {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    glBindFramebuffer(GL_FRAMEBUFFER, id);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    label(GL_FRAMEBUFFER, id, name);
-    return Framebuffer(id);
+    return make<Framebuffer>([](GLuint* id) { glGenFramebuffers(1, id); },
+                             [](GLuint id) { glBindFramebuffer(GL_FRAMEBUFFER, id); }, GL_FRAMEBUFFER, name);
 }
 
 Renderbuffer makeRenderbuffer(std::string_view name) {
-    GLuint id = 0;
-    glGenRenderbuffers(1, &id);
-    glBindRenderbuffer(GL_RENDERBUFFER, id);
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    label(GL_RENDERBUFFER, id, name);
-    return Renderbuffer(id);
+    return make<Renderbuffer>([](GLuint* id) { glGenRenderbuffers(1, id); },
+                              [](GLuint id) { glBindRenderbuffer(GL_RENDERBUFFER, id); }, GL_RENDERBUFFER, name);
 }
 
 Texture makeTexture2D(std::string_view name) {
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    glBindTexture(GL_TEXTURE_2D, id);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    label(GL_TEXTURE, id, name);
-    return Texture(id);
+    return make<Texture>([](GLuint* id) { glGenTextures(1, id); },
+                         [](GLuint id) { glBindTexture(GL_TEXTURE_2D, id); }, GL_TEXTURE, name);
 }
 
 }  // namespace sp::gl

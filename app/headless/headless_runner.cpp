@@ -7,6 +7,7 @@
 
 #include <epoxy/gl.h>
 
+#include "io/file_listing.h"
 #include "io/png_writer.h"
 #include "io/resource_paths.h"
 #include "platform/egl_context.h"
@@ -88,17 +89,14 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
             std::cerr << "playground: --all " << opt.all_dir << ": not a directory\n";
             return kExitBadInput;
         }
-        std::vector<fs::path> presets;
-        for (const auto& e : fs::directory_iterator(opt.all_dir))
-            if (e.path().extension() == ".toml" && e.is_regular_file()) presets.push_back(e.path());
-        std::sort(presets.begin(), presets.end());
+        const std::vector<std::string> presets = listFiles({opt.all_dir}, {".toml"}, false);
         fs::create_directories(opt.out_dir, ec);
         if (ec) {
             std::cerr << "playground: --out-dir " << opt.out_dir << ": " << ec.message() << "\n";
             return kExitBadInput;
         }
         for (const auto& p : presets)
-            jobs.emplace_back(p.string(), (fs::path(opt.out_dir) / p.stem()).string() + ".png");
+            jobs.emplace_back(p, (fs::path(opt.out_dir) / fs::path(p).stem()).string() + ".png");
         if (jobs.empty()) {
             std::cerr << "playground: --all " << opt.all_dir << ": no *.toml presets there\n";
             return kExitBadInput;

@@ -9,6 +9,8 @@
 #include <sys/inotify.h>
 #include <unistd.h>
 
+#include "core/hash.h"
+
 namespace sp {
 
 namespace fs = std::filesystem;
@@ -29,13 +31,13 @@ bool FileWatcher::ignoredName(const std::string& n) {
 uint64_t FileWatcher::contentHash(const std::string& path, bool& exists) {
     std::ifstream in(path, std::ios::binary);
     exists = bool(in);
-    uint64_t h = 1469598103934665603ull;  // FNV-1a
+    Fnv1a h;
     char buf[65536];
     while (in) {
         in.read(buf, sizeof buf);
-        for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ uint8_t(buf[i])) * 1099511628211ull;
+        h.bytes(buf, size_t(in.gcount()));
     }
-    return h;
+    return h.h;
 }
 
 FileWatcher::FileWatcher() {

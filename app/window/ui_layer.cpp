@@ -1,34 +1,15 @@
 #include "window/ui_layer.h"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include <backends/imgui_impl_opengl3.h>
 
+#include "core/hash.h"
+
 namespace sp {
 
-namespace {
-
-// FNV-1a over 64-bit words: the draw data of a static UI hashes the same.
-struct Hasher {
-    uint64_t h = 1469598103934665603ull;
-    void bytes(const void* p, size_t n) {
-        const auto* b = static_cast<const unsigned char*>(p);
-        size_t i = 0;
-        for (; i + 8 <= n; i += 8) {
-            uint64_t w;
-            std::memcpy(&w, b + i, 8);
-            h = (h ^ w) * 1099511628211ull;
-        }
-        for (; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
-    }
-    template <typename T>
-    void value(const T& v) { bytes(&v, sizeof v); }
-};
-
-}  // namespace
 
 UiLayer::UiLayer(const std::string& shader_dir)
     : vao_(gl::makeVertexArray("ui layer quads")), quads_(gl::makeBuffer("ui layer quad vertices")) {
@@ -51,7 +32,7 @@ UiLayer::UiLayer(const std::string& shader_dir)
 }
 
 uint64_t UiLayer::hashDrawData(const ImDrawData* d, int width, int height) {
-    Hasher h;
+    Fnv1a h;
     h.value(width);
     h.value(height);
     h.value(d->CmdListsCount);

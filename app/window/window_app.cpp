@@ -17,6 +17,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "headless/headless_runner.h"
+#include "io/file_listing.h"
 #include "io/file_watcher.h"
 #include "io/png_writer.h"
 #include "io/resource_paths.h"
@@ -44,24 +45,6 @@ std::string imguiIniPath() {
     std::error_code ec;
     fs::create_directories(dir, ec);
     return ec ? std::string() : (dir / "imgui.ini").string();
-}
-
-std::vector<std::string> listFiles(const std::vector<std::string>& dirs, const std::set<std::string>& extensions,
-                                   bool recursive) {
-    std::set<std::string> out;
-    std::error_code ec;
-    for (const std::string& d : dirs) {
-        if (d.empty() || !fs::is_directory(d, ec)) continue;
-        auto add = [&](const fs::directory_entry& e) {
-            if (e.is_regular_file() && extensions.count(e.path().extension().string()))
-                out.insert(e.path().lexically_normal().string());
-        };
-        if (recursive)
-            for (const auto& e : fs::recursive_directory_iterator(d, ec)) add(e);
-        else
-            for (const auto& e : fs::directory_iterator(d, ec)) add(e);
-    }
-    return {out.begin(), out.end()};
 }
 
 std::string timestampedName() {

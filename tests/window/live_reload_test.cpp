@@ -189,8 +189,7 @@ TEST(LiveReload, ABurstOfSavesEndsOnTheLast) {
     settle(0.5);
     EXPECT_TRUE(near(centre(w), {1.0f, 0.5f, 0.0f}));
     std::string log = w.readLog().substr(before.size());
-    int reloads = 0;
-    for (size_t at = 0; (at = log.find("reload: " + p.include, at)) != std::string::npos; ++at) ++reloads;
+    const int reloads = countOccurrences(log, "reload: " + p.include);
     EXPECT_GE(reloads, 1);
     EXPECT_LE(reloads, 5) << "a burst should be one reload (or a few), not one per save:\n" << log;
     EXPECT_EQ(w.close(), 0);
@@ -234,8 +233,7 @@ TEST(LiveReload, SoakThroughTheWindowKeepsMemoryFlat) {
     // 200 reloads through the watcher, the renderer and the UI: within 8 MiB.
     EXPECT_LT(after - warm, 8192) << "RSS grew from " << warm << " to " << after << " KiB";
     std::string log = w.readLog();
-    int reloads = 0;
-    for (size_t at = 0; (at = log.find("reload: " + p.include, at)) != std::string::npos; ++at) ++reloads;
+    const int reloads = countOccurrences(log, "reload: " + p.include);
     EXPECT_GE(reloads, 200) << "each spaced save should reload";
     EXPECT_EQ(w.close(), 0);
 }
