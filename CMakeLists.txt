@@ -30,14 +30,19 @@ target_include_directories(sp_core PUBLIC app)
 add_library(sp_scene STATIC app/scene/scene.cpp app/scene/preset.cpp)
 target_link_libraries(sp_scene PUBLIC sp_core PRIVATE PkgConfig::TOMLPP)
 
-add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp)
+add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp
+  app/geometry/tangent_space.cpp)
 target_link_libraries(sp_geometry PUBLIC sp_core glm::glm)
+
+# Images made in code (checker, uv_grid, bricks, noise, the gradient sky).
+add_library(sp_texture STATIC app/texture/procedural_textures.cpp)
+target_link_libraries(sp_texture PUBLIC sp_core glm::glm)
 
 add_library(sp_io STATIC
   app/io/glsl_include.cpp app/io/model_loader.cpp app/io/mesh_source.cpp
   app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
-  app/io/file_listing.cpp)
-target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry Threads::Threads PRIVATE assimp::assimp ${STB_LIBRARY})
+  app/io/file_listing.cpp app/io/image_loader.cpp)
+target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE assimp::assimp ${STB_LIBRARY})
 target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
 # Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.
 target_compile_definitions(sp_io PRIVATE SP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -47,8 +52,8 @@ target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
 
 add_library(sp_render STATIC
   app/render/transforms.cpp app/render/gpu_mesh.cpp app/render/program_cache.cpp
-  app/render/offscreen_target.cpp app/render/renderer.cpp)
-target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io)
+  app/render/offscreen_target.cpp app/render/renderer.cpp app/render/texture_set.cpp app/render/skybox.cpp)
+target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
 
 add_library(sp_platform STATIC app/platform/egl_context.cpp)
 target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY)

@@ -1,20 +1,26 @@
 #version 330 core
-// Flat shading: the triangle's one colour; toon and fog per fragment.
+// Flat shading: the triangle's one lighting, times this fragment's texture
+// colour and specular map; toon and fog per fragment.
 #include "lighting.glsl"
+#include "textures.glsl"
 #include "surface.glsl"
 
 in vec3 g_world_position;
 in vec2 g_uv;
+in vec3 g_tangent;
 flat in vec3 g_normal;
-flat in vec3 g_lit_color;
+flat in vec3 g_ambient_diffuse;
+flat in vec3 g_specular;
 
 layout(location = 0) out vec4 FragColor;
 
 void main()
 {
 #if DEBUG_VIEW != 0
-    FragColor = vec4(debugColor(g_normal, g_uv, g_world_position), 1.0);
+    FragColor = vec4(debugColor(g_normal, g_uv, g_world_position, normalize(g_tangent)), 1.0);
 #else
-    FragColor = vec4(finishColor(g_lit_color, g_world_position), 1.0);
+    vec3 c = surfaceColor(g_uv, g_ambient_diffuse) + specularScale(g_uv) * g_specular;
+    c = environment(c, g_normal, g_world_position);
+    FragColor = vec4(finishColor(c, g_world_position), 1.0);
 #endif
 }

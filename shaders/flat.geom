@@ -1,6 +1,7 @@
 #version 330 core
 // Flat shading: one colour per triangle, lit once at its centroid with its
-// geometric normal n = normalize((p1 - p0) x (p2 - p0)).
+// geometric normal n = normalize((p1 - p0) x (p2 - p0)). The texture colour
+// and specular map still vary per fragment (lighting.glsl's split terms).
 #include "lighting.glsl"
 
 layout(triangles) in;
@@ -10,13 +11,16 @@ in vec3 v_world_position[];
 in vec3 v_normal[];
 in vec2 v_uv[];
 in vec3 v_color[];
+in vec3 v_tangent[];
 
 uniform vec3 material_color;  // C_o
 
 out vec3 g_world_position;
 out vec2 g_uv;
+out vec3 g_tangent;
 flat out vec3 g_normal;
-flat out vec3 g_lit_color;
+flat out vec3 g_ambient_diffuse;  // already times the material or vertex colour
+flat out vec3 g_specular;
 
 void main()
 {
@@ -31,12 +35,14 @@ void main()
 #else
     vec3 c_o = material_color;
 #endif
-    vec3 lit = phongIllumination(center, n, c_o);
+    LightTerms lit = phongTerms(center, n, material_specular);
     for (int i = 0; i < 3; ++i) {
         g_world_position = v_world_position[i];
         g_uv = v_uv[i];
+        g_tangent = v_tangent[i];
         g_normal = n;
-        g_lit_color = lit;
+        g_ambient_diffuse = lit.ambient_diffuse * c_o;
+        g_specular = lit.specular;
         gl_Position = gl_in[i].gl_Position;
         EmitVertex();
     }

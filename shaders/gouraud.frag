@@ -1,20 +1,26 @@
 #version 330 core
-// Gouraud shading: the interpolated per-vertex colour; toon and fog per fragment.
+// Gouraud shading: the interpolated per-vertex terms, times the texture
+// colour and specular map of this fragment; toon and fog per fragment.
 #include "lighting.glsl"
+#include "textures.glsl"
 #include "surface.glsl"
 
 in vec3 v_world_position;
 in vec3 v_normal;
 in vec2 v_uv;
-in vec3 v_lit_color;
+in vec3 v_tangent;
+in vec3 v_ambient_diffuse;
+in vec3 v_specular;
 
 layout(location = 0) out vec4 FragColor;
 
 void main()
 {
 #if DEBUG_VIEW != 0
-    FragColor = vec4(debugColor(normalize(v_normal), v_uv, v_world_position), 1.0);
+    FragColor = vec4(debugColor(normalize(v_normal), v_uv, v_world_position, normalize(v_tangent)), 1.0);
 #else
-    FragColor = vec4(finishColor(v_lit_color, v_world_position), 1.0);
+    vec3 c = surfaceColor(v_uv, v_ambient_diffuse) + specularScale(v_uv) * v_specular;
+    c = environment(c, normalize(v_normal), v_world_position);
+    FragColor = vec4(finishColor(c, v_world_position), 1.0);
 #endif
 }

@@ -9,7 +9,8 @@
 //
 // with u_li the unit vector from p to light i, u_ri = reflect(-u_li, n),
 // u_v the unit vector from p to the camera and (x)+ = max(x, 0).
-// Specular does not take the surface colour C_o.
+// Specular does not take the surface colour C_o. With a diffuse texture,
+// C_o = texture colour x material colour; a specular map scales alpha_s.
 //
 // Linear distance attenuation, when d_att > 0:
 //   C_li <- (1 - min(|p - p_li| / d_att, 1)) C_li
@@ -26,11 +27,21 @@ uniform vec3 light_color[NUM_LIGHTS];                 // C_li
 uniform float light_attenuation_distance[NUM_LIGHTS]; // d_att; 0 = none
 #endif
 
-// p: world position, n: unit normal, c_o: surface colour.
-vec3 phongIllumination(vec3 p, vec3 n, vec3 c_o)
+// The sum split by what multiplies it: C = ambient_diffuse * C_o + specular.
+// Flat and Gouraud shading light at vertices or centroids and bring in the
+// texture colour per fragment, which this split makes exact.
+struct LightTerms {
+    vec3 ambient_diffuse;  // sum_i (alpha_a + alpha_d (n . u_li)+) C_li
+    vec3 specular;         // sum_i alpha_s (u_ri . u_v)+^s_exp C_li
+};
+
+// p: world position, n: unit normal, alpha_s: the specular coefficient.
+LightTerms phongTerms(vec3 p, vec3 n, float alpha_s)
 {
     vec3 u_v = normalize(camera_position - p);
-    vec3 c = vec3(0.0);
+    LightTerms t;
+    t.ambient_diffuse = vec3(0.0);
+    t.specular = vec3(0.0);
 #if NUM_LIGHTS > 0
     for (int i = 0; i < NUM_LIGHTS; ++i) {
         vec3 to_light = light_position[i] - p;
@@ -40,10 +51,16 @@ vec3 phongIllumination(vec3 p, vec3 n, vec3 c_o)
         if (d_att > 0.0)
             c_l *= 1.0 - min(length(to_light) / d_att, 1.0);
         vec3 u_r = reflect(-u_l, n);
-        c += material_ambient * c_l * c_o
-           + material_diffuse * max(dot(n, u_l), 0.0) * c_l * c_o
-           + material_specular * pow(max(dot(u_r, u_v), 0.0), material_shininess) * c_l;
+        t.ambient_diffuse += (material_ambient + material_diffuse * max(dot(n, u_l), 0.0)) * c_l;
+        t.specular += alpha_s * pow(max(dot(u_r, u_v), 0.0), material_shininess) * c_l;
     }
 #endif
-    return c;
+    return t;
+}
+
+// p: world position, n: unit normal, c_o: surface colour.
+vec3 phongIllumination(vec3 p, vec3 n, vec3 c_o)
+{
+    LightTerms t = phongTerms(p, n, material_specular);
+    return t.ambient_diffuse * c_o + t.specular;
 }

@@ -1,12 +1,17 @@
 #version 330 core
 // Phong shading: the normal is interpolated, the lighting is per fragment.
+// With textures: parallax moves the texture coordinates, the normal map
+// replaces the normal, the diffuse map gives C_o, the specular map scales alpha_s.
 #include "lighting.glsl"
+#include "textures.glsl"
 #include "surface.glsl"
 
 in vec3 v_world_position;
 in vec3 v_normal;
 in vec2 v_uv;
 in vec3 v_color;
+in vec3 v_tangent;
+in float v_handedness;
 
 uniform vec3 material_color;  // C_o
 
@@ -15,14 +20,25 @@ layout(location = 0) out vec4 FragColor;
 void main()
 {
     vec3 n = normalize(v_normal);  // interpolation shortens normals
+    vec2 uv = v_uv;
+    mat3 tbn = tangentFrame(n, normalize(v_tangent), v_handedness >= 0.0 ? 1.0 : -1.0);
+#if PARALLAX_MODE != 0
+    // TBN is orthonormal: its transpose takes world vectors into tangent space.
+    uv = parallaxUv(uv, normalize(transpose(tbn) * (camera_position - v_world_position)));
+#endif
+#if NORMAL_MAPPING
+    n = mappedNormal(uv, tbn);
+#endif
 #if DEBUG_VIEW != 0
-    FragColor = vec4(debugColor(n, v_uv, v_world_position), 1.0);
+    FragColor = vec4(debugColor(n, uv, v_world_position, tbn[0]), 1.0);
 #else
 #if USE_VERTEX_COLOR
-    vec3 c_o = v_color;
+    vec3 c_o = surfaceColor(uv, v_color);
 #else
-    vec3 c_o = material_color;
+    vec3 c_o = surfaceColor(uv, material_color);
 #endif
-    FragColor = vec4(finishColor(phongIllumination(v_world_position, n, c_o), v_world_position), 1.0);
+    LightTerms lit = phongTerms(v_world_position, n, material_specular * specularScale(uv));
+    vec3 c = environment(lit.ambient_diffuse * c_o + lit.specular, n, v_world_position);
+    FragColor = vec4(finishColor(c, v_world_position), 1.0);
 #endif
 }

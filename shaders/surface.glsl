@@ -1,6 +1,6 @@
 // What happens to a lit colour after lighting, and the debug views.
 // Specialized by TOON_LEVELS (0 = off), FOG_ENABLED (0/1) and DEBUG_VIEW
-// (0 shaded, 1 normals, 2 depth, 3 uv).
+// (0 shaded, 1 normals, 2 depth, 3 uv, 4 mip_levels, 5 tangents).
 
 uniform mat4 view;
 uniform float camera_near;
@@ -34,8 +34,26 @@ vec3 finishColor(vec3 lit, vec3 p)
     return fog(toon(lit), p);
 }
 
-// The debug views replace the shaded colour.
-vec3 debugColor(vec3 n, vec2 uv, vec3 p)
+#if DEBUG_VIEW == 3
+uniform ivec2 texture_wrap;        // wrap_s, wrap_t: 0 repeat, 1 mirrored, 2 clamp to edge, 3 clamp to border
+uniform vec4 texture_border_color;
+
+// A texture coordinate as the wrap mode folds it into [0, 1] (GL 4.6 section 8.14.2).
+float wrapCoordinate(float x, int mode)
+{
+    if (mode == 0) return x - floor(x);
+    if (mode == 1) { float m = mod(x, 2.0); return m > 1.0 ? 2.0 - m : m; }
+    return clamp(x, 0.0, 1.0);
+}
+#elif DEBUG_VIEW == 4
+// Every level of this texture is one colour (texture/procedural_textures.h), and it is
+// sampled with the scene's sampler: the colour shows which level the filter reads.
+uniform sampler2D mip_level_map;
+#endif
+
+// The debug views replace the shaded colour. n: unit normal, uv: the texture
+// coordinates (after uv_scale and uv_offset), p: world position, t: unit tangent.
+vec3 debugColor(vec3 n, vec2 uv, vec3 p, vec3 t)
 {
 #if DEBUG_VIEW == 1
     return 0.5 * n + 0.5;                         // world-space normal as colour
@@ -43,7 +61,13 @@ vec3 debugColor(vec3 n, vec2 uv, vec3 p)
     float z = -(view * vec4(p, 1.0)).z;           // linear eye-space depth
     return vec3(1.0 - clamp((z - camera_near) / (camera_far - camera_near), 0.0, 1.0));
 #elif DEBUG_VIEW == 3
-    return vec3(uv, 0.0);
+    bool border = texture_wrap.x == 3 && (uv.x < 0.0 || uv.x > 1.0) || texture_wrap.y == 3 && (uv.y < 0.0 || uv.y > 1.0);
+    if (border) return texture_border_color.rgb;
+    return vec3(wrapCoordinate(uv.x, texture_wrap.x), wrapCoordinate(uv.y, texture_wrap.y), 0.0);
+#elif DEBUG_VIEW == 4
+    return texture(mip_level_map, uv).rgb;
+#elif DEBUG_VIEW == 5
+    return 0.5 * t + 0.5;                         // world-space tangent as colour
 #else
     return vec3(0.0);
 #endif

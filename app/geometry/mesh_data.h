@@ -1,6 +1,6 @@
 // A mesh on the CPU: what the built-ins generate and the model loader reads,
 // before it is uploaded (render/gpu_mesh.h). Attribute locations on the GPU:
-// 0 position, 1 normal, 2 uv, 4 colour (3 is kept for tangents).
+// 0 position, 1 normal, 2 uv, 3 tangent (xyz, w = handedness), 4 colour.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +15,7 @@ struct Vertex {
     glm::vec3 normal{0.0f, 0.0f, 1.0f};
     glm::vec2 uv{0.0f};
     glm::vec3 color{1.0f};
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // geometry/tangent_space.h
 };
 
 struct MeshData {

@@ -48,4 +48,17 @@ Texture makeTexture2D(std::string_view name) {
                          [](GLuint id) { glBindTexture(GL_TEXTURE_2D, id); }, GL_TEXTURE, name);
 }
 
+Texture makeTextureCube(std::string_view name) {
+    return make<Texture>([](GLuint* id) { glGenTextures(1, id); },
+                         [](GLuint id) { glBindTexture(GL_TEXTURE_CUBE_MAP, id); }, GL_TEXTURE, name);
+}
+
+Sampler makeSampler(std::string_view name) {
+    // A sampler becomes an object when generated; it is never bound to a target.
+    GLuint id = 0;
+    glGenSamplers(1, &id);
+    label(GL_SAMPLER, id, name);
+    return Sampler(id);
+}
+
 }  // namespace sp::gl

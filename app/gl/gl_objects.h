@@ -45,6 +45,7 @@ inline void deleteRenderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
 inline void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
 inline void deleteShader(GLuint id) { glDeleteShader(id); }
 inline void deleteProgram(GLuint id) { glDeleteProgram(id); }
+inline void deleteSampler(GLuint id) { glDeleteSamplers(1, &id); }
 }  // namespace detail
 
 using Buffer = Handle<detail::deleteBuffer>;
@@ -54,6 +55,7 @@ using Renderbuffer = Handle<detail::deleteRenderbuffer>;
 using Texture = Handle<detail::deleteTexture>;
 using Shader = Handle<detail::deleteShader>;
 using Program = Handle<detail::deleteProgram>;
+using Sampler = Handle<detail::deleteSampler>;
 
 // Factories: the only places that call glGen* / glCreate*.
 Buffer makeBuffer(std::string_view label);
@@ -61,6 +63,8 @@ VertexArray makeVertexArray(std::string_view label);
 Framebuffer makeFramebuffer(std::string_view label);
 Renderbuffer makeRenderbuffer(std::string_view label);
 Texture makeTexture2D(std::string_view label);
+Texture makeTextureCube(std::string_view label);
+Sampler makeSampler(std::string_view label);
 
 // Names an object in GL debug output, where the driver supports labels.
 void label(GLenum kind, GLuint id, std::string_view name);

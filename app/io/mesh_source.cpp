@@ -3,7 +3,9 @@
 #include <filesystem>
 
 #include "geometry/builtin_meshes.h"
+#include "geometry/tangent_space.h"
 #include "io/model_loader.h"
+#include "io/resource_paths.h"
 
 namespace sp {
 
@@ -12,15 +14,7 @@ namespace fs = std::filesystem;
 std::string resolveMeshPath(const std::string& source, const std::string& preset_dir,
                             const std::string& assets_dir) {
     if (isBuiltinMesh(source)) return {};
-    std::error_code ec;
-    fs::path p(source);
-    if (p.is_absolute()) return fs::exists(p, ec) ? p.string() : std::string();
-    for (const std::string& dir : {preset_dir, assets_dir}) {
-        if (dir.empty()) continue;
-        fs::path candidate = fs::path(dir) / p;
-        if (fs::exists(candidate, ec)) return candidate.lexically_normal().string();
-    }
-    return {};
+    return resolveAssetPath(source, preset_dir, assets_dir);
 }
 
 MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
@@ -40,6 +34,8 @@ MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_d
         mesh = std::move(model.mesh);
     }
     if (effectiveFit(settings)) fitToUnitSphere(mesh);
+    // Built-ins and imported models alike: normal and parallax mapping need them.
+    computeTangents(mesh);
     return mesh;
 }
 

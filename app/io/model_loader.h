@@ -8,14 +8,9 @@
 #include <vector>
 
 #include "geometry/mesh_data.h"
+#include "io/asset_error.h"
 
 namespace sp {
-
-struct AssetError : std::runtime_error {
-    std::string file;
-    explicit AssetError(const std::string& file_, const std::string& message)
-        : std::runtime_error(file_ + ": " + message), file(file_) {}
-};
 
 struct LoadedModel {
     MeshData mesh;

@@ -45,4 +45,16 @@ ResourceDirs findResourceDirs(const std::string& shader_dir_override) {
                              "; reinstall, or pass --shader-dir");
 }
 
+std::string resolveAssetPath(const std::string& path, const std::string& preset_dir, const std::string& assets_dir) {
+    std::error_code ec;
+    std::filesystem::path p(path);
+    if (p.is_absolute()) return std::filesystem::exists(p, ec) ? p.string() : std::string();
+    for (const std::string& dir : {preset_dir, assets_dir}) {
+        if (dir.empty()) continue;
+        std::filesystem::path candidate = std::filesystem::path(dir) / p;
+        if (std::filesystem::exists(candidate, ec)) return candidate.lexically_normal().string();
+    }
+    return {};
+}
+
 }  // namespace sp

@@ -19,4 +19,9 @@ struct ResourceDirs {
 // Throws std::runtime_error when no folder with shaders/ is found.
 ResourceDirs findResourceDirs(const std::string& shader_dir_override = "");
 
+// The file (or folder) an asset path in a preset names: as given when
+// absolute, else relative to the preset's folder, then to assets/. "" when
+// it exists in none of them.
+std::string resolveAssetPath(const std::string& path, const std::string& preset_dir, const std::string& assets_dir);
+
 }  // namespace sp

@@ -31,6 +31,7 @@ GpuMesh::GpuMesh(const MeshData& mesh)
     attrib(0, 3, offsetof(Vertex, position));
     attrib(1, 3, offsetof(Vertex, normal));
     attrib(2, 2, offsetof(Vertex, uv));
+    attrib(3, 4, offsetof(Vertex, tangent));
     attrib(4, 3, offsetof(Vertex, color));
     glBindVertexArray(0);
 }

@@ -1,6 +1,7 @@
 // A mesh on the GPU: one interleaved vertex buffer, one index buffer with the
 // triangles, then the line and point indices, and the vertex array that
-// binds them to attribute locations 0 position, 1 normal, 2 uv, 4 colour.
+// binds them to attribute locations 0 position, 1 normal, 2 uv, 3 tangent,
+// 4 colour.
 #pragma once
 
 #include "geometry/mesh_data.h"

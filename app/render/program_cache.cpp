@@ -15,17 +15,30 @@ std::vector<std::string> ProgramVariant::defines() const {
         "#define TOON_LEVELS " + std::to_string(toon_levels),
         "#define FOG_ENABLED " + std::to_string(fog ? 1 : 0),
         "#define DEBUG_VIEW " + std::to_string(static_cast<int>(debug)),
+        "#define HAS_DIFFUSE_MAP " + std::to_string(diffuse_map ? 1 : 0),
+        "#define HAS_SPECULAR_MAP " + std::to_string(specular_map ? 1 : 0),
+        "#define NORMAL_MAPPING " + std::to_string(normal_mapping ? 1 : 0),
+        "#define PARALLAX_MODE " + std::to_string(static_cast<int>(parallax)),
+        "#define PARALLAX_STEPS " + std::to_string(parallax_steps),
+        "#define ENVIRONMENT " + std::to_string(environment),
     };
 }
 
 std::string ProgramVariant::name() const {
-    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom"};
+    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox"};
     std::string n = kinds[static_cast<int>(kind)];
+    if (kind == ProgramKind::Skybox) return n;
     if (kind == ProgramKind::Custom)
         n += " " + fs::path(vertex_path).filename().string() + " + " + fs::path(fragment_path).filename().string();
     return n + " (lights " + std::to_string(num_lights) + (vertex_color ? ", vertex colour" : "") +
            (toon_levels ? ", toon " + std::to_string(toon_levels) : "") + (fog ? ", fog" : "") +
-           (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") + ")";
+           (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") +
+           (diffuse_map ? ", diffuse map" : "") + (specular_map ? ", specular map" : "") +
+           (normal_mapping ? ", normal map" : "") +
+           (parallax != ParallaxMode::Off ? std::string(", parallax ") + toString(parallax) +
+                                                (parallax_steps ? " " + std::to_string(parallax_steps) : "")
+                                          : "") +
+           (environment ? ", environment" : "") + ")";
 }
 
 std::string ProgramVariant::key() const {
@@ -34,7 +47,7 @@ std::string ProgramVariant::key() const {
     return k;
 }
 
-ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir) {
+ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, const BoundTextures& bound) {
     ProgramVariant v;
     switch (scene.shading.model) {
         case ShadingModel::Flat: v.kind = ProgramKind::Flat; break;
@@ -56,6 +69,13 @@ ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir) {
     v.toon_levels = scene.shading.toon_levels;
     v.fog = scene.fog.enabled;
     v.debug = scene.debug.view;
+    v.diffuse_map = bound.diffuse;
+    v.specular_map = bound.specular;
+    const bool per_fragment = v.kind == ProgramKind::Phong || v.kind == ProgramKind::Custom;
+    v.normal_mapping = per_fragment && scene.normal_map.enabled && bound.normal;
+    if (per_fragment && bound.height) v.parallax = scene.parallax.mode;
+    if (v.parallax == ParallaxMode::Steep || v.parallax == ParallaxMode::Occlusion) v.parallax_steps = scene.parallax.steps;
+    if (scene.environment.reflect > 0.0f) v.environment = bound.skybox ? 2 : 1;
     return v;
 }
 
@@ -64,7 +84,9 @@ bool isRendererUniform(const std::string& name) {
         "model", "view", "projection", "normal_matrix", "camera_position", "camera_near", "camera_far",
         "material_color", "material_ambient", "material_diffuse", "material_specular", "material_shininess",
         "fog_color", "fog_distance", "time", "resolution", "light_position", "light_color",
-        "light_attenuation_distance"};
+        "light_attenuation_distance", "model_handedness", "uv_scale", "uv_offset", "diffuse_map", "normal_map",
+        "height_map", "specular_map", "environment_map", "mip_level_map", "normal_strength", "parallax_height_scale",
+        "environment_color", "environment_reflect", "texture_wrap", "texture_border_color", "background_color"};
     return kNames.count(name) > 0;
 }
 
@@ -123,6 +145,8 @@ std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(const Progr
             return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_FRAGMENT_SHADER, in("unlit.frag")}};
         case ProgramKind::Custom:
             return {{GL_VERTEX_SHADER, v.vertex_path}, {GL_FRAGMENT_SHADER, v.fragment_path}};
+        case ProgramKind::Skybox:
+            return {{GL_VERTEX_SHADER, in("skybox.vert")}, {GL_FRAGMENT_SHADER, in("skybox.frag")}};
     }
     return {};
 }

@@ -3,7 +3,9 @@
 //
 // On llvmpipe every shader instruction is CPU time, so rather than branch on
 // uniforms each program is compiled for one combination of: shading model,
-// number of enabled lights, vertex colours, toon levels, fog, debug view.
+// number of enabled lights, vertex colours, toon levels, fog, debug view,
+// which texture maps are bound, normal mapping, parallax mode and steps,
+// environment reflection.
 // A rebuild that fails keeps the last good program in use and reports why.
 #pragma once
 
@@ -19,7 +21,7 @@
 
 namespace sp {
 
-enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom };
+enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom, Skybox };
 
 struct ProgramVariant {
     ProgramKind kind = ProgramKind::Phong;
@@ -28,6 +30,12 @@ struct ProgramVariant {
     int toon_levels = 0;
     bool fog = false;
     DebugView debug = DebugView::Shaded;
+    bool diffuse_map = false;
+    bool specular_map = false;
+    bool normal_mapping = false;
+    ParallaxMode parallax = ParallaxMode::Off;
+    int parallax_steps = 0;   // steep and occlusion only
+    int environment = 0;      // 0 none, 1 background colour, 2 skybox
     std::string vertex_path, fragment_path;  // Custom only, resolved
 
     std::vector<std::string> defines() const;  // "#define NUM_LIGHTS 2", ...
@@ -35,9 +43,16 @@ struct ProgramVariant {
     std::string name() const;                  // for labels and messages
 };
 
+// What the scene has bound, beyond the Scene itself: which texture slots
+// hold a texture and whether a skybox is loaded.
+struct BoundTextures {
+    bool diffuse = false, normal = false, height = false, specular = false, skybox = false;
+};
+
 // The variant that draws `scene`'s triangles; custom shader paths are taken
-// relative to `preset_dir`.
-ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir);
+// relative to `preset_dir`. Normal mapping and parallax need per-fragment
+// lighting: they are on for the Phong and custom models only.
+ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, const BoundTextures& bound = {});
 
 // An active uniform of a custom program that the renderer does not set: the
 // UI shows a widget for it. Range and default come from an annotation on its

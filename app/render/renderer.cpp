@@ -10,6 +10,14 @@
 
 namespace sp {
 
+namespace {
+ProgramVariant skyboxVariant() {
+    ProgramVariant v;
+    v.kind = ProgramKind::Skybox;
+    return v;
+}
+}  // namespace
+
 Renderer::Renderer(ResourcePaths paths) : paths_(std::move(paths)), programs_(paths_.shader_dir) {}
 
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
@@ -26,8 +34,25 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             report.asset_errors.push_back(e.what());
         }
     }
-    ProgramVariant variant = variantFor(scene, preset_dir);
+    textures_.prepare(scene, preset_dir, paths_.assets_dir, report.asset_errors, report.warnings);
+    skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
+    BoundTextures bound{textures_.slot(TextureRole::Diffuse) != nullptr, textures_.slot(TextureRole::Normal) != nullptr,
+                        textures_.slot(TextureRole::Height) != nullptr, textures_.slot(TextureRole::Specular) != nullptr,
+                        skybox_.ready()};
+    const bool per_fragment = scene.shading.model == ShadingModel::Phong || scene.shading.model == ShadingModel::Custom;
+    if (scene.normal_map.enabled && !bound.normal)
+        report.warnings.push_back("warning: normal_map.enabled = true, but texture.normal is empty: no normal map to apply");
+    if (scene.parallax.mode != ParallaxMode::Off && !bound.height)
+        report.warnings.push_back("warning: parallax.mode = \"" + std::string(toString(scene.parallax.mode)) +
+                                  "\", but texture.height is empty: parallax needs a height map");
+    if (!per_fragment && ((scene.normal_map.enabled && bound.normal) || (scene.parallax.mode != ParallaxMode::Off && bound.height)))
+        report.warnings.push_back(std::string("warning: normal mapping and parallax work per fragment; shading.model = \"") +
+                                  toString(scene.shading.model) + "\" lights per " +
+                                  (scene.shading.model == ShadingModel::Flat ? "triangle" : "vertex") +
+                                  " and ignores them (use \"phong\")");
+    ProgramVariant variant = variantFor(scene, preset_dir, bound);
     if (programs_.get(variant, &report.shader_errors)) variant_ = variant;
+    if (skybox_.ready()) programs_.get(skyboxVariant(), &report.shader_errors);
     if (mesh_ && mesh_->hasLinesOrPoints()) {
         ProgramVariant unlit = variant;
         unlit.kind = ProgramKind::Unlit;
@@ -61,6 +86,25 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Fra
     f1("fog_distance", scene.fog.distance);
     f1("time", float(frame.time_seconds));
     glUniform2f(p.location("resolution"), float(frame.width), float(frame.height));
+    f1("model_handedness", glm::determinant(glm::mat3(model)) < 0.0f ? -1.0f : 1.0f);
+
+    // Textures: units as in render/texture_set.h.
+    const TextureSettings& ts = scene.texture;
+    glUniform2fv(p.location("uv_scale"), 1, ts.uv_scale.data());
+    glUniform2fv(p.location("uv_offset"), 1, ts.uv_offset.data());
+    glUniform1i(p.location("diffuse_map"), kUnitDiffuse);
+    glUniform1i(p.location("normal_map"), kUnitNormal);
+    glUniform1i(p.location("height_map"), kUnitHeight);
+    glUniform1i(p.location("specular_map"), kUnitSpecular);
+    glUniform1i(p.location("environment_map"), kUnitEnvironment);
+    glUniform1i(p.location("mip_level_map"), kUnitMipLevels);
+    f1("normal_strength", scene.normal_map.strength);
+    f1("parallax_height_scale", scene.parallax.height_scale);
+    vec3("environment_color", scene.background.color);
+    vec3("background_color", scene.background.color);
+    f1("environment_reflect", scene.environment.reflect);
+    glUniform2i(p.location("texture_wrap"), int(ts.wrap_s), int(ts.wrap_t));
+    glUniform4fv(p.location("texture_border_color"), 1, ts.border_color.data());
 
     // A custom program's own uniforms: the scene's [uniforms] value, else the annotation's default.
     for (const CustomUniform& u : p.custom_uniforms) {
@@ -108,6 +152,21 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     // program that does not exist, and we keep drawing with the old one.
     const CachedProgram* program = programs_.get(variant_.value());
     if (!program) return;
+    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
+    if (skybox_.ready()) {
+        if (const CachedProgram* sky = programs_.get(skyboxVariant())) {
+            // The sky is directions, not places: a perspective view of them even for an orthographic camera.
+            CameraSettings cam = scene.camera;
+            cam.projection = Projection::Perspective;
+            skybox_.draw(*sky, viewMatrix(scene.camera), projectionMatrix(cam, aspect));
+        }
+    }
+    textures_.bind(scene.texture);
+    if (skybox_.ready()) {
+        glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, skybox_.cubeMap());
+        glActiveTexture(GL_TEXTURE0);
+    }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (scene.shading.cull_backfaces) {
@@ -136,10 +195,16 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glUseProgram(0);
     glBindVertexArray(0);
+    textures_.unbind();
+    glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    glActiveTexture(GL_TEXTURE0);
 }
 
 bool Renderer::reloadChanged(const std::set<std::string>& files) {
     bool any = programs_.rebuildUsing(files) > 0;
+    any |= textures_.reloadChanged(files);
+    any |= skybox_.reloadChanged(files);
     if (!mesh_path_.empty() && files.count(mesh_path_)) {
         mesh_key_.reset();
         any = true;
@@ -149,11 +214,15 @@ bool Renderer::reloadChanged(const std::set<std::string>& files) {
 
 void Renderer::reloadAll() {
     programs_.rebuildAll();
+    textures_.reloadAll();
+    skybox_.reloadAll();
     mesh_key_.reset();
 }
 
 std::set<std::string> Renderer::watchedFiles() const {
     std::set<std::string> files = programs_.files();
+    for (const std::string& f : textures_.files()) files.insert(f);
+    for (const std::string& f : skybox_.files()) files.insert(f);
     if (!mesh_path_.empty()) files.insert(mesh_path_);
     return files;
 }

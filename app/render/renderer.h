@@ -15,6 +15,8 @@
 #include "gl/shader_program.h"
 #include "render/gpu_mesh.h"
 #include "render/program_cache.h"
+#include "render/skybox.h"
+#include "render/texture_set.h"
 #include "scene/scene.h"
 
 namespace sp {
@@ -70,6 +72,8 @@ public:
     // The custom program's own uniforms, for the UI; empty for built-in models.
     std::vector<CustomUniform> customUniforms();
     uint64_t programBuilds() const { return programs_.builds(); }
+    // The loaded textures, for the UI's previews and the driver's limits.
+    const TextureSet& textures() const { return textures_; }
 
 private:
     struct MeshKey {
@@ -82,6 +86,8 @@ private:
 
     ResourcePaths paths_;
     ProgramCache programs_;
+    TextureSet textures_;
+    Skybox skybox_;
     std::unique_ptr<GpuMesh> mesh_;
     std::optional<MeshKey> mesh_key_;
     std::optional<ProgramVariant> variant_;  // last good one

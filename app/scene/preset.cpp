@@ -242,7 +242,26 @@ const std::pair<const char*, ShadingModel> kShadingModels[] = {
 const std::pair<const char*, DebugView> kDebugViews[] = {{"shaded", DebugView::Shaded},
                                                          {"normals", DebugView::Normals},
                                                          {"depth", DebugView::Depth},
-                                                         {"uv", DebugView::Uv}};
+                                                         {"uv", DebugView::Uv},
+                                                         {"mip_levels", DebugView::MipLevels},
+                                                         {"tangents", DebugView::Tangents}};
+const std::pair<const char*, TextureFilter> kMagFilters[] = {{"nearest", TextureFilter::Nearest},
+                                                             {"linear", TextureFilter::Linear}};
+const std::pair<const char*, TextureFilter> kMinFilters[] = {
+    {"nearest", TextureFilter::Nearest},
+    {"linear", TextureFilter::Linear},
+    {"nearest_mipmap_nearest", TextureFilter::NearestMipmapNearest},
+    {"linear_mipmap_nearest", TextureFilter::LinearMipmapNearest},
+    {"nearest_mipmap_linear", TextureFilter::NearestMipmapLinear},
+    {"linear_mipmap_linear", TextureFilter::LinearMipmapLinear}};
+const std::pair<const char*, WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat},
+                                                       {"mirrored_repeat", WrapMode::MirroredRepeat},
+                                                       {"clamp_to_edge", WrapMode::ClampToEdge},
+                                                       {"clamp_to_border", WrapMode::ClampToBorder}};
+const std::pair<const char*, ParallaxMode> kParallaxModes[] = {{"off", ParallaxMode::Off},
+                                                               {"offset", ParallaxMode::Offset},
+                                                               {"steep", ParallaxMode::Steep},
+                                                               {"occlusion", ParallaxMode::Occlusion}};
 
 float length3(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
@@ -353,6 +372,43 @@ void readFog(TableReader& r, FogSettings& f) {
     r.finish();
 }
 
+void readTexture(TableReader& r, TextureSettings& t) {
+    r.read("diffuse", t.diffuse);
+    r.read("normal", t.normal);
+    r.read("height", t.height);
+    r.read("specular", t.specular);
+    r.readEnum("mag_filter", t.mag_filter, kMagFilters);
+    r.readEnum("min_filter", t.min_filter, kMinFilters);
+    r.read("mipmaps", t.mipmaps);
+    r.read("lod_bias", t.lod_bias, Range{-16.0, 16.0});
+    r.read("min_lod", t.min_lod, Range{-1000.0, 1000.0});
+    r.read("max_lod", t.max_lod, Range{-1000.0, 1000.0});
+    if (t.max_lod < t.min_lod)
+        r.fail(r.get("max_lod"), "max_lod", "must not be below min_lod (" + formatNumber(t.min_lod) + ")");
+    // Drivers offer at most 16; the renderer clamps to this one's maximum and says so.
+    r.read("anisotropy", t.anisotropy, Range{1.0, 16.0});
+    r.readEnum("wrap_s", t.wrap_s, kWrapModes);
+    r.readEnum("wrap_t", t.wrap_t, kWrapModes);
+    // RGB or RGBA; RGB is opaque.
+    if (auto n = r.get("border_color"); n && n->as_array() && n->as_array()->size() == 3) {
+        Vec3 rgb{};
+        r.read("border_color", rgb, kUnit);
+        t.border_color = {rgb[0], rgb[1], rgb[2], 1.0f};
+    } else {
+        r.read("border_color", t.border_color, kUnit);
+    }
+    r.read("uv_scale", t.uv_scale, Range{-1e4, 1e4});
+    r.read("uv_offset", t.uv_offset, Range{-1e4, 1e4});
+    r.finish();
+}
+
+void readParallax(TableReader& r, ParallaxSettings& p) {
+    r.readEnum("mode", p.mode, kParallaxModes);
+    r.read("steps", p.steps, Range{1, 256});
+    r.read("height_scale", p.height_scale, Range{0.0, 1.0});
+    r.finish();
+}
+
 void readOutput(TableReader& r, OutputSettings& o) {
     r.read("width", o.width, Range{1, 16384});
     r.read("height", o.height, Range{1, 16384});
@@ -388,6 +444,21 @@ Scene readScene(const Context& ctx, const toml::table& root) {
     section("output", [&](TableReader& s) { readOutput(s, scene.output); });
     section("debug", [&](TableReader& s) {
         s.readEnum("view", scene.debug.view, kDebugViews);
+        s.finish();
+    });
+    section("texture", [&](TableReader& s) { readTexture(s, scene.texture); });
+    section("normal_map", [&](TableReader& s) {
+        s.read("enabled", scene.normal_map.enabled);
+        s.read("strength", scene.normal_map.strength, Range{0.0, 10.0});
+        s.finish();
+    });
+    section("parallax", [&](TableReader& s) { readParallax(s, scene.parallax); });
+    section("skybox", [&](TableReader& s) {
+        s.read("source", scene.skybox.source);
+        s.finish();
+    });
+    section("environment", [&](TableReader& s) {
+        s.read("reflect", scene.environment.reflect, kUnit);
         s.finish();
     });
     if (auto t = r.table("uniforms")) {
@@ -610,6 +681,30 @@ std::string savePresetToString(const Scene& s) {
                                       {"height", s.output.height},
                                       {"msaa", s.output.msaa}});
     root.insert("debug", toml::table{{"view", toString(s.debug.view)}});
+    const TextureSettings& t = s.texture;
+    root.insert("texture", toml::table{{"diffuse", t.diffuse},
+                                       {"normal", t.normal},
+                                       {"height", t.height},
+                                       {"specular", t.specular},
+                                       {"mag_filter", toString(t.mag_filter)},
+                                       {"min_filter", toString(t.min_filter)},
+                                       {"mipmaps", t.mipmaps},
+                                       {"lod_bias", num(t.lod_bias)},
+                                       {"min_lod", num(t.min_lod)},
+                                       {"max_lod", num(t.max_lod)},
+                                       {"anisotropy", num(t.anisotropy)},
+                                       {"wrap_s", toString(t.wrap_s)},
+                                       {"wrap_t", toString(t.wrap_t)},
+                                       {"border_color", toArray(t.border_color)},
+                                       {"uv_scale", toArray(t.uv_scale)},
+                                       {"uv_offset", toArray(t.uv_offset)}});
+    root.insert("normal_map", toml::table{{"enabled", s.normal_map.enabled},
+                                          {"strength", num(s.normal_map.strength)}});
+    root.insert("parallax", toml::table{{"mode", toString(s.parallax.mode)},
+                                        {"steps", s.parallax.steps},
+                                        {"height_scale", num(s.parallax.height_scale)}});
+    root.insert("skybox", toml::table{{"source", s.skybox.source}});
+    root.insert("environment", toml::table{{"reflect", num(s.environment.reflect)}});
     if (!s.uniforms.empty()) {
         toml::table uniforms;
         for (const auto& [name, u] : s.uniforms) {

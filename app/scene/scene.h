@@ -14,10 +14,17 @@ namespace sp {
 
 using Vec2 = std::array<float, 2>;
 using Vec3 = std::array<float, 3>;
+using Vec4 = std::array<float, 4>;
 
 enum class Projection { Perspective, Orthographic };
 enum class ShadingModel { Flat, Gouraud, Phong, Custom };
-enum class DebugView { Shaded, Normals, Depth, Uv };
+enum class DebugView { Shaded, Normals, Depth, Uv, MipLevels, Tangents };
+// The GL filter and wrap names, in the order of the preset's strings.
+enum class TextureFilter {
+    Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear
+};
+enum class WrapMode { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
+enum class ParallaxMode { Off, Offset, Steep, Occlusion };
 
 struct CameraSettings {
     Projection projection = Projection::Perspective;
@@ -86,6 +93,47 @@ struct OutputSettings {
     int msaa = 0;  // samples; 0 = off
 };
 
+// [texture]: the images and how they are sampled. A slot holds a built-in
+// name (see isBuiltinTexture), a file path relative to the preset (then to
+// assets/), or "" for none. One sampler state serves every 2D slot.
+struct TextureSettings {
+    std::string diffuse;   // C_o = texture colour x material.color
+    std::string normal;    // tangent-space normal map ([normal_map] enables it)
+    std::string height;    // height map for [parallax], 1 = top
+    std::string specular;  // scales alpha_s
+    TextureFilter mag_filter = TextureFilter::Linear;
+    TextureFilter min_filter = TextureFilter::LinearMipmapLinear;
+    bool mipmaps = true;         // glGenerateMipmap; false: only level 0 exists
+    float lod_bias = 0.0f;
+    float min_lod = -1000.0f;    // GL's defaults: no clamp
+    float max_lod = 1000.0f;
+    float anisotropy = 1.0f;     // 1 = off
+    WrapMode wrap_s = WrapMode::Repeat;
+    WrapMode wrap_t = WrapMode::Repeat;
+    Vec4 border_color{0.0f, 0.0f, 0.0f, 1.0f};
+    Vec2 uv_scale{1.0f, 1.0f};   // uv' = uv * uv_scale + uv_offset
+    Vec2 uv_offset{0.0f, 0.0f};
+};
+
+struct NormalMapSettings {
+    bool enabled = false;
+    float strength = 1.0f;  // scales the tangent-space x and y of the map's normal
+};
+
+struct ParallaxSettings {
+    ParallaxMode mode = ParallaxMode::Off;
+    int steps = 16;              // layers of steep and occlusion parallax
+    float height_scale = 0.05f;  // h * height_scale is the depth in UV units
+};
+
+struct SkyboxSettings {
+    std::string source;  // "" none, "gradient", or a folder with px/nx/py/ny/pz/nz images
+};
+
+struct EnvironmentSettings {
+    float reflect = 0.0f;  // C = (1 - k) C + k sky(reflect(-V, N))
+};
+
 struct DebugSettings {
     DebugView view = DebugView::Shaded;
 };
@@ -112,11 +160,20 @@ struct Scene {
     BackgroundSettings background;
     OutputSettings output;
     DebugSettings debug;
+    TextureSettings texture;
+    NormalMapSettings normal_map;
+    ParallaxSettings parallax;
+    SkyboxSettings skybox;
+    EnvironmentSettings environment;
     std::map<std::string, UniformValue> uniforms;  // custom shaders' own uniforms, by name
 };
 
 // Whether a mesh source names a built-in rather than a file.
 bool isBuiltinMesh(const std::string& source);
+// Whether a texture slot names a built-in (checker, uv_grid, bricks, noise).
+bool isBuiltinTexture(const std::string& source);
+// Whether a min filter reads mip levels.
+bool usesMipmaps(TextureFilter f);
 // The effective `fit`: as given, else true for files and false for built-ins.
 bool effectiveFit(const MeshSettings& mesh);
 
@@ -124,5 +181,8 @@ bool effectiveFit(const MeshSettings& mesh);
 const char* toString(Projection p);
 const char* toString(ShadingModel m);
 const char* toString(DebugView v);
+const char* toString(TextureFilter f);
+const char* toString(WrapMode w);
+const char* toString(ParallaxMode m);
 
 }  // namespace sp

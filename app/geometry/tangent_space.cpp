@@ -1,0 +1,53 @@
+#include "geometry/tangent_space.h"
+
+#include <cmath>
+
+namespace sp {
+
+namespace {
+
+// Any unit vector perpendicular to n: for vertices the UVs say nothing about.
+glm::vec3 anyPerpendicular(const glm::vec3& n) {
+    glm::vec3 axis = std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    return glm::normalize(axis - glm::dot(axis, n) * n);
+}
+
+}  // namespace
+
+void computeTangents(MeshData& mesh) {
+    std::vector<glm::vec3> tan(mesh.vertices.size(), glm::vec3(0.0f));
+    std::vector<glm::vec3> bitan(mesh.vertices.size(), glm::vec3(0.0f));
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+        const Vertex &a = mesh.vertices[i0], &b = mesh.vertices[i1], &c = mesh.vertices[i2];
+        const glm::vec3 e1 = b.position - a.position, e2 = c.position - a.position;
+        const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        if (!(std::fabs(det) > 1e-12f) || !(glm::length(glm::cross(e1, e2)) > 0.0f)) continue;
+        const float r = 1.0f / det;
+        const glm::vec3 T = r * (d2.y * e1 - d1.y * e2);
+        const glm::vec3 B = r * (-d2.x * e1 + d1.x * e2);
+        if (!std::isfinite(T.x + T.y + T.z + B.x + B.y + B.z)) continue;
+        // Summing the unnormalized directions weights each triangle by its area in UV space's inverse:
+        // the usual choice (Lengyel), and what averaging "over adjacent triangles" means here.
+        for (uint32_t i : {i0, i1, i2}) {
+            tan[i] += T;
+            bitan[i] += B;
+        }
+    }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        Vertex& v = mesh.vertices[i];
+        const glm::vec3 n = v.normal;
+        glm::vec3 t = tan[i] - glm::dot(tan[i], n) * n;
+        const float len = glm::length(t);
+        if (!(len > 1e-8f * std::max(glm::length(tan[i]), 1e-30f)) || !(len > 0.0f)) {
+            v.tangent = glm::vec4(anyPerpendicular(n), 1.0f);
+            continue;
+        }
+        t /= len;
+        const float w = glm::dot(glm::cross(n, t), bitan[i]) < 0.0f ? -1.0f : 1.0f;
+        v.tangent = glm::vec4(t, w);
+    }
+}
+
+}  // namespace sp

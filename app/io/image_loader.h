@@ -1,0 +1,30 @@
+// Image files through stb_image: PNG, JPEG, TGA, BMP, GIF (first frame), PSD,
+// PNM and Radiance HDR.
+//
+// Sizes are checked with stbi_info before anything is decoded, so a file
+// whose header claims an absurd size is refused without allocating for it.
+#pragma once
+
+#include <string>
+
+#include "io/asset_error.h"
+#include "texture/image.h"
+
+namespace sp {
+
+// The limits a texture file must satisfy. stb_image's own STBI_MAX_DIMENSIONS
+// (2^24) is fixed when Debian builds libstb, so the program checks its own,
+// smaller ones: no side over 16384 texels (the GL texture limit of llvmpipe
+// and most GPUs), and at most 64 Mi texels (256 MiB as RGBA8).
+inline constexpr int kMaxImageDimension = 16384;
+inline constexpr long long kMaxImageTexels = 64ll * 1024 * 1024;
+
+enum class ImageRows {
+    BottomUp,  // row 0 is the bottom of the picture: 2D textures, (0,0) bottom-left
+    TopDown,   // as stored in the file: cube map faces
+};
+
+// Throws AssetError naming the file: missing, unreadable, corrupt, too large.
+Image loadImageFile(const std::string& path, ImageRows rows = ImageRows::BottomUp);
+
+}  // namespace sp

@@ -1,0 +1,53 @@
+// The skybox: a cube map drawn behind everything, and the environment that
+// [environment] reflect mixes into the surface colour.
+//
+// Sources: "gradient" (built in: texture/procedural_textures.h) or a folder
+// holding px, nx, py, ny, pz, nz images (any format the image loader reads,
+// square and of one size; stored top row first, as cube map files are).
+// It is drawn first, as a full-screen triangle at the far plane with depth
+// writes off, so whatever the scene draws lands in front of it.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/gl_objects.h"
+#include "render/program_cache.h"
+#include "scene/scene.h"
+
+namespace sp {
+
+class Skybox {
+public:
+    Skybox();
+
+    // Loads the cube map when [skybox] source changes; on error the previous
+    // one stays and `errors` says why ("file: message").
+    void prepare(const SkyboxSettings& settings, const std::string& preset_dir, const std::string& assets_dir,
+                 std::vector<std::string>& errors);
+
+    bool ready() const { return bool(cube_); }
+    GLuint cubeMap() const { return cube_.id(); }
+    int faceSize() const { return face_size_; }
+
+    // Draws the sky with `program` (shaders/skybox.*) for a camera whose
+    // view matrix rotation and projection are given.
+    void draw(const CachedProgram& program, const glm::mat4& view, const glm::mat4& projection) const;
+
+    std::set<std::string> files() const { return {files_.begin(), files_.end()}; }
+    bool reloadChanged(const std::set<std::string>& files);
+    void reloadAll() { key_.clear(); }
+
+private:
+    std::string key_;  // source | resolved folder; "" = none loaded
+    std::string error_;
+    gl::Texture cube_;
+    gl::VertexArray vao_;  // empty: the triangle comes from gl_VertexID
+    int face_size_ = 0;
+    std::vector<std::string> files_;
+};
+
+}  // namespace sp

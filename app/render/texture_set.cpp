@@ -1,0 +1,215 @@
+#include "render/texture_set.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/image_loader.h"
+#include "io/resource_paths.h"
+
+namespace sp {
+
+namespace {
+
+GLint glFilter(TextureFilter f) {
+    switch (f) {
+        case TextureFilter::Nearest: return GL_NEAREST;
+        case TextureFilter::Linear: return GL_LINEAR;
+        case TextureFilter::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
+        case TextureFilter::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
+        case TextureFilter::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
+        case TextureFilter::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
+    }
+    return GL_LINEAR;
+}
+
+GLint glWrap(WrapMode w) {
+    switch (w) {
+        case WrapMode::Repeat: return GL_REPEAT;
+        case WrapMode::MirroredRepeat: return GL_MIRRORED_REPEAT;
+        case WrapMode::ClampToEdge: return GL_CLAMP_TO_EDGE;
+        case WrapMode::ClampToBorder: return GL_CLAMP_TO_BORDER;
+    }
+    return GL_REPEAT;
+}
+
+bool hasAnisotropy() {
+    return epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
+           epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
+}
+
+const char* slotKey(int i) {
+    static const char* const kKeys[] = {"texture.diffuse", "texture.normal", "texture.height", "texture.specular"};
+    return kKeys[i];
+}
+
+const std::string& slotSource(const TextureSettings& t, int i) {
+    const std::string* sources[] = {&t.diffuse, &t.normal, &t.height, &t.specular};
+    return *sources[i];
+}
+
+}  // namespace
+
+GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label) {
+    GpuTexture t;
+    t.texture = gl::makeTexture2D(label);
+    t.width = img.width;
+    t.height = img.height;
+    t.hdr = img.isHdr();
+    glBindTexture(GL_TEXTURE_2D, t.texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (t.hdr)
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, img.width, img.height, 0, GL_RGBA, GL_FLOAT, img.hdr.data());
+    else
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    if (mipmaps) {
+        glGenerateMipmap(GL_TEXTURE_2D);
+        t.levels = 1 + int(std::floor(std::log2(double(std::max(img.width, img.height)))));
+    }
+    // Without mipmaps only level 0 exists, and the texture says so: a mipmap min
+    // filter then reads level 0 (rather than GL's incomplete-texture black).
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, t.levels - 1);
+    // The texture's own state serves the UI's previews; the scene samples through the sampler object.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return t;
+}
+
+TextureSet::TextureSet() : sampler_(gl::makeSampler("scene textures")) {
+    if (hasAnisotropy()) glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max_anisotropy_);
+    max_anisotropy_ = std::max(max_anisotropy_, 1.0f);
+}
+
+void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, const std::string& assets_dir,
+                         std::vector<std::string>& errors, std::vector<std::string>& warnings) {
+    const TextureSettings& ts = scene.texture;
+    for (int i = 0; i < kSlots; ++i) {
+        Slot& slot = slots_[size_t(i)];
+        const std::string& source = slotSource(ts, i);
+        const TextureRole role = TextureRole(i);
+        std::string path = source.empty() || isBuiltinTexture(source) ? "" : resolveAssetPath(source, preset_dir, assets_dir);
+        std::string key = source.empty() ? "" : source + "|" + path + "|" + (ts.mipmaps ? "1" : "0");
+        if (key != slot.key) {
+            slot.key = key;
+            slot.gpu = GpuTexture{};
+            if (!source.empty()) {
+                Image img;
+                std::string error;
+                try {
+                    if (auto builtin = makeProceduralTexture(source, role)) {
+                        img = std::move(*builtin);
+                    } else if (path.empty()) {
+                        error = source + ": " + slotKey(i) +
+                                " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
+                                (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
+                    } else {
+                        img = loadImageFile(path);
+                    }
+                } catch (const AssetError& e) {
+                    error = std::string(e.what()) + " (" + slotKey(i) + ")";
+                }
+                if (!error.empty()) img = makeMissingTexture();
+                slot.gpu = uploadTexture2D(img, ts.mipmaps, slotKey(i));
+                slot.gpu.source = source;
+                slot.gpu.path = path;
+                slot.gpu.error = error;
+                slot.gpu.missing = !error.empty();
+            }
+        }
+        if (!slot.gpu.error.empty()) errors.push_back(slot.gpu.error);
+    }
+
+    // The "mip_levels" view samples a texture of the diffuse texture's size whose every level is one colour.
+    const GpuTexture* d = slot(TextureRole::Diffuse);
+    const int w = d ? d->width : 256, h = d ? d->height : 256;
+    std::string key = std::to_string(w) + "x" + std::to_string(h) + (ts.mipmaps ? "m" : "");
+    if (scene.debug.view == DebugView::MipLevels && key != mip_levels_key_) {
+        mip_levels_key_ = key;
+        mip_levels_ = GpuTexture{};
+        mip_levels_.texture = gl::makeTexture2D("mip level colours");
+        mip_levels_.width = w;
+        mip_levels_.height = h;
+        mip_levels_.levels = ts.mipmaps ? 1 + int(std::floor(std::log2(double(std::max(w, h))))) : 1;
+        glBindTexture(GL_TEXTURE_2D, mip_levels_.texture.id());
+        for (int level = 0; level < mip_levels_.levels; ++level) {
+            Image img = makeMipLevelImage(std::max(w >> level, 1), std::max(h >> level, 1), level);
+            glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         img.rgba.data());
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip_levels_.levels - 1);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+
+    const bool any = std::any_of(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.key.empty(); });
+    if ((any || scene.debug.view == DebugView::MipLevels) && usesMipmaps(ts.min_filter) && !ts.mipmaps)
+        warnings.push_back(std::string("warning: texture.min_filter = \"") + toString(ts.min_filter) +
+                           "\" reads mip levels, but texture.mipmaps = false builds none: only level 0 exists, "
+                           "so it samples level 0 alone");
+    if (ts.anisotropy > max_anisotropy_)
+        warnings.push_back("warning: texture.anisotropy = " + std::to_string(int(ts.anisotropy)) +
+                           " exceeds this driver's maximum; using " + std::to_string(int(max_anisotropy_)));
+}
+
+void TextureSet::bind(const TextureSettings& t) const {
+    const GLuint s = sampler_.id();
+    glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, glFilter(t.mag_filter));
+    glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, glFilter(t.min_filter));
+    glSamplerParameterf(s, GL_TEXTURE_LOD_BIAS, t.lod_bias);
+    glSamplerParameterf(s, GL_TEXTURE_MIN_LOD, t.min_lod);
+    glSamplerParameterf(s, GL_TEXTURE_MAX_LOD, t.max_lod);
+    if (max_anisotropy_ > 1.0f)
+        glSamplerParameterf(s, GL_TEXTURE_MAX_ANISOTROPY, std::min(t.anisotropy, max_anisotropy_));
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_S, glWrap(t.wrap_s));
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_T, glWrap(t.wrap_t));
+    glSamplerParameterfv(s, GL_TEXTURE_BORDER_COLOR, t.border_color.data());
+    for (int i = 0; i < kSlots; ++i) {
+        if (slots_[size_t(i)].key.empty()) continue;
+        glActiveTexture(GLenum(GL_TEXTURE0 + i));
+        glBindTexture(GL_TEXTURE_2D, slots_[size_t(i)].gpu.texture.id());
+        glBindSampler(GLuint(i), s);
+    }
+    if (mip_levels_.texture) {
+        glActiveTexture(GL_TEXTURE0 + kUnitMipLevels);
+        glBindTexture(GL_TEXTURE_2D, mip_levels_.texture.id());
+        glBindSampler(kUnitMipLevels, s);
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void TextureSet::unbind() const {
+    // ImGui's backend draws with unit 0 and the texture's own state: no sampler may stay bound.
+    for (GLuint unit = 0; unit <= GLuint(kUnitMipLevels); ++unit) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindSampler(unit, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+const GpuTexture* TextureSet::slot(TextureRole role) const {
+    const Slot& s = slots_[size_t(role)];
+    return s.key.empty() ? nullptr : &s.gpu;
+}
+
+std::set<std::string> TextureSet::files() const {
+    std::set<std::string> out;
+    for (const Slot& s : slots_)
+        if (!s.gpu.path.empty()) out.insert(s.gpu.path);
+    return out;
+}
+
+bool TextureSet::reloadChanged(const std::set<std::string>& files) {
+    bool any = false;
+    for (Slot& s : slots_)
+        if (!s.gpu.path.empty() && files.count(s.gpu.path)) {
+            s.key.clear();
+            any = true;
+        }
+    return any;
+}
+
+void TextureSet::reloadAll() {
+    for (Slot& s : slots_) s.key.clear();
+}
+
+}  // namespace sp

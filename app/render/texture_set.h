@@ -1,0 +1,85 @@
+// The scene's 2D textures on the GPU and the one sampler state they share.
+//
+// prepare() reconciles the four slots of [texture] (diffuse, normal, height,
+// specular) with the scene: a slot is (re)loaded only when its source or the
+// `mipmaps` flag changes, or its file changed on disk. A slot that fails to
+// load shows the magenta-black "missing" checker and keeps reporting why.
+// The sampler (filters, LOD, anisotropy, wrap, border) is a GL sampler
+// object set from the scene on every bind, so editing those keys costs no
+// reload.
+#pragma once
+
+#include <array>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gl/gl_objects.h"
+#include "scene/scene.h"
+#include "texture/procedural_textures.h"
+
+namespace sp {
+
+// Texture units, as the shaders' sampler uniforms are set (docs/custom_shaders.md).
+enum TextureUnit : GLint {
+    kUnitDiffuse = 0,
+    kUnitNormal = 1,
+    kUnitHeight = 2,
+    kUnitSpecular = 3,
+    kUnitEnvironment = 4,
+    kUnitMipLevels = 5,
+};
+
+struct GpuTexture {
+    gl::Texture texture;
+    int width = 0, height = 0;
+    int levels = 1;            // mip levels that exist
+    bool hdr = false;
+    bool missing = false;      // the stand-in checker of a failed load
+    std::string source;        // as the preset says it
+    std::string path;          // the file read, "" for built-ins
+    std::string error;         // why the stand-in is shown
+};
+
+class TextureSet {
+public:
+    static constexpr int kSlots = 4;  // TextureRole order: diffuse, normal, height, specular
+
+    TextureSet();
+
+    // Loads what changed; appends load errors ("file: message") and warnings.
+    void prepare(const Scene& scene, const std::string& preset_dir, const std::string& assets_dir,
+                 std::vector<std::string>& errors, std::vector<std::string>& warnings);
+
+    // Binds the slots in use and the "mip_levels" texture to their units,
+    // with the sampler state of scene.texture; unbind() restores units 0..5.
+    void bind(const TextureSettings& settings) const;
+    void unbind() const;
+
+    // The texture of a slot; null when the slot is "" (none).
+    const GpuTexture* slot(TextureRole role) const;
+    // The driver's GL_MAX_TEXTURE_MAX_ANISOTROPY, 1 when unsupported.
+    float maxAnisotropy() const { return max_anisotropy_; }
+
+    // Live reload: the files the slots read, and forgetting those that changed.
+    std::set<std::string> files() const;
+    bool reloadChanged(const std::set<std::string>& files);
+    void reloadAll();
+
+private:
+    struct Slot {
+        std::string key;  // source | resolved path | mipmaps; empty = not loaded
+        GpuTexture gpu;
+    };
+    std::array<Slot, kSlots> slots_;
+    GpuTexture mip_levels_;  // one colour per level, the size of the diffuse texture
+    std::string mip_levels_key_;
+    gl::Sampler sampler_;
+    float max_anisotropy_ = 1.0f;
+};
+
+// Uploads `img` as a 2D texture; with `mipmaps` builds the chain with
+// glGenerateMipmap, else limits it to level 0 (GL_TEXTURE_MAX_LEVEL = 0).
+GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label);
+
+}  // namespace sp
