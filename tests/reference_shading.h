@@ -85,4 +85,14 @@ inline std::optional<glm::vec3> hitSphere(const RefCamera& cam, int x, int y, co
     return o + t * d;
 }
 
+// Where the pixel's ray meets the plane z = 0 (the built-in quad's), if it does in front of the camera.
+inline std::optional<glm::vec3> hitPlaneZ0(const RefCamera& cam, int x, int y) {
+    glm::vec3 o, d;
+    cam.ray(x, y, o, d);
+    if (std::fabs(d.z) < 1e-6f) return std::nullopt;
+    float t = -o.z / d.z;
+    if (t <= 0.0f) return std::nullopt;
+    return o + t * d;
+}
+
 }  // namespace sp::test

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
 
 namespace sp::test {
 
@@ -56,6 +57,18 @@ RunResult runPlayground(const std::vector<std::string>& args) {
 glm::vec3 Image::at(int x, int y) const {
     size_t i = (size_t(y) * size_t(width) + size_t(x)) * 3;
     return glm::vec3(rgb[i], rgb[i + 1], rgb[i + 2]) / 255.0f;
+}
+
+std::string writeImage(const std::string& dir, const std::string& name, int width, int height,
+                       const std::vector<uint8_t>& rgb, const std::string& format) {
+    std::string path = dir + "/" + name;
+    int ok = 0;
+    if (format == "png") ok = stbi_write_png(path.c_str(), width, height, 3, rgb.data(), width * 3);
+    else if (format == "bmp") ok = stbi_write_bmp(path.c_str(), width, height, 3, rgb.data());
+    else if (format == "tga") ok = stbi_write_tga(path.c_str(), width, height, 3, rgb.data());
+    else if (format == "jpg") ok = stbi_write_jpg(path.c_str(), width, height, 3, rgb.data(), 95);
+    EXPECT_TRUE(ok) << "could not write " << path;
+    return path;
 }
 
 Image loadPng(const std::string& path) {

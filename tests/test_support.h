@@ -28,6 +28,11 @@ struct Image {
 
 Image loadPng(const std::string& path);
 
+// Writes an RGB8 image (top row first) as `format`: "png", "bmp", "tga" or "jpg".
+// Returns the path.
+std::string writeImage(const std::string& dir, const std::string& name, int width, int height,
+                       const std::vector<uint8_t>& rgb, const std::string& format = "png");
+
 // A fresh folder for one test's files, under the build tree.
 std::string scratchDir(const std::string& name);
 std::string writeFile(const std::string& dir, const std::string& name, const std::string& text);

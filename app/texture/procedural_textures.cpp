@@ -246,10 +246,17 @@ glm::vec3 cubeFaceDirection(int face, float s, float t) {
 }
 
 glm::vec3 gradientSkyColor(const glm::vec3& d) {
+    // Continuous with a bounded slope everywhere, so that a 128-texel face
+    // sampled linearly reproduces it closely: 1 - (1 - y)^3 above the horizon,
+    // a quick ease into the ground below.
     const Rgb zenith(0.18f, 0.38f, 0.78f), horizon(0.85f, 0.88f, 0.92f), ground(0.32f, 0.26f, 0.2f);
     const float y = std::clamp(d.y, -1.0f, 1.0f);
-    if (y >= 0.0f) return glm::mix(horizon, zenith, std::sqrt(y));
-    return glm::mix(horizon * 0.6f, ground, std::min(1.0f, std::sqrt(-y) * 1.5f));
+    if (y >= 0.0f) {
+        const float a = 1.0f - (1.0f - y) * (1.0f - y) * (1.0f - y);
+        return glm::mix(horizon, zenith, a);
+    }
+    const float t = std::min(1.0f, -y * 3.0f);
+    return glm::mix(horizon, ground, t * (2.0f - t));
 }
 
 std::array<Image, 6> makeGradientSkybox(int size) {

@@ -49,8 +49,8 @@ Image makeMipLevelImage(int width, int height, int level);
 
 // The "gradient" skybox: the six cube faces in GL order (+X, -X, +Y, -Y, +Z, -Z),
 // `size` texels square, rows in upload order (t = 0 first, as cube map files
-// are stored top row first), coloured by direction: zenith blue through a pale
-// horizon to a brown ground.
+// are stored top row first), coloured by direction (gradientSkyColor): zenith
+// blue through a pale horizon to a brown ground.
 std::array<Image, 6> makeGradientSkybox(int size);
 // The colour the gradient sky has in unit direction d (what the faces sample).
 glm::vec3 gradientSkyColor(const glm::vec3& d);
