@@ -1,6 +1,8 @@
 #include "geometry/tangent_space.h"
 
 #include <cmath>
+#include <map>
+#include <tuple>
 
 namespace sp {
 
@@ -33,6 +35,28 @@ void computeTangents(MeshData& mesh) {
         for (uint32_t i : {i0, i1, i2}) {
             tan[i] += T;
             bitan[i] += B;
+        }
+    }
+    // Vertices split only by a UV seam (same position, same normal) share their sums, as the
+    // surface there is one: otherwise a seam vertex sees the triangles of one side only and its
+    // tangent tilts. Where the two sides' tangents oppose (a mirrored UV seam) each keeps its own.
+    // Positions are compared to 1e-5: a seam's two columns come from sin(0) and sin(2 pi).
+    using Key = std::tuple<long, long, long, long, long, long>;
+    std::map<Key, std::pair<glm::vec3, glm::vec3>> shared;
+    auto q = [](float f) { return std::lround(double(f) * 1e5); };
+    auto keyOf = [&](const Vertex& v) {
+        return Key{q(v.position.x), q(v.position.y), q(v.position.z), q(v.normal.x), q(v.normal.y), q(v.normal.z)};
+    };
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        auto& sum = shared[keyOf(mesh.vertices[i])];
+        sum.first += tan[i];
+        sum.second += bitan[i];
+    }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const auto& sum = shared[keyOf(mesh.vertices[i])];
+        if (glm::dot(sum.first, tan[i]) > 0.0f && glm::dot(sum.second, bitan[i]) > 0.0f) {
+            tan[i] = sum.first;
+            bitan[i] = sum.second;
         }
     }
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {

@@ -8,7 +8,8 @@
 //                                       du1 dv2 - du2 dv1
 //
 // gives the directions T = dp/du and B = dp/dv. They are summed over the
-// triangles around each vertex, then T is orthonormalized against the normal
+// triangles around each vertex (vertices split only by a UV seam share the
+// sum), then T is orthonormalized against the normal
 // (Gram-Schmidt: T' = normalize(T - (N.T) N)) and the handedness
 // w = sign((N x T') . B) says whether B = w (N x T') — a mirrored UV layout
 // gives w = -1.
