@@ -52,7 +52,8 @@ target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
 
 add_library(sp_render STATIC
   app/render/transforms.cpp app/render/gpu_mesh.cpp app/render/program_cache.cpp
-  app/render/offscreen_target.cpp app/render/renderer.cpp app/render/texture_set.cpp app/render/skybox.cpp)
+  app/render/offscreen_target.cpp app/render/renderer.cpp app/render/texture_set.cpp app/render/skybox.cpp
+  app/render/texture_previews.cpp)
 target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
 
 add_library(sp_platform STATIC app/platform/egl_context.cpp)
@@ -63,7 +64,8 @@ target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE
 
 # Panels edit scene structs; the orbit camera is plain maths on CameraSettings.
 add_library(sp_ui STATIC
-  app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp)
+  app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp
+  app/ui/texture_panels.cpp)
 target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
 
 add_library(sp_headless STATIC app/headless/headless_runner.cpp)

@@ -24,6 +24,35 @@ bool drawCameraPanel(CameraSettings& camera);
 bool drawShadingPanel(ShadingSettings& shading, DebugSettings& debug);
 bool drawBackgroundPanel(BackgroundSettings& background, OutputSettings& output);
 
+// Textures, normal mapping, sky and environment: the [texture], [normal_map],
+// [skybox] and [environment] keys. The front end fills the view with what
+// the renderer loaded (GL texture names for the previews, sizes, levels).
+struct TextureSlotView {
+    unsigned texture = 0;  // GL name of the loaded texture, 0 = none
+    int width = 0, height = 0, levels = 0;
+    std::string error;     // why the magenta-black stand-in is shown
+};
+struct MipLevelView {
+    unsigned texture = 0;  // a copy of one level, for display
+    int width = 0, height = 0;
+};
+struct TexturesView {
+    TextureSlotView slots[4];            // diffuse, normal, height, specular
+    int preview_slot = 0;                // which slot's mip chain to show (edited by the panel)
+    std::vector<MipLevelView> mip_chain; // of preview_slot, level 0 first
+    float max_anisotropy = 1.0f;         // GL_MAX_TEXTURE_MAX_ANISOTROPY
+    std::vector<std::string> image_files;   // under assets/
+    std::vector<std::string> skybox_dirs;   // folders under assets/ with cube faces
+};
+bool drawTexturesPanel(Scene& scene, TexturesView& view);
+bool drawParallaxPanel(ParallaxSettings& parallax);
+bool drawSkyPanel(SkyboxSettings& skybox, EnvironmentSettings& environment, const TexturesView& view);
+
+// Camera shortcuts of the Textures panel: a plane receding to the horizon
+// (minification) and a quad seen up close (magnification).
+void setupRecedingPlane(Scene& scene);
+void setupMagnifiedQuad(Scene& scene);
+
 // The preset's title and description for the learner.
 void drawInfoPanel(const Scene& scene);
 

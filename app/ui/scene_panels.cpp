@@ -107,12 +107,15 @@ bool drawShadingPanel(ShadingSettings& s, DebugSettings& d) {
     c |= ImGui::Checkbox("wireframe", &s.wireframe);
     ui::tip("Draw only the triangle edges.  Key: W");
     int view = int(d.view);
-    const char* views[] = {"shaded", "normals", "depth", "uv"};
-    if (ImGui::Combo("debug view", &view, views, 4)) {
+    const char* views[] = {"shaded", "normals", "depth", "uv", "mip_levels", "tangents"};
+    if (ImGui::Combo("debug view", &view, views, 6)) {
         d.view = DebugView(view);
         c = true;
     }
-    ui::tip("normals: 0.5 n + 0.5;  depth: 1 - (z - near) / (far - near), near = white;  uv: (u, v, 0).");
+    ui::tip("normals: 0.5 n + 0.5;  depth: 1 - (z - near) / (far - near), near = white;\n"
+            "uv: (u, v, 0) after uv scale/offset and the wrap mode;\n"
+            "mip_levels: the mip level the sampler reads (0 red, 1 yellow, 2 green, 3 cyan, 4 blue, 5 magenta, ...);\n"
+            "tangents: 0.5 T + 0.5.");
     return c;
 }
 

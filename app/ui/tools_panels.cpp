@@ -71,7 +71,7 @@ bool drawProblemsPanel(const std::vector<Problem>& problems) {
         }
     }
     ImGui::PopStyleColor();
-    if (!problems.empty()) ImGui::TextDisabled("the last good program keeps drawing");
+    if (!problems.empty()) ImGui::TextDisabled("the last good program and mesh keep drawing;\na missing texture shows as a magenta-black checker");
     bool reload = ImGui::Button("Reload all (F5)");
     ui::tip("Rebuild every shader and reload the mesh from disk.");
     return reload;

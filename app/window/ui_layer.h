@@ -28,6 +28,10 @@ public:
 
     uint64_t rerenders() const { return rerenders_; }  // how often the cache was refreshed
 
+    // Forces the next draw to re-render: textures the panels show changed
+    // contents under names the draw data may still hold.
+    void invalidate() { valid_ = false; }
+
     // Opaque window, popup and title backgrounds, square corners, no
     // anti-aliased fringes: what lets the layer copy instead of blend.
     static void setOpaqueStyle(ImGuiStyle& style);

@@ -24,6 +24,7 @@
 #include "platform/glfw_window.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
+#include "render/texture_previews.h"
 #include "ui/orbit_camera.h"
 #include "ui/panels.h"
 #include "window/ui_layer.h"
@@ -70,6 +71,9 @@ struct WindowState {
     std::vector<UniformWidget> uniform_widgets;  // of the custom program, if any
     bool reload_all = false;                     // F5 or the button
     std::vector<std::string> mesh_files;
+    TexturesView textures;                     // what the Textures panel shows of the loaded textures
+    std::vector<MipLevelCopy> mip_copies;      // the preview slot's levels, for the panel
+    unsigned mip_copies_of = 0;                // the GL texture they were copied from
 };
 
 std::string presetDir(const WindowState& s) {
@@ -143,6 +147,56 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
     }
 }
 
+// The folders under assets/ (one level down from any folder) holding cube map faces.
+std::vector<std::string> skyboxFolders(const std::string& assets) {
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(assets, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec)) {
+        if (!it->is_directory(ec) || it.depth() > 2) continue;
+        bool faces = true;
+        for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) {
+            bool found = false;
+            for (const auto& e : fs::directory_iterator(it->path(), ec)) found |= e.path().stem() == f;
+            faces &= found;
+        }
+        if (faces) out.push_back(fs::relative(it->path(), assets, ec).string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+void fillTexturesView(WindowState& s, const Renderer& renderer) {
+    const TextureSet& ts = renderer.textures();
+    s.textures.max_anisotropy = ts.maxAnisotropy();
+    for (int i = 0; i < 4; ++i) {
+        TextureSlotView& v = s.textures.slots[i];
+        v = TextureSlotView{};
+        if (const GpuTexture* t = ts.slot(TextureRole(i))) {
+            v.texture = t->texture.id();
+            v.width = t->width;
+            v.height = t->height;
+            v.levels = t->levels;
+            v.error = t->error;
+        }
+    }
+    s.mip_copies_of = 0;  // the slot may hold another texture under the same name: copy again
+}
+
+// Copies the preview slot's mip levels when it shows another texture than last time.
+// Returns whether it did (the UI layer must then re-render: new textures may reuse old names).
+bool refreshMipChain(WindowState& s, const Renderer& renderer) {
+    const int slot = std::clamp(s.textures.preview_slot, 0, 3);
+    const GpuTexture* t = renderer.textures().slot(TextureRole(slot));
+    const unsigned id = t ? t->texture.id() : 0;
+    if (id == s.mip_copies_of && (id == 0 || !s.mip_copies.empty())) return false;
+    s.mip_copies = t ? copyMipLevels(*t) : std::vector<MipLevelCopy>{};
+    s.mip_copies_of = id;
+    s.textures.mip_chain.clear();
+    for (const MipLevelCopy& c : s.mip_copies) s.textures.mip_chain.push_back({c.texture.id(), c.width, c.height});
+    return true;
+}
+
 void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     // The panels fit their contents: on llvmpipe every pixel of a panel is
     // blended on the CPU, so empty panel area is frame time (docs/performance.md).
@@ -164,6 +218,10 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
             changed |= drawMaterialPanel(s.scene.material);
         if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights);
         if (ImGui::CollapsingHeader("Fog")) changed |= drawFogPanel(s.scene.fog);
+        if (ImGui::CollapsingHeader("Textures")) changed |= drawTexturesPanel(s.scene, s.textures);
+        if (ImGui::CollapsingHeader("Parallax")) changed |= drawParallaxPanel(s.scene.parallax);
+        if (ImGui::CollapsingHeader("Sky and environment"))
+            changed |= drawSkyPanel(s.scene.skybox, s.scene.environment, s.textures);
         if (ImGui::CollapsingHeader("Background")) changed |= drawBackgroundPanel(s.scene.background, s.scene.output);
     }
     ImGui::End();
@@ -246,6 +304,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         }
         s.presets.files = listFiles({dirs.presets, presetDir(s)}, {".toml"}, false);
         s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
+        s.textures.image_files = listFiles({dirs.assets}, {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".hdr"}, true);
+        s.textures.skybox_dirs = skyboxFolders(dirs.assets);
         bool screenshot_requested = false;
         std::set<std::string> reported;  // problems already printed
         struct {
@@ -295,6 +355,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             }
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
 
+            if (refreshMipChain(s, renderer)) ui_layer->invalidate();
             ImGui_ImplOpenGL3_NewFrame();
             if (frame == 0) UiLayer::sampleFontNearest();  // the font texture exists from here
             ImGui_ImplGlfw_NewFrame();
@@ -362,6 +423,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     files.insert(s.preset_path);
                     watcher->setFiles(files);
                 }
+                fillTexturesView(s, renderer);
+                ui_layer->invalidate();  // a reloaded texture may reuse a GL name the panels show
                 RenderStats rs = renderer.stats();
                 s.live.triangles = rs.triangles;
                 s.live.vertices = rs.vertices;
