@@ -4,3 +4,8 @@ target_link_libraries(minimal_egl PRIVATE PkgConfig::EPOXY glm::glm ${STB_LIBRAR
 target_include_directories(minimal_egl PRIVATE ${STB_INCLUDE_DIR})
 
 add_executable(reload_latency reload_latency.cpp)
+
+# Texturing features per frame (issue #5): parallax modes and steps, anisotropy.
+find_package(benchmark REQUIRED)
+add_executable(texture_bench texture_bench.cpp)
+target_link_libraries(texture_bench PRIVATE sp_render sp_platform sp_scene sp_io benchmark::benchmark)

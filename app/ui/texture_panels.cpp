@@ -158,17 +158,28 @@ bool drawTexturesPanel(Scene& scene, TexturesView& v) {
     ui::tip("A quad seen up close: each texel covers many pixels (magnification).");
 
     ImGui::Separator();
-    ImGui::TextDisabled("preview and mip chain");
+    ImGui::TextDisabled("previews (click one for its mip chain)");
     for (int i = 0; i < 4; ++i) {
         if (i) ImGui::SameLine();
-        ImGui::RadioButton(kSlotNames[i], &v.preview_slot, i);
+        ImGui::BeginGroup();
+        const TextureSlotView& t = v.slots[i];
+        ImGui::PushID(100 + i);
+        if (t.texture) {
+            // Images are stored bottom row first: flip v so the preview stands upright.
+            if (ImGui::ImageButton(ImTextureID(intptr_t(t.texture)), ImVec2(56, 56), ImVec2(0, 1), ImVec2(1, 0), 1,
+                                   ImVec4(0, 0, 0, 1), ImVec4(1, 1, 1, 1)))
+                v.preview_slot = i;
+        } else {
+            ImGui::Button("none", ImVec2(58, 58));
+        }
+        ImGui::PopID();
+        ImGui::TextColored(v.preview_slot == i ? ImVec4(1, 1, 0.4f, 1) : ImVec4(0.6f, 0.6f, 0.6f, 1), "%s", kSlotNames[i]);
+        ImGui::EndGroup();
     }
     const TextureSlotView& shown = v.slots[std::clamp(v.preview_slot, 0, 3)];
-    if (!shown.texture) {
-        ImGui::TextDisabled("(no texture in this slot)");
-    } else {
-        // Images are stored bottom row first: flip v so the preview stands upright.
-        ImGui::Image(ImTextureID(intptr_t(shown.texture)), ImVec2(128, 128), ImVec2(0, 1), ImVec2(1, 0));
+    if (shown.texture) {
+        ImGui::Text("%s: %d mip level%s", kSlotNames[std::clamp(v.preview_slot, 0, 3)], int(v.mip_chain.size()),
+                    v.mip_chain.size() == 1 ? "" : "s");
         float x = 0.0f;
         for (size_t level = 0; level < v.mip_chain.size(); ++level) {
             const MipLevelView& m = v.mip_chain[level];

@@ -1,0 +1,116 @@
+// Per-frame cost of texturing features, headless at 1280x720 (issue #5):
+// each parallax mode at 8, 32 and 128 steps, and anisotropy 1 vs 16.
+//
+// The scene is a plane seen from above at 45 degrees, filling the whole
+// frame, with the bricks' diffuse, normal and height maps, uv_scale 8, one
+// light, Phong shading. Each iteration draws one frame into the offscreen
+// target and waits for it (glFinish): on llvmpipe that is the rasterizer's
+// and fragment shaders' CPU time. Programs are built before timing starts.
+//   bench/texture_bench.sh  (runs this with repetitions and writes the table)
+#include <benchmark/benchmark.h>
+
+#include <epoxy/gl.h>
+
+#include "io/resource_paths.h"
+#include "platform/egl_context.h"
+#include "render/offscreen_target.h"
+#include "render/renderer.h"
+#include "scene/preset.h"
+
+namespace sp {
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+Scene benchScene() {
+    Scene s = loadPresetFromString(R"(
+[mesh]
+source = "plane"
+resolution = 4
+[transform]
+scale = [6, 1, 6]
+[camera]
+position = [0, 2, 2]
+target = [0, 0, 0]
+[material]
+color = [1, 1, 1]
+[texture]
+diffuse = "bricks"
+normal = "bricks"
+height = "bricks"
+uv_scale = [8, 8]
+[normal_map]
+enabled = true
+[parallax]
+height_scale = 0.05
+)", "texture_bench.toml");
+    s.output.width = kWidth;
+    s.output.height = kHeight;
+    return s;
+}
+
+struct Fixture {
+    EglContext context;
+    ResourceDirs dirs = findResourceDirs();
+    Renderer renderer{{dirs.shaders, dirs.assets}};
+    OffscreenTarget target{kWidth, kHeight, 0};
+};
+
+Fixture& fixture() {
+    static Fixture f;
+    return f;
+}
+
+void drawFrames(benchmark::State& state, const Scene& scene) {
+    Fixture& f = fixture();
+    PrepareReport report = f.renderer.prepare(scene, "");
+    if (!report.ok()) {
+        state.SkipWithError("prepare failed");
+        return;
+    }
+    FrameInput frame{kWidth, kHeight, 0.0, 0};
+    // Warm-up: the first draw of a program includes Mesa's code generation.
+    f.target.bind();
+    f.renderer.draw(scene, frame);
+    glFinish();
+    for (auto _ : state) {
+        f.target.bind();
+        f.renderer.draw(scene, frame);
+        glFinish();
+    }
+    state.counters["ms_per_frame"] =
+        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ms_per_frame"] = state.counters["ms_per_frame"].value * 1000.0;
+    state.SetLabel(f.renderer.stats().program);
+}
+
+void BM_Parallax(benchmark::State& state) {
+    Scene s = benchScene();
+    s.parallax.mode = ParallaxMode(state.range(0));
+    s.parallax.steps = int(state.range(1));
+    drawFrames(state, s);
+}
+
+void BM_Anisotropy(benchmark::State& state) {
+    Scene s = benchScene();
+    s.texture.normal = s.texture.height = "";
+    s.texture.diffuse = "checker";
+    s.texture.uv_scale = {40.0f, 40.0f};
+    s.texture.anisotropy = float(state.range(0));
+    drawFrames(state, s);
+}
+
+BENCHMARK(BM_Parallax)
+    ->ArgNames({"mode", "steps"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({2, 8})->Args({2, 32})->Args({2, 128})
+    ->Args({3, 8})->Args({3, 32})->Args({3, 128})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK(BM_Anisotropy)->ArgName("anisotropy")->Arg(1)->Arg(16)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+}  // namespace
+}  // namespace sp
+
+BENCHMARK_MAIN();
