@@ -78,9 +78,6 @@ void drawFrames(benchmark::State& state, const Scene& scene) {
         f.renderer.draw(scene, frame);
         glFinish();
     }
-    state.counters["ms_per_frame"] =
-        benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-    state.counters["ms_per_frame"] = state.counters["ms_per_frame"].value * 1000.0;
     state.SetLabel(f.renderer.stats().program);
 }
 
@@ -107,8 +104,15 @@ BENCHMARK(BM_Parallax)
     ->Args({2, 8})->Args({2, 32})->Args({2, 128})
     ->Args({3, 8})->Args({3, 32})->Args({3, 128})
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()  // llvmpipe's threads do the work while this one waits in glFinish
     ->MinTime(1.0);
-BENCHMARK(BM_Anisotropy)->ArgName("anisotropy")->Arg(1)->Arg(16)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_Anisotropy)
+    ->ArgName("anisotropy")
+    ->Arg(1)
+    ->Arg(16)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 }  // namespace
 }  // namespace sp

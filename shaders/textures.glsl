@@ -2,7 +2,7 @@
 // parallax and environment reflection. Specialized by
 //   HAS_DIFFUSE_MAP, HAS_SPECULAR_MAP      (0/1)
 //   NORMAL_MAPPING                         (0/1)
-//   PARALLAX_MODE  0 off, 1 offset, 2 steep, 3 occlusion;  PARALLAX_STEPS
+//   PARALLAX_MODE  0 off, 1 offset, 2 steep, 3 occlusion
 //   ENVIRONMENT    0 none, 1 the background colour, 2 the skybox cube map
 // Texture units: 0 diffuse, 1 normal, 2 height, 3 specular, 4 environment, 5 mip levels.
 // Needs lighting.glsl (camera_position) first.
@@ -14,6 +14,12 @@ uniform sampler2D specular_map;
 uniform samplerCube environment_map;
 uniform float normal_strength;        // scales the map normal's tangent-space x and y
 uniform float parallax_height_scale;  // s
+// The layer count is a uniform, not a #define like the other choices: with a
+// constant bound Mesa unrolls the march (up to 32 layers) and then runs every
+// layer, where a loop can stop at the first hit. Measured at 1280x720 on
+// llvmpipe, steep parallax with 32 layers: 164 ms a frame unrolled, 66 ms
+// looping (bench/texture_bench.sh, docs/performance.md).
+uniform int parallax_steps;
 uniform vec3 environment_color;       // the sky when there is no skybox: the background
 uniform float environment_reflect;    // k
 
@@ -57,7 +63,7 @@ vec3 mappedNormal(vec2 uv, mat3 tbn)
 // Parallax mapping in tangent space; v: unit vector to the eye in tangent space,
 // h: the height map (1 = top), s: parallax_height_scale.
 //   offset:    uv' = uv + h(uv) s v.xy / v.z
-//   steep:     march PARALLAX_STEPS layers from the top (height 1, at
+//   steep:     march parallax_steps layers from the top (height 1, at
 //              uv + s v.xy / v.z) down to uv (height 0) until the ray is
 //              at or below the height field
 //   occlusion: steep, then interpolate between the last two layers where
@@ -70,7 +76,7 @@ vec2 parallaxUv(vec2 uv, vec3 v)
 #elif PARALLAX_MODE >= 2
     // Derivatives of the unshifted coordinates: the loop's control flow is not uniform.
     vec2 dx = dFdx(uv), dy = dFdy(uv);
-    float layer = 1.0 / float(PARALLAX_STEPS);
+    float layer = 1.0 / float(parallax_steps);
     vec2 top = uv + parallax_height_scale * v.xy / v.z;
     vec2 step_uv = (top - uv) * layer;
     vec2 cur = top;
@@ -78,7 +84,7 @@ vec2 parallaxUv(vec2 uv, vec3 v)
     float h = textureGrad(height_map, cur, dx, dy).r;
     vec2 prev = cur;
     float prev_ray = ray, prev_h = h;
-    for (int i = 0; i < PARALLAX_STEPS && h < ray; ++i) {
+    for (int i = 0; i < parallax_steps && h < ray; ++i) {
         prev = cur;
         prev_ray = ray;
         prev_h = h;

@@ -19,7 +19,6 @@ std::vector<std::string> ProgramVariant::defines() const {
         "#define HAS_SPECULAR_MAP " + std::to_string(specular_map ? 1 : 0),
         "#define NORMAL_MAPPING " + std::to_string(normal_mapping ? 1 : 0),
         "#define PARALLAX_MODE " + std::to_string(static_cast<int>(parallax)),
-        "#define PARALLAX_STEPS " + std::to_string(parallax_steps),
         "#define ENVIRONMENT " + std::to_string(environment),
     };
 }
@@ -35,9 +34,7 @@ std::string ProgramVariant::name() const {
            (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") +
            (diffuse_map ? ", diffuse map" : "") + (specular_map ? ", specular map" : "") +
            (normal_mapping ? ", normal map" : "") +
-           (parallax != ParallaxMode::Off ? std::string(", parallax ") + toString(parallax) +
-                                                (parallax_steps ? " " + std::to_string(parallax_steps) : "")
-                                          : "") +
+           (parallax != ParallaxMode::Off ? std::string(", parallax ") + toString(parallax) : "") +
            (environment ? ", environment" : "") + ")";
 }
 
@@ -74,7 +71,6 @@ ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, con
     const bool per_fragment = v.kind == ProgramKind::Phong || v.kind == ProgramKind::Custom;
     v.normal_mapping = per_fragment && scene.normal_map.enabled && bound.normal;
     if (per_fragment && bound.height) v.parallax = scene.parallax.mode;
-    if (v.parallax == ParallaxMode::Steep || v.parallax == ParallaxMode::Occlusion) v.parallax_steps = scene.parallax.steps;
     if (scene.environment.reflect > 0.0f) v.environment = bound.skybox ? 2 : 1;
     return v;
 }
@@ -85,7 +81,7 @@ bool isRendererUniform(const std::string& name) {
         "material_color", "material_ambient", "material_diffuse", "material_specular", "material_shininess",
         "fog_color", "fog_distance", "time", "resolution", "light_position", "light_color",
         "light_attenuation_distance", "model_handedness", "uv_scale", "uv_offset", "diffuse_map", "normal_map",
-        "height_map", "specular_map", "environment_map", "mip_level_map", "normal_strength", "parallax_height_scale",
+        "height_map", "specular_map", "environment_map", "mip_level_map", "normal_strength", "parallax_height_scale", "parallax_steps",
         "environment_color", "environment_reflect", "texture_wrap", "texture_border_color", "background_color"};
     return kNames.count(name) > 0;
 }

@@ -4,7 +4,8 @@
 // On llvmpipe every shader instruction is CPU time, so rather than branch on
 // uniforms each program is compiled for one combination of: shading model,
 // number of enabled lights, vertex colours, toon levels, fog, debug view,
-// which texture maps are bound, normal mapping, parallax mode and steps,
+// which texture maps are bound, normal mapping, parallax mode (the step
+// count is a uniform: see shaders/textures.glsl),
 // environment reflection.
 // A rebuild that fails keeps the last good program in use and reports why.
 #pragma once
@@ -34,7 +35,6 @@ struct ProgramVariant {
     bool specular_map = false;
     bool normal_mapping = false;
     ParallaxMode parallax = ParallaxMode::Off;
-    int parallax_steps = 0;   // steep and occlusion only
     int environment = 0;      // 0 none, 1 background colour, 2 skybox
     std::string vertex_path, fragment_path;  // Custom only, resolved
 

@@ -100,6 +100,7 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Fra
     glUniform1i(p.location("mip_level_map"), kUnitMipLevels);
     f1("normal_strength", scene.normal_map.strength);
     f1("parallax_height_scale", scene.parallax.height_scale);
+    glUniform1i(p.location("parallax_steps"), scene.parallax.steps);
     vec3("environment_color", scene.background.color);
     vec3("background_color", scene.background.color);
     f1("environment_reflect", scene.environment.reflect);

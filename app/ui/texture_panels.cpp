@@ -211,7 +211,7 @@ bool drawParallaxPanel(ParallaxSettings& p) {
             "occlusion: steep, then interpolate between the last two layers.\n"
             "Needs a height texture and Phong shading.");
     c |= ImGui::SliderInt("steps", &p.steps, 1, 256, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
-    ui::tip("Layers of steep and occlusion parallax: a compile-time constant, one program per count.");
+    ui::tip("Layers of steep and occlusion parallax: the march stops at the first layer below the surface.");
     c |= ui::slider("height scale s", p.height_scale, 0.0f, 0.2f, "Depth of the relief in texture coordinates.", "%.3f");
     return c;
 }
