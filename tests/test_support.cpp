@@ -71,6 +71,13 @@ std::string writeImage(const std::string& dir, const std::string& name, int widt
     return path;
 }
 
+std::string writeHdrImage(const std::string& dir, const std::string& name, int width, int height,
+                          const std::vector<float>& rgb) {
+    std::string path = dir + "/" + name;
+    EXPECT_TRUE(stbi_write_hdr(path.c_str(), width, height, 3, rgb.data())) << "could not write " << path;
+    return path;
+}
+
 Image loadPng(const std::string& path) {
     Image img;
     int comp = 0;

@@ -32,6 +32,9 @@ Image loadPng(const std::string& path);
 // Returns the path.
 std::string writeImage(const std::string& dir, const std::string& name, int width, int height,
                        const std::vector<uint8_t>& rgb, const std::string& format = "png");
+// Writes a float RGB image (top row first) as Radiance HDR.
+std::string writeHdrImage(const std::string& dir, const std::string& name, int width, int height,
+                          const std::vector<float>& rgb);
 
 // A fresh folder for one test's files, under the build tree.
 std::string scratchDir(const std::string& name);

@@ -576,6 +576,17 @@ TEST(Texture, EveryImageFormatLoads) {
     }
 }
 
+TEST(Texture, HdrImagesLoadAsFloatTexels) {
+    // Left column (0.25, 0.5, 0.75), right column 2.0 everywhere: above 1 the output saturates.
+    std::vector<float> rgb;
+    for (int row = 0; row < 2; ++row) rgb.insert(rgb.end(), {0.25f, 0.5f, 0.75f, 2.0f, 2.0f, 2.0f});
+    std::string path = writeHdrImage(scratchDir("textures"), "radiance.hdr", 2, 2, rgb);
+    Image img = render("tex_hdr", flatQuadPreset(32, "diffuse = \"" + path + "\"\nmag_filter = \"nearest\"\n"));
+    ASSERT_FALSE(img.empty());
+    EXPECT_LE(maxAbs(img.at(4, 16) - glm::vec3(0.25f, 0.5f, 0.75f)), kTolerance);
+    EXPECT_LE(maxAbs(img.at(28, 16) - glm::vec3(1.0f)), kTolerance);
+}
+
 RunResult renderWithTexture(const std::string& name, const std::string& texture_path) {
     std::string dir = scratchDir("textures");
     std::string preset = writeFile(dir, name + ".toml", flatQuadPreset(32, "diffuse = \"" + texture_path + "\"\n"));

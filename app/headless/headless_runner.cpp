@@ -33,7 +33,8 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
 
     Renderer renderer({dirs.shaders, dirs.assets});
     PrepareReport report = renderer.prepare(scene, fs::path(preset_path).parent_path().string());
-    for (const auto& w : report.warnings) std::cerr << w << "\n";
+    // The renderer's own warnings are about preset keys: say which preset.
+    for (const auto& w : report.warnings) std::cerr << (w.rfind("warning:", 0) == 0 ? preset_path + ": " : "") << w << "\n";
     if (!report.ok()) {
         std::string msg;
         for (const auto& e : report.asset_errors) msg += (msg.empty() ? "" : "\n") + e;

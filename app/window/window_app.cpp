@@ -399,7 +399,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                                      report.shader_errors[i - 1].line == d.line;
                     s.problems.push_back({d.format(), same_line ? std::string() : d.source_line});
                 }
-                for (const auto& w : report.warnings) std::cerr << w << "\n";
+                for (const auto& w : report.warnings)
+                    std::cerr << (w.rfind("warning:", 0) == 0 && !s.preset_path.empty() ? s.preset_path + ": " : "") << w << "\n";
                 // Say each new error once on the terminal too, for the editor beside the window.
                 for (const auto& p : s.problems)
                     if (!reported.count(p.text)) std::cerr << p.text << "\n";
