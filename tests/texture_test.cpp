@@ -564,6 +564,29 @@ TEST(Texture, TangentDebugViewShowsDpDu) {
     EXPECT_LE(maxAbs(b.at(16, 16) - glm::vec3(0.5f, 1.0f, 0.5f)), kTolerance);
 }
 
+TEST(Texture, TangentsFollowTheSphereAroundItsAxis) {
+    // On the sphere T = dp/du runs around +Y: horizontal everywhere, along -+Z at the right-hand side (x > 0)
+    // and along +-X in front. Colour 0.5 T + 0.5.
+    Image img = render("tangents_sphere", "[mesh]\nsource = \"sphere\"\n[output]\nwidth = 120\nheight = 120\n"
+                                          "[debug]\nview = \"tangents\"\n");
+    ASSERT_FALSE(img.empty());
+    RefCamera cam;
+    cam.width = cam.height = 120;
+    int checked = 0;
+    for (int y = 10; y < 110; y += 5)
+        for (int x = 10; x < 110; x += 5) {
+            auto p = hitSphere(cam, x, y, glm::vec3(0.0f), 1.0f);
+            if (!p || std::fabs(p->y) > 0.8f) continue;
+            glm::vec3 t = 2.0f * img.at(x, y) - 1.0f;
+            // Perpendicular to the normal, horizontal, tangent to the circle of latitude.
+            glm::vec3 around = glm::normalize(glm::vec3(-p->z, 0.0f, p->x));
+            EXPECT_NEAR(t.y, 0.0f, 0.03f) << x << "," << y;
+            EXPECT_GT(std::fabs(glm::dot(t, around)), 0.95f) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 50);
+}
+
 TEST(Texture, EveryImageFormatLoads) {
     RefTexture tex = testTexture();
     for (const char* format : {"png", "bmp", "tga", "jpg"}) {

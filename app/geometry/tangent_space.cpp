@@ -1,8 +1,9 @@
 #include "geometry/tangent_space.h"
 
+#include <array>
 #include <cmath>
-#include <map>
-#include <tuple>
+#include <cstdint>
+#include <unordered_map>
 
 namespace sp {
 
@@ -41,19 +42,31 @@ void computeTangents(MeshData& mesh) {
     // surface there is one: otherwise a seam vertex sees the triangles of one side only and its
     // tangent tilts. Where the two sides' tangents oppose (a mirrored UV seam) each keeps its own.
     // Positions are compared to 1e-5: a seam's two columns come from sin(0) and sin(2 pi).
-    using Key = std::tuple<long, long, long, long, long, long>;
-    std::map<Key, std::pair<glm::vec3, glm::vec3>> shared;
-    auto q = [](float f) { return std::lround(double(f) * 1e5); };
-    auto keyOf = [&](const Vertex& v) {
-        return Key{q(v.position.x), q(v.position.y), q(v.position.z), q(v.normal.x), q(v.normal.y), q(v.normal.z)};
+    // A hash map rather than std::map: 66k vertices of a resolution-256 sphere took 45 ms with std::map.
+    using Key = std::array<long, 6>;
+    struct KeyHash {
+        size_t operator()(const Key& k) const {
+            uint64_t h = 1469598103934665603ull;
+            for (long v : k) h = (h ^ uint64_t(v)) * 1099511628211ull;
+            return size_t(h);
+        }
     };
+    auto q = [](float f) { return std::lround(double(f) * 1e5); };
+    std::unordered_map<Key, uint32_t, KeyHash> group_of;
+    group_of.reserve(mesh.vertices.size());
+    std::vector<uint32_t> group(mesh.vertices.size());
+    std::vector<std::pair<glm::vec3, glm::vec3>> sums;
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        auto& sum = shared[keyOf(mesh.vertices[i])];
-        sum.first += tan[i];
-        sum.second += bitan[i];
+        const Vertex& v = mesh.vertices[i];
+        Key k{q(v.position.x), q(v.position.y), q(v.position.z), q(v.normal.x), q(v.normal.y), q(v.normal.z)};
+        auto [it, added] = group_of.try_emplace(k, uint32_t(sums.size()));
+        if (added) sums.emplace_back(glm::vec3(0.0f), glm::vec3(0.0f));
+        group[i] = it->second;
+        sums[it->second].first += tan[i];
+        sums[it->second].second += bitan[i];
     }
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        const auto& sum = shared[keyOf(mesh.vertices[i])];
+        const auto& sum = sums[group[i]];
         if (glm::dot(sum.first, tan[i]) > 0.0f && glm::dot(sum.second, bitan[i]) > 0.0f) {
             tan[i] = sum.first;
             bitan[i] = sum.second;

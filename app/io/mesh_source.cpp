@@ -18,7 +18,7 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
 }
 
 MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
-                       const std::string& assets_dir, std::vector<std::string>& warnings) {
+                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents) {
     MeshData mesh;
     if (auto builtin = makeBuiltinMesh(settings.source, settings.resolution)) {
         mesh = std::move(*builtin);
@@ -34,8 +34,8 @@ MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_d
         mesh = std::move(model.mesh);
     }
     if (effectiveFit(settings)) fitToUnitSphere(mesh);
-    // Built-ins and imported models alike: normal and parallax mapping need them.
-    computeTangents(mesh);
+    // Built-ins and imported models alike, when normal or parallax mapping needs them.
+    if (tangents) computeTangents(mesh);
     return mesh;
 }
 

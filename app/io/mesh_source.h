@@ -15,7 +15,9 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
                             const std::string& assets_dir);
 
 // Throws AssetError (io/model_loader.h) naming the file and what is wrong.
+// With `tangents`, fills Vertex::tangent (geometry/tangent_space.h); without,
+// it keeps its default, which nothing reads then.
 MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
-                       const std::string& assets_dir, std::vector<std::string>& warnings);
+                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents = true);
 
 }  // namespace sp

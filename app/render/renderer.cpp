@@ -22,11 +22,19 @@ Renderer::Renderer(ResourcePaths paths) : paths_(std::move(paths)), programs_(pa
 
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
     PrepareReport report;
+    // Tangents: for normal mapping, parallax, the tangents view, and custom shaders (which may read attribute 3).
+    const bool tangents = (scene.normal_map.enabled && !scene.texture.normal.empty()) ||
+                          (scene.parallax.mode != ParallaxMode::Off && !scene.texture.height.empty()) ||
+                          scene.debug.view == DebugView::Tangents || scene.shading.model == ShadingModel::Custom;
     MeshKey key{scene.mesh.source, resolveMeshPath(scene.mesh.source, preset_dir, paths_.assets_dir),
-                isBuiltinMesh(scene.mesh.source) ? scene.mesh.resolution : 0, effectiveFit(scene.mesh)};
-    if (!mesh_key_ || !(*mesh_key_ == key)) {
+                isBuiltinMesh(scene.mesh.source) ? scene.mesh.resolution : 0, effectiveFit(scene.mesh), tangents};
+    // A mesh that has tangents serves a scene that needs none: no reload for switching normal mapping off.
+    const bool same_mesh = mesh_key_ && mesh_key_->source == key.source && mesh_key_->resolved_path == key.resolved_path &&
+                           mesh_key_->resolution == key.resolution && mesh_key_->fit == key.fit &&
+                           (mesh_key_->tangents || !key.tangents);
+    if (!same_mesh) {
         try {
-            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings);
+            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings, tangents);
             mesh_ = std::make_unique<GpuMesh>(data);
             mesh_key_ = key;
             mesh_path_ = key.resolved_path;

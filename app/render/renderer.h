@@ -80,6 +80,7 @@ private:
         std::string source, resolved_path;
         int resolution;
         bool fit;
+        bool tangents;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
         bool operator==(const MeshKey&) const = default;
     };
     void setUniforms(const CachedProgram& program, const Scene& scene, const FrameInput& frame) const;
