@@ -130,5 +130,24 @@ int main(int argc, char** argv) {
     row("build", build);
     row("present", present);
     row("total", total);
+
+    // One frame of the same scene, drawn continuously (no reload): what "one frame" is in the goal.
+    const std::string frames_log = dir + "/frames.log";
+    std::string cmd = "'" + bin + "' --preset '" + dir + "/bench.toml' --hide-ui --no-vsync --log-frame-times --frames 300 > '" +
+                      frames_log + "' 2>&1";
+    double frame_ms = -1;
+    if (std::system(cmd.c_str()) == 0) {
+        std::smatch m;
+        std::string text = slurp(frames_log);
+        if (std::regex_search(text, m, std::regex(R"(frame-time-median-ms: ([0-9.]+))"))) frame_ms = std::stod(m[1]);
+    }
+    if (frame_ms > 0) {
+        // present = Mesa's code generation at the first draw + that frame.
+        const double compile = build.pct(0.5) + (present.pct(0.5) - frame_ms);
+        std::printf("one frame (steady, same scene): %.2f ms\n", frame_ms);
+        std::printf("compile (build + code generation = present - one frame): %.2f ms\n", compile);
+        std::printf("one frame + compile: %.2f ms; one 60 Hz display frame + compile: %.2f ms; whole (median): %.2f ms\n",
+                    frame_ms + compile, 1000.0 / 60.0 + compile, total.pct(0.5));
+    }
     return missed == 0 ? 0 : 1;
 }

@@ -107,6 +107,33 @@ TEST(FileWatcher, ABurstIsOneChangeOfTheFinalContent) {
     EXPECT_EQ(c.size(), 1u);
 }
 
+TEST(FileWatcher, TheFirstSaveAfterACalmSkipsTheQuietPeriod) {
+    Fixture f("calm");
+    const auto forever = std::chrono::seconds(100);  // a quiet period that never ends within the test
+    auto takeWithin = [&](double seconds) {
+        auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+        while (Clock::now() < end) {
+            auto c = f.watcher.takeSettled(Clock::now(), forever);
+            if (!c.empty()) return c;
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        return std::vector<FileWatcher::Change>{};
+    };
+    std::ofstream(f.file + ".tmp") << "saved once\n";
+    fs::rename(f.file + ".tmp", f.file);
+    EXPECT_EQ(takeWithin(0.5).size(), 1u) << "a lone rename is a finished save: no quiet period needed";
+    // A second save right after it is part of a burst: it waits for the quiet period.
+    std::ofstream(f.file + ".tmp") << "saved twice\n";
+    fs::rename(f.file + ".tmp", f.file);
+    EXPECT_TRUE(takeWithin(0.2).empty());
+    EXPECT_EQ(f.changes().size(), 1u);  // and is taken once it is quiet
+    // A modify still open is never a finished save, calm or not.
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::ofstream out(f.file);
+    out << "half" << std::flush;
+    EXPECT_TRUE(takeWithin(0.2).empty());
+}
+
 TEST(FileWatcher, AWriteStillOpenIsNotTaken) {
     Fixture f("open");
     {

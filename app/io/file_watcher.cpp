@@ -56,6 +56,11 @@ FileWatcher::~FileWatcher() {
     close(fd_);
 }
 
+bool FileWatcher::hasPending() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !pending_.empty();
+}
+
 void FileWatcher::setWakeup(std::function<void()> wakeup) {
     std::lock_guard<std::mutex> lock(mutex_);
     wakeup_ = std::move(wakeup);
@@ -118,6 +123,7 @@ void FileWatcher::run() {
                 if (pend.first == Clock::time_point{}) pend.first = now;
                 pend.last = now;
                 pend.complete = (e->mask & (IN_CLOSE_WRITE | IN_MOVED_TO | IN_MOVED_FROM | IN_DELETE)) != 0;
+                pend.written = (e->mask & (IN_CLOSE_WRITE | IN_MOVED_TO)) != 0;
             }
             wake = wakeup_;
         }
@@ -125,13 +131,18 @@ void FileWatcher::run() {
     }
 }
 
-std::vector<FileWatcher::Change> FileWatcher::takeSettled(Clock::time_point now, Clock::duration quiet) {
+std::vector<FileWatcher::Change> FileWatcher::takeSettled(Clock::time_point now, Clock::duration quiet,
+                                                          Clock::duration calm) {
     std::vector<Change> out;
     std::lock_guard<std::mutex> lock(mutex_);
     for (auto it = pending_.begin(); it != pending_.end();) {
         const Pending& p = it->second;
         // A write still open (modify without close) waits; after a second it is taken anyway.
-        const bool settled = now - p.last >= quiet && (p.complete || now - p.last >= std::chrono::seconds(1));
+        // The first finished save after a calm is taken at once: the quiet period is for bursts.
+        auto taken = taken_.find(it->first);
+        const bool first_after_calm = p.written && (taken == taken_.end() || p.first - taken->second > calm);
+        const bool settled = first_after_calm ||
+                             (now - p.last >= quiet && (p.complete || now - p.last >= std::chrono::seconds(1)));
         if (!settled) {
             ++it;
             continue;
@@ -142,6 +153,7 @@ std::vector<FileWatcher::Change> FileWatcher::takeSettled(Clock::time_point now,
         hashes_[it->first] = h;
         existed_[it->first] = exists;
         if (changed) out.push_back({it->first, exists, p.first, p.last});
+        taken_[it->first] = now;
         it = pending_.erase(it);
     }
     return out;

@@ -9,6 +9,10 @@
 // - settled = the last event was a completed write, a rename or a delete,
 //   and no event came for `quiet` since: a burst of saves is one change, and
 //   a file still being written (a modify without its close) is never read;
+// - except the first save after a calm: a completed write or a rename onto
+//   the file, when the file's last change was taken more than `calm` ago, is
+//   taken at once, without the quiet period (it is what every single save of
+//   an editor looks like; a burst still coalesces after its first save);
 // - unchanged bytes (by content hash) are not a change;
 // - editors' swap and backup files (`*.swp`, `*~`, `4913`, `.#*`) and our
 //   own temporary files (`.NAME.tmp-XXXXXX`) are ignored.
@@ -47,7 +51,11 @@ public:
     void setFiles(const std::set<std::string>& files);
 
     // Changes that have settled by `now`.
-    std::vector<Change> takeSettled(Clock::time_point now, Clock::duration quiet = std::chrono::milliseconds(5));
+    std::vector<Change> takeSettled(Clock::time_point now, Clock::duration quiet = std::chrono::milliseconds(5),
+                                    Clock::duration calm = std::chrono::milliseconds(50));
+
+    // Whether events wait to settle (a caller that sleeps must come back soon).
+    bool hasPending();
 
     // Called on the reader thread after each event (e.g. to wake a waiting loop).
     void setWakeup(std::function<void()> wakeup);
@@ -58,7 +66,8 @@ public:
 private:
     struct Pending {
         Clock::time_point first, last;
-        bool complete = false;  // the last event finished a write, rename or delete
+        bool complete = false;    // the last event finished a write, rename or delete
+        bool written = false;     // ... and it was a finished write or a rename onto the file
     };
     void run();
 
@@ -72,6 +81,7 @@ private:
     std::map<std::string, uint64_t> hashes_;
     std::map<std::string, bool> existed_;
     std::map<std::string, Pending> pending_;
+    std::map<std::string, Clock::time_point> taken_;  // when each file's last change was taken
     std::function<void()> wakeup_;
 };
 

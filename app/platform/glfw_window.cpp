@@ -75,6 +75,7 @@ std::string GlfwWindow::description() const {
 bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_); }
 void GlfwWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
+void GlfwWindow::waitEvents(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
 void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 

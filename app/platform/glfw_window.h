@@ -49,6 +49,8 @@ public:
     bool shouldClose() const;
     void requestClose();
     void pollEvents();
+    // Sleeps until an event arrives (input, resize, expose, glfwPostEmptyEvent) or `timeout_s` passes.
+    void waitEvents(double timeout_s);
     void swapBuffers();
     void setTitle(const std::string& title);
 

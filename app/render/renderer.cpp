@@ -236,6 +236,12 @@ std::set<std::string> Renderer::watchedFiles() const {
     return files;
 }
 
+bool Renderer::animated() {
+    if (!variant_) return false;
+    const CachedProgram* p = programs_.get(*variant_);
+    return p && p->location("time") >= 0;
+}
+
 std::vector<CustomUniform> Renderer::customUniforms() {
     if (!variant_ || variant_->kind != ProgramKind::Custom) return {};
     const CachedProgram* p = programs_.get(*variant_);

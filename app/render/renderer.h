@@ -72,6 +72,8 @@ public:
     // The custom program's own uniforms, for the UI; empty for built-in models.
     std::vector<CustomUniform> customUniforms();
     uint64_t programBuilds() const { return programs_.builds(); }
+    // Whether the picture changes with time alone: the program in use reads `time`.
+    bool animated();
     // The loaded textures, for the UI's previews and the driver's limits.
     const TextureSet& textures() const { return textures_; }
 

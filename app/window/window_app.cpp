@@ -74,6 +74,7 @@ struct WindowState {
     TexturesView textures;                     // what the Textures panel shows of the loaded textures
     std::vector<MipLevelCopy> mip_copies;      // the preview slot's levels, for the panel
     unsigned mip_copies_of = 0;                // the GL texture they were copied from
+    int last_fb_w = 0, last_fb_h = 0;          // a resize keeps the loop drawing
 };
 
 std::string presetDir(const WindowState& s) {
@@ -325,8 +326,20 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         window->cursorPosition(last_cursor_x, last_cursor_y);
         double last_time = window->time();
         std::string title;
+        // Rendering on demand: when nothing moves (no input for a second, no
+        // program reading `time`, nothing to reload), the loop sleeps until an
+        // event instead of drawing the same frame again. On llvmpipe every frame
+        // is CPU time, and a saved shader is then drawn the moment its change is
+        // taken, not after a frame in progress. The watcher's reader thread
+        // wakes the loop (glfwPostEmptyEvent); --frames and --log-frame-times
+        // draw continuously, as they count frames.
+        double active_until = window->time() + 1.0;
+        bool waited = false;
         for (uint64_t frame = 0; !window->shouldClose(); ++frame) {
-            window->pollEvents();
+            const bool continuous = opt.frames > 0 || opt.log_frame_times || renderer.animated();
+            waited = !continuous && !s.dirty && !s.reload_all && window->time() >= active_until;
+            if (waited) window->waitEvents(watcher && watcher->hasPending() ? 0.002 : 0.5);
+            else window->pollEvents();
             InputEvents input = window->takeInput();
             ImGuiIO& io = ImGui::GetIO();
 
@@ -354,6 +367,13 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 }
             }
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
+            // Input keeps the loop drawing for a second: ImGui's hover, tooltips and text cursor need frames.
+            if (!input.keys_pressed.empty() || input.scroll != 0.0 || dx || dy || io.WantTextInput ||
+                window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) || window->mouseButtonDown(GLFW_MOUSE_BUTTON_RIGHT) ||
+                window->mouseButtonDown(GLFW_MOUSE_BUTTON_MIDDLE) || fb_w != s.last_fb_w || fb_h != s.last_fb_h)
+                active_until = window->time() + 1.0;
+            s.last_fb_w = fb_w;
+            s.last_fb_h = fb_h;
 
             if (refreshMipChain(s, renderer)) ui_layer->invalidate();
             ImGui_ImplOpenGL3_NewFrame();
@@ -480,7 +500,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 if (last) window->requestClose();
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 glViewport(0, 0, fb_w, fb_h);
-                if (frame > 0) s.live.frame_ms.push_back(float((now - last_time) * 1000.0));
+                // A frame after a sleep says how long the sleep was, not what a frame costs.
+                if (frame > 0 && !waited) s.live.frame_ms.push_back(float((now - last_time) * 1000.0));
                 last_time = now;
                 while (s.live.frame_ms.size() > 300) s.live.frame_ms.pop_front();
                 // A display a person can read, and one that lets the UI layer

@@ -224,17 +224,17 @@ TEST(LiveReload, SoakThroughTheWindowKeepsMemoryFlat) {
     for (int i = 0; i < 50; ++i) save(i);
     settle(0.3);
     const long warm = w.residentKiB();
-    for (int i = 50; i < 250; ++i) save(i);
+    for (int i = 50; i < 1050; ++i) save(i);
     settle(0.3);
     const long after = w.residentKiB();
     ASSERT_GT(warm, 0);
     RecordProperty("rss_warm_kib", int(warm));
     RecordProperty("rss_after_kib", int(after));
-    // 200 reloads through the watcher, the renderer and the UI: within 8 MiB.
+    // 1,000 reloads through the watcher, the renderer and the UI: within 8 MiB.
     EXPECT_LT(after - warm, 8192) << "RSS grew from " << warm << " to " << after << " KiB";
     std::string log = w.readLog();
     const int reloads = countOccurrences(log, "reload: " + p.include);
-    EXPECT_GE(reloads, 200) << "each spaced save should reload";
+    EXPECT_GE(reloads, 1000) << "each spaced save should reload";
     EXPECT_EQ(w.close(), 0);
 }
 
