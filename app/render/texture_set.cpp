@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "io/image_loader.h"
 #include "io/resource_paths.h"
@@ -112,6 +113,13 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
                 slot.gpu = uploadTexture2D(img, ts.mipmaps, slotKey(i));
                 slot.gpu.source = source;
                 slot.gpu.path = path;
+                // A missing file is watched where the preset's folder would hold it: creating it loads it.
+                if (path.empty() && !isBuiltinTexture(source)) {
+                    std::filesystem::path p(source);
+                    slot.gpu.watch = (p.is_absolute() ? p : std::filesystem::path(preset_dir) / p).lexically_normal().string();
+                } else {
+                    slot.gpu.watch = path;
+                }
                 slot.gpu.error = error;
                 slot.gpu.missing = !error.empty();
             }
@@ -194,14 +202,14 @@ const GpuTexture* TextureSet::slot(TextureRole role) const {
 std::set<std::string> TextureSet::files() const {
     std::set<std::string> out;
     for (const Slot& s : slots_)
-        if (!s.gpu.path.empty()) out.insert(s.gpu.path);
+        if (!s.gpu.watch.empty()) out.insert(s.gpu.watch);
     return out;
 }
 
 bool TextureSet::reloadChanged(const std::set<std::string>& files) {
     bool any = false;
     for (Slot& s : slots_)
-        if (!s.gpu.path.empty() && files.count(s.gpu.path)) {
+        if (!s.gpu.watch.empty() && files.count(s.gpu.watch)) {
             s.key.clear();
             any = true;
         }

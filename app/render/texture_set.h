@@ -38,6 +38,7 @@ struct GpuTexture {
     bool missing = false;      // the stand-in checker of a failed load
     std::string source;        // as the preset says it
     std::string path;          // the file read, "" for built-ins
+    std::string watch;         // the file to watch: `path`, or where a missing file would be
     std::string error;         // why the stand-in is shown
 };
 

@@ -65,7 +65,8 @@ INSTANTIATE_TEST_SUITE_P(Window, TexturedPresetInTheWindow,
                          [](const auto& info) { return std::string(info.param.preset); });
 
 TEST(WindowTextures, MissingTextureShowsTheCheckerAndTheError) {
-    std::string dir = scratchDir("texture_window");
+    std::string dir = scratchDir("texture_window/missing");
+    fs::remove(dir + "/not_there.png");
     std::string preset = writeFile(dir, "missing_texture.toml",
                                    "[mesh]\nsource = \"quad\"\n[camera]\nposition = [0, 0, 1.2]\n"
                                    "[material]\ncolor = [1, 1, 1]\nambient = 1\ndiffuse = 0\nspecular = 0\n"
@@ -74,8 +75,20 @@ TEST(WindowTextures, MissingTextureShowsTheCheckerAndTheError) {
     ASSERT_TRUE(w.ok()) << w.readLog();
     settle();
     Image photo = w.photograph();
-    ASSERT_EQ(w.close(), 0) << "a missing texture must not end the program: " << w.readLog();
     EXPECT_NE(w.readLog().find("not_there.png"), std::string::npos) << w.readLog();
+    // Creating the file loads it: the window watches where the preset says it is.
+    std::vector<uint8_t> green;
+    for (int i = 0; i < 4; ++i) green.insert(green.end(), {20, 180, 60});
+    fs::rename(writeImage(dir, "not_there.tmp.png", 2, 2, green), dir + "/not_there.png");
+    bool loaded = false;
+    for (auto start = std::chrono::steady_clock::now();
+         !loaded && std::chrono::steady_clock::now() - start < std::chrono::seconds(3);) {
+        Image now = w.photograph();
+        glm::vec3 c = now.at(now.width / 2, now.height / 2);
+        loaded = std::abs(c.g - 180.0f / 255.0f) < 3.0f / 255.0f && std::abs(c.r - 20.0f / 255.0f) < 3.0f / 255.0f;
+    }
+    EXPECT_TRUE(loaded) << "creating the missing texture should show it\n" << w.readLog();
+    ASSERT_EQ(w.close(), 0) << "a missing texture must not end the program: " << w.readLog();
     int magenta = 0, red_text = 0;
     for (int y = 0; y < photo.height; ++y)
         for (int x = 0; x < photo.width; ++x) {
