@@ -108,6 +108,7 @@ void FileWatcher::run() {
         if (n <= 0) continue;
         const auto now = Clock::now();
         std::function<void()> wake;
+        bool relevant = false;  // an event on a watched file: others (an editor's temporary file) wake nobody
         {
             std::lock_guard<std::mutex> lock(mutex_);
             for (char* p = buf; p < buf + n;) {
@@ -119,6 +120,7 @@ void FileWatcher::run() {
                 if (ignoredName(name)) continue;
                 std::string path = (fs::path(dir->second) / name).string();
                 if (!files_.count(path)) continue;
+                relevant = true;
                 Pending& pend = pending_[path];
                 if (pend.first == Clock::time_point{}) pend.first = now;
                 pend.last = now;
@@ -127,7 +129,7 @@ void FileWatcher::run() {
             }
             wake = wakeup_;
         }
-        if (wake) wake();
+        if (wake && relevant) wake();
     }
 }
 

@@ -57,7 +57,7 @@ public:
     // Whether events wait to settle (a caller that sleeps must come back soon).
     bool hasPending();
 
-    // Called on the reader thread after each event (e.g. to wake a waiting loop).
+    // Called on the reader thread after each event on a watched file (e.g. to wake a waiting loop).
     void setWakeup(std::function<void()> wakeup);
 
     static bool ignoredName(const std::string& filename);

@@ -341,6 +341,26 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             if (waited) window->waitEvents(watcher && watcher->hasPending() ? 0.002 : 0.5);
             else window->pollEvents();
             InputEvents input = window->takeInput();
+            // Live reload, first thing after waking: what changed on disk since the last frame, settled.
+            if (watcher) {
+                std::set<std::string> changed;
+                auto settled = watcher->takeSettled(FileWatcher::Clock::now());
+                if (!settled.empty()) {
+                    timing.pending = true;
+                    timing.event = settled.front().first_event;
+                    timing.taken = FileWatcher::Clock::now();
+                }
+                for (const FileWatcher::Change& c : settled) {
+                    std::cerr << "reload: " << c.path << (c.exists ? "" : " (gone)") << "\n";
+                    if (c.path == s.preset_path) {
+                        if (c.exists) loadInto(s, s.preset_path, opt.overrides);
+                        else s.presets.message = s.preset_path + ": the preset file is gone; the scene stays";
+                    } else {
+                        changed.insert(c.path);
+                    }
+                }
+                if (!changed.empty() && renderer.reloadChanged(changed)) s.dirty = true;
+            }
             ImGuiIO& io = ImGui::GetIO();
 
             // Camera: drags and scroll that ImGui does not want.
@@ -382,26 +402,6 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             ImGui::NewFrame();
             if (s.show_ui) drawUi(s, opt.overrides);
 
-            // Live reload: what changed on disk since the last frame, settled.
-            if (watcher) {
-                std::set<std::string> changed;
-                auto settled = watcher->takeSettled(FileWatcher::Clock::now());
-                if (!settled.empty()) {
-                    timing.pending = true;
-                    timing.event = settled.front().first_event;
-                    timing.taken = FileWatcher::Clock::now();
-                }
-                for (const FileWatcher::Change& c : settled) {
-                    std::cerr << "reload: " << c.path << (c.exists ? "" : " (gone)") << "\n";
-                    if (c.path == s.preset_path) {
-                        if (c.exists) loadInto(s, s.preset_path, opt.overrides);
-                        else s.presets.message = s.preset_path + ": the preset file is gone; the scene stays";
-                    } else {
-                        changed.insert(c.path);
-                    }
-                }
-                if (!changed.empty() && renderer.reloadChanged(changed)) s.dirty = true;
-            }
             if (s.reload_all) {
                 renderer.reloadAll();
                 s.reload_all = false;
