@@ -93,6 +93,7 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
         if (key != slot.key) {
             slot.key = key;
             slot.gpu = GpuTexture{};
+            ++generation_;
             if (!source.empty()) {
                 Image img;
                 std::string error;

@@ -59,6 +59,9 @@ public:
 
     // The texture of a slot; null when the slot is "" (none).
     const GpuTexture* slot(TextureRole role) const;
+    // Counts uploads of slot textures: a UI showing them compares it to know
+    // when to copy previews again (a new texture may reuse an old GL name).
+    uint64_t generation() const { return generation_; }
     // The driver's GL_MAX_TEXTURE_MAX_ANISOTROPY, 1 when unsupported.
     float maxAnisotropy() const { return max_anisotropy_; }
 
@@ -77,6 +80,7 @@ private:
     std::string mip_levels_key_;
     gl::Sampler sampler_;
     float max_anisotropy_ = 1.0f;
+    uint64_t generation_ = 0;
 };
 
 // Uploads `img` as a 2D texture; with `mipmaps` builds the chain with

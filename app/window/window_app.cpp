@@ -74,6 +74,7 @@ struct WindowState {
     TexturesView textures;                     // what the Textures panel shows of the loaded textures
     std::vector<MipLevelCopy> mip_copies;      // the preview slot's levels, for the panel
     unsigned mip_copies_of = 0;                // the GL texture they were copied from
+    uint64_t textures_generation = ~0ull;      // TextureSet::generation() the view was filled from
     int last_fb_w = 0, last_fb_h = 0;          // a resize keeps the loop drawing
 };
 
@@ -167,8 +168,11 @@ std::vector<std::string> skyboxFolders(const std::string& assets) {
     return out;
 }
 
-void fillTexturesView(WindowState& s, const Renderer& renderer) {
+// Fills the Textures panel's view when the renderer's textures changed; returns whether they did.
+bool fillTexturesView(WindowState& s, const Renderer& renderer) {
     const TextureSet& ts = renderer.textures();
+    if (ts.generation() == s.textures_generation) return false;
+    s.textures_generation = ts.generation();
     s.textures.max_anisotropy = ts.maxAnisotropy();
     for (int i = 0; i < 4; ++i) {
         TextureSlotView& v = s.textures.slots[i];
@@ -182,6 +186,7 @@ void fillTexturesView(WindowState& s, const Renderer& renderer) {
         }
     }
     s.mip_copies_of = 0;  // the slot may hold another texture under the same name: copy again
+    return true;
 }
 
 // Copies the preview slot's mip levels when it shows another texture than last time.
@@ -444,8 +449,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     files.insert(s.preset_path);
                     watcher->setFiles(files);
                 }
-                fillTexturesView(s, renderer);
-                ui_layer->invalidate();  // a reloaded texture may reuse a GL name the panels show
+                // Only when a texture was (re)loaded: a camera drag re-prepares every frame.
+                if (fillTexturesView(s, renderer)) ui_layer->invalidate();  // a new texture may reuse a GL name
                 RenderStats rs = renderer.stats();
                 s.live.triangles = rs.triangles;
                 s.live.vertices = rs.vertices;
