@@ -39,6 +39,11 @@ struct ProgramVariant {
     std::string vertex_path, fragment_path;  // Custom only, resolved
 
     std::vector<std::string> defines() const;  // "#define NUM_LIGHTS 2", ...
+    // Whether the program reads vertex tangents (attribute 3): normal mapping,
+    // parallax, the tangents view; a custom program may.
+    bool readsTangents() const {
+        return normal_mapping || parallax != ParallaxMode::Off || debug == DebugView::Tangents || kind == ProgramKind::Custom;
+    }
     std::string key() const;                   // unique per variant
     std::string name() const;                  // for labels and messages
 };

@@ -22,19 +22,31 @@ Renderer::Renderer(ResourcePaths paths) : paths_(std::move(paths)), programs_(pa
 
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
     PrepareReport report;
-    // Tangents: for normal mapping, parallax, the tangents view, and custom shaders (which may read attribute 3).
-    const bool tangents = (scene.normal_map.enabled && !scene.texture.normal.empty()) ||
-                          (scene.parallax.mode != ParallaxMode::Off && !scene.texture.height.empty()) ||
-                          scene.debug.view == DebugView::Tangents || scene.shading.model == ShadingModel::Custom;
+    textures_.prepare(scene, preset_dir, paths_.assets_dir, report.asset_errors, report.warnings);
+    skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
+    BoundTextures bound{textures_.slot(TextureRole::Diffuse) != nullptr, textures_.slot(TextureRole::Normal) != nullptr,
+                        textures_.slot(TextureRole::Height) != nullptr, textures_.slot(TextureRole::Specular) != nullptr,
+                        skybox_.ready()};
+    const ProgramVariant variant = variantFor(scene, preset_dir, bound);
+    if (scene.normal_map.enabled && !bound.normal)
+        report.warnings.push_back("warning: normal_map.enabled = true, but texture.normal is empty: no normal map to apply");
+    if (scene.parallax.mode != ParallaxMode::Off && !bound.height)
+        report.warnings.push_back("warning: parallax.mode = \"" + std::string(toString(scene.parallax.mode)) +
+                                  "\", but texture.height is empty: parallax needs a height map");
+    // What the scene asks for and has the maps for, but the shading model's variant leaves out.
+    if ((scene.normal_map.enabled && bound.normal && !variant.normal_mapping) ||
+        (scene.parallax.mode != ParallaxMode::Off && bound.height && variant.parallax == ParallaxMode::Off))
+        report.warnings.push_back(std::string("warning: normal mapping and parallax work per fragment; shading.model = \"") +
+                                  toString(scene.shading.model) + "\" lights per " +
+                                  (scene.shading.model == ShadingModel::Flat ? "triangle" : "vertex") +
+                                  " and ignores them (use \"phong\")");
+
     MeshKey key{scene.mesh.source, resolveMeshPath(scene.mesh.source, preset_dir, paths_.assets_dir),
-                isBuiltinMesh(scene.mesh.source) ? scene.mesh.resolution : 0, effectiveFit(scene.mesh), tangents};
-    // A mesh that has tangents serves a scene that needs none: no reload for switching normal mapping off.
-    const bool same_mesh = mesh_key_ && mesh_key_->source == key.source && mesh_key_->resolved_path == key.resolved_path &&
-                           mesh_key_->resolution == key.resolution && mesh_key_->fit == key.fit &&
-                           (mesh_key_->tangents || !key.tangents);
-    if (!same_mesh) {
+                isBuiltinMesh(scene.mesh.source) ? scene.mesh.resolution : 0, effectiveFit(scene.mesh),
+                variant.readsTangents()};
+    if (!mesh_key_ || !mesh_key_->serves(key)) {
         try {
-            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings, tangents);
+            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings, key.tangents);
             mesh_ = std::make_unique<GpuMesh>(data);
             mesh_key_ = key;
             mesh_path_ = key.resolved_path;
@@ -42,23 +54,6 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             report.asset_errors.push_back(e.what());
         }
     }
-    textures_.prepare(scene, preset_dir, paths_.assets_dir, report.asset_errors, report.warnings);
-    skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
-    BoundTextures bound{textures_.slot(TextureRole::Diffuse) != nullptr, textures_.slot(TextureRole::Normal) != nullptr,
-                        textures_.slot(TextureRole::Height) != nullptr, textures_.slot(TextureRole::Specular) != nullptr,
-                        skybox_.ready()};
-    const bool per_fragment = scene.shading.model == ShadingModel::Phong || scene.shading.model == ShadingModel::Custom;
-    if (scene.normal_map.enabled && !bound.normal)
-        report.warnings.push_back("warning: normal_map.enabled = true, but texture.normal is empty: no normal map to apply");
-    if (scene.parallax.mode != ParallaxMode::Off && !bound.height)
-        report.warnings.push_back("warning: parallax.mode = \"" + std::string(toString(scene.parallax.mode)) +
-                                  "\", but texture.height is empty: parallax needs a height map");
-    if (!per_fragment && ((scene.normal_map.enabled && bound.normal) || (scene.parallax.mode != ParallaxMode::Off && bound.height)))
-        report.warnings.push_back(std::string("warning: normal mapping and parallax work per fragment; shading.model = \"") +
-                                  toString(scene.shading.model) + "\" lights per " +
-                                  (scene.shading.model == ShadingModel::Flat ? "triangle" : "vertex") +
-                                  " and ignores them (use \"phong\")");
-    ProgramVariant variant = variantFor(scene, preset_dir, bound);
     if (programs_.get(variant, &report.shader_errors)) variant_ = variant;
     if (skybox_.ready()) programs_.get(skyboxVariant(), &report.shader_errors);
     if (mesh_ && mesh_->hasLinesOrPoints()) {
@@ -171,11 +166,7 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
         }
     }
     textures_.bind(scene.texture);
-    if (skybox_.ready()) {
-        glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
-        glBindTexture(GL_TEXTURE_CUBE_MAP, skybox_.cubeMap());
-        glActiveTexture(GL_TEXTURE0);
-    }
+    skybox_.bind();  // environment reflection reads it too
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (scene.shading.cull_backfaces) {
@@ -205,9 +196,7 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     glUseProgram(0);
     glBindVertexArray(0);
     textures_.unbind();
-    glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
-    glActiveTexture(GL_TEXTURE0);
+    skybox_.unbind();
 }
 
 bool Renderer::reloadChanged(const std::set<std::string>& files) {

@@ -83,7 +83,11 @@ private:
         int resolution;
         bool fit;
         bool tangents;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
-        bool operator==(const MeshKey&) const = default;
+        // The same mesh, with tangents if `wanted` needs them (a mesh with tangents serves a scene without).
+        bool serves(const MeshKey& wanted) const {
+            return source == wanted.source && resolved_path == wanted.resolved_path &&
+                   resolution == wanted.resolution && fit == wanted.fit && (tangents || !wanted.tangents);
+        }
     };
     void setUniforms(const CachedProgram& program, const Scene& scene, const FrameInput& frame) const;
 

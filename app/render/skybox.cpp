@@ -83,7 +83,6 @@ void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_d
     }
     files_ = files;
     cube_ = gl::makeTextureCube("skybox " + source);
-    face_size_ = faces[0].width;
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int f = 0; f < 6; ++f) {
@@ -110,15 +109,25 @@ void Skybox::draw(const CachedProgram& program, const glm::mat4& view, const glm
     glUseProgram(program.id());
     glUniformMatrix4fv(program.location("inverse_view_projection"), 1, GL_FALSE, glm::value_ptr(inverse));
     glUniform1i(program.location("environment_map"), kUnitEnvironment);
-    glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
-    glActiveTexture(GL_TEXTURE0);
+    bind();
     glDepthMask(GL_FALSE);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glBindVertexArray(vao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthMask(GL_TRUE);
+}
+
+void Skybox::bind() const {
+    glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void Skybox::unbind() const {
+    glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    glActiveTexture(GL_TEXTURE0);
 }
 
 bool Skybox::reloadChanged(const std::set<std::string>& files) {

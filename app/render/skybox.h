@@ -30,8 +30,9 @@ public:
                  std::vector<std::string>& errors);
 
     bool ready() const { return bool(cube_); }
-    GLuint cubeMap() const { return cube_.id(); }
-    int faceSize() const { return face_size_; }
+    // Binds the cube map to its unit (kUnitEnvironment), or unbinds it.
+    void bind() const;
+    void unbind() const;
 
     // Draws the sky with `program` (shaders/skybox.*) for a camera whose
     // view matrix rotation and projection are given.
@@ -46,7 +47,6 @@ private:
     std::string error_;
     gl::Texture cube_;
     gl::VertexArray vao_;  // empty: the triangle comes from gl_VertexID
-    int face_size_ = 0;
     std::vector<std::string> files_;
 };
 
