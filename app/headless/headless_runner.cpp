@@ -33,8 +33,7 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
 
     Renderer renderer({dirs.shaders, dirs.assets});
     PrepareReport report = renderer.prepare(scene, fs::path(preset_path).parent_path().string());
-    // The renderer's own warnings are about preset keys: say which preset.
-    for (const auto& w : report.warnings) std::cerr << (w.rfind("warning:", 0) == 0 ? preset_path + ": " : "") << w << "\n";
+    for (const auto& w : report.warnings) std::cerr << attributedWarning(w, preset_path) << "\n";
     if (!report.ok()) {
         std::string msg;
         for (const auto& e : report.asset_errors) msg += (msg.empty() ? "" : "\n") + e;

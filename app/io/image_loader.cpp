@@ -10,6 +10,11 @@ namespace sp {
 
 namespace fs = std::filesystem;
 
+const std::set<std::string>& imageFileExtensions() {
+    static const std::set<std::string> kExtensions = {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".hdr"};
+    return kExtensions;
+}
+
 Image loadImageFile(const std::string& path, ImageRows rows) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw AssetError(path, "no such image file");

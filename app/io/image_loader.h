@@ -5,6 +5,7 @@
 // whose header claims an absurd size is refused without allocating for it.
 #pragma once
 
+#include <set>
 #include <string>
 
 #include "io/asset_error.h"
@@ -23,6 +24,10 @@ enum class ImageRows {
     BottomUp,  // row 0 is the bottom of the picture: 2D textures, (0,0) bottom-left
     TopDown,   // as stored in the file: cube map faces
 };
+
+// File name extensions of the formats the issue names (PNG, JPEG, TGA, BMP, HDR), lower case with the
+// dot: what the Textures panel lists from assets/.
+const std::set<std::string>& imageFileExtensions();
 
 // Throws AssetError naming the file: missing, unreadable, corrupt, too large.
 Image loadImageFile(const std::string& path, ImageRows rows = ImageRows::BottomUp);

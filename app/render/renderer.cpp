@@ -18,6 +18,10 @@ ProgramVariant skyboxVariant() {
 }
 }  // namespace
 
+std::string attributedWarning(const std::string& warning, const std::string& preset_path) {
+    return warning.rfind("warning:", 0) == 0 && !preset_path.empty() ? preset_path + ": " + warning : warning;
+}
+
 Renderer::Renderer(ResourcePaths paths) : paths_(std::move(paths)), programs_(paths_.shader_dir) {}
 
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {

@@ -43,6 +43,11 @@ struct PrepareReport {
     bool ok() const { return shader_errors.empty() && asset_errors.empty(); }
 };
 
+// A warning of PrepareReport as the user reads it. The renderer's own
+// ("warning: texture.min_filter ...") are about preset keys: they get the
+// preset's path in front; those about a model file already name it.
+std::string attributedWarning(const std::string& warning, const std::string& preset_path);
+
 struct RenderStats {
     size_t triangles = 0;
     size_t vertices = 0;

@@ -16,21 +16,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
-
 // The six faces of a folder: px.* ... nz.*, whatever the extension.
 std::array<Image, 6> loadFolder(const std::string& folder, std::vector<std::string>& files) {
     std::array<Image, 6> faces;
     for (int f = 0; f < 6; ++f) {
-        std::string found;
-        std::error_code ec;
-        for (const auto& entry : fs::directory_iterator(folder, ec))
-            if (entry.is_regular_file(ec) && entry.path().stem() == kFaceNames[f]) {
-                found = entry.path().string();
-                break;
-            }
+        const std::string found = cubeFaceFile(folder, kCubeFaceNames[f]);
         if (found.empty())
-            throw AssetError(folder, std::string("skybox.source: no ") + kFaceNames[f] +
+            throw AssetError(folder, std::string("skybox.source: no ") + kCubeFaceNames[f] +
                                          ".* image in this folder (it needs px, nx, py, ny, pz, nz)");
         files.push_back(found);
         faces[size_t(f)] = loadImageFile(found, ImageRows::TopDown);
@@ -43,6 +35,19 @@ std::array<Image, 6> loadFolder(const std::string& folder, std::vector<std::stri
 }
 
 }  // namespace
+
+std::string cubeFaceFile(const std::string& folder, const char* face) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+        if (entry.is_regular_file(ec) && entry.path().stem() == face) return entry.path().string();
+    return {};
+}
+
+bool isCubeMapFolder(const std::string& folder) {
+    for (const char* face : kCubeFaceNames)
+        if (cubeFaceFile(folder, face).empty()) return false;
+    return true;
+}
 
 Skybox::Skybox() : vao_(gl::makeVertexArray("skybox")) {}
 
@@ -84,15 +89,7 @@ void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_d
     files_ = files;
     cube_ = gl::makeTextureCube("skybox " + source);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int f = 0; f < 6; ++f) {
-        const Image& img = faces[size_t(f)];
-        const GLenum target = GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f);
-        if (img.isHdr())
-            glTexImage2D(target, 0, GL_RGBA16F, img.width, img.height, 0, GL_RGBA, GL_FLOAT, img.hdr.data());
-        else
-            glTexImage2D(target, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-    }
+    for (int f = 0; f < 6; ++f) uploadImage(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, faces[size_t(f)]);
     glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

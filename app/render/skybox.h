@@ -20,6 +20,13 @@
 
 namespace sp {
 
+// The cube faces a skybox folder holds, in GL's order (+X, -X, +Y, -Y, +Z, -Z).
+inline constexpr const char* kCubeFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
+// The file of face `face` in `folder`, whatever its extension; "" when there is none.
+std::string cubeFaceFile(const std::string& folder, const char* face);
+// Whether `folder` holds all six faces.
+bool isCubeMapFolder(const std::string& folder);
+
 class Skybox {
 public:
     Skybox();

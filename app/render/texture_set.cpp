@@ -50,21 +50,28 @@ const std::string& slotSource(const TextureSettings& t, int i) {
 
 }  // namespace
 
+int mipLevelCount(int width, int height) {
+    return 1 + int(std::floor(std::log2(double(std::max({width, height, 1})))));
+}
+
+void uploadImage(GLenum target, GLint level, const Image& img) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (img.isHdr())
+        glTexImage2D(target, level, GL_RGBA16F, img.width, img.height, 0, GL_RGBA, GL_FLOAT, img.hdr.data());
+    else
+        glTexImage2D(target, level, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+}
+
 GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label) {
     GpuTexture t;
     t.texture = gl::makeTexture2D(label);
     t.width = img.width;
     t.height = img.height;
-    t.hdr = img.isHdr();
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (t.hdr)
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, img.width, img.height, 0, GL_RGBA, GL_FLOAT, img.hdr.data());
-    else
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    uploadImage(GL_TEXTURE_2D, 0, img);
     if (mipmaps) {
         glGenerateMipmap(GL_TEXTURE_2D);
-        t.levels = 1 + int(std::floor(std::log2(double(std::max(img.width, img.height)))));
+        t.levels = mipLevelCount(img.width, img.height);
     }
     // Without mipmaps only level 0 exists, and the texture says so: a mipmap min
     // filter then reads level 0 (rather than GL's incomplete-texture black).
@@ -112,8 +119,6 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
                 }
                 if (!error.empty()) img = makeMissingTexture();
                 slot.gpu = uploadTexture2D(img, ts.mipmaps, slotKey(i));
-                slot.gpu.source = source;
-                slot.gpu.path = path;
                 // A missing file is watched where the preset's folder would hold it: creating it loads it.
                 if (path.empty() && !isBuiltinTexture(source)) {
                     std::filesystem::path p(source);
@@ -122,7 +127,6 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
                     slot.gpu.watch = path;
                 }
                 slot.gpu.error = error;
-                slot.gpu.missing = !error.empty();
             }
         }
         if (!slot.gpu.error.empty()) errors.push_back(slot.gpu.error);
@@ -138,13 +142,10 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
         mip_levels_.texture = gl::makeTexture2D("mip level colours");
         mip_levels_.width = w;
         mip_levels_.height = h;
-        mip_levels_.levels = ts.mipmaps ? 1 + int(std::floor(std::log2(double(std::max(w, h))))) : 1;
+        mip_levels_.levels = ts.mipmaps ? mipLevelCount(w, h) : 1;
         glBindTexture(GL_TEXTURE_2D, mip_levels_.texture.id());
-        for (int level = 0; level < mip_levels_.levels; ++level) {
-            Image img = makeMipLevelImage(std::max(w >> level, 1), std::max(h >> level, 1), level);
-            glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                         img.rgba.data());
-        }
+        for (int level = 0; level < mip_levels_.levels; ++level)
+            uploadImage(GL_TEXTURE_2D, level, makeMipLevelImage(std::max(w >> level, 1), std::max(h >> level, 1), level));
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip_levels_.levels - 1);
         glBindTexture(GL_TEXTURE_2D, 0);
     }

@@ -34,11 +34,7 @@ struct GpuTexture {
     gl::Texture texture;
     int width = 0, height = 0;
     int levels = 1;            // mip levels that exist
-    bool hdr = false;
-    bool missing = false;      // the stand-in checker of a failed load
-    std::string source;        // as the preset says it
-    std::string path;          // the file read, "" for built-ins
-    std::string watch;         // the file to watch: `path`, or where a missing file would be
+    std::string watch;         // the file to watch: the one read, or where a missing file would be
     std::string error;         // why the stand-in is shown
 };
 
@@ -82,6 +78,12 @@ private:
     float max_anisotropy_ = 1.0f;
     uint64_t generation_ = 0;
 };
+
+// 1 + floor(log2(max(w, h))): the levels of a full mip chain.
+int mipLevelCount(int width, int height);
+
+// glTexImage2D of `img` at `level` of `target` (bound): RGBA8, or RGBA16F for HDR texels.
+void uploadImage(GLenum target, GLint level, const Image& img);
 
 // Uploads `img` as a 2D texture; with `mipmaps` builds the chain with
 // glGenerateMipmap, else limits it to level 0 (GL_TEXTURE_MAX_LEVEL = 0).

@@ -18,6 +18,7 @@
 
 #include "headless/headless_runner.h"
 #include "io/file_listing.h"
+#include "io/image_loader.h"
 #include "io/file_watcher.h"
 #include "io/png_writer.h"
 #include "io/resource_paths.h"
@@ -156,13 +157,7 @@ std::vector<std::string> skyboxFolders(const std::string& assets) {
     for (auto it = fs::recursive_directory_iterator(assets, ec); !ec && it != fs::recursive_directory_iterator();
          it.increment(ec)) {
         if (!it->is_directory(ec) || it.depth() > 2) continue;
-        bool faces = true;
-        for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) {
-            bool found = false;
-            for (const auto& e : fs::directory_iterator(it->path(), ec)) found |= e.path().stem() == f;
-            faces &= found;
-        }
-        if (faces) out.push_back(fs::relative(it->path(), assets, ec).string());
+        if (isCubeMapFolder(it->path().string())) out.push_back(fs::relative(it->path(), assets, ec).string());
     }
     std::sort(out.begin(), out.end());
     return out;
@@ -310,7 +305,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         }
         s.presets.files = listFiles({dirs.presets, presetDir(s)}, {".toml"}, false);
         s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
-        s.textures.image_files = listFiles({dirs.assets}, {".png", ".jpg", ".jpeg", ".tga", ".bmp", ".hdr"}, true);
+        s.textures.image_files = listFiles({dirs.assets}, imageFileExtensions(), true);
         s.textures.skybox_dirs = skyboxFolders(dirs.assets);
         bool screenshot_requested = false;
         std::set<std::string> reported;  // problems already printed
@@ -424,8 +419,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                                      report.shader_errors[i - 1].line == d.line;
                     s.problems.push_back({d.format(), same_line ? std::string() : d.source_line});
                 }
-                for (const auto& w : report.warnings)
-                    std::cerr << (w.rfind("warning:", 0) == 0 && !s.preset_path.empty() ? s.preset_path + ": " : "") << w << "\n";
+                for (const auto& w : report.warnings) std::cerr << attributedWarning(w, s.preset_path) << "\n";
                 // Say each new error once on the terminal too, for the editor beside the window.
                 for (const auto& p : s.problems)
                     if (!reported.count(p.text)) std::cerr << p.text << "\n";
