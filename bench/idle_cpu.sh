@@ -7,9 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
 SECS=${2:-5}
+source bench/common.sh
 [ -x "$BUILD/playground" ] || { echo "build $BUILD first (bench/run_bench.sh does)" >&2; exit 1; }
 if [ -z "${IDLE_CPU_INNER:-}" ]; then
-  echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), Xvfb 1280x800x24"
+  echo "machine: $(bench_machine), Xvfb 1280x800x24"
   IDLE_CPU_INNER=1 exec tests/window/with_xvfb.sh "$0" "$BUILD" "$SECS"
 fi
 ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }

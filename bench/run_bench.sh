@@ -11,10 +11,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
 RUNS=${2:-15}
-if [ ! -x "$BUILD/bench/minimal_egl" ] || [ ! -x "$BUILD/playground" ]; then
-  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSP_BUILD_BENCH=ON -DSP_BUILD_TESTS=OFF >/dev/null
-fi
-cmake --build "$BUILD" >/dev/null
+source bench/common.sh
+bench_build "$BUILD" bench/minimal_egl playground
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 unset DISPLAY WAYLAND_DISPLAY
@@ -49,7 +47,7 @@ report() {
   }'
 }
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+echo "machine: $(bench_machine)"
 echo "renderer: $("$BUILD/playground" --headless --gl-info)"
 echo "runs per figure: $RUNS (medians)"
 report "Mesa shader cache warm"

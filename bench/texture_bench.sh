@@ -8,12 +8,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
 REPS=${2:-5}
-if [ ! -x "$BUILD/bench/texture_bench" ]; then
-  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSP_BUILD_BENCH=ON -DSP_BUILD_TESTS=OFF >/dev/null
-fi
-cmake --build "$BUILD" >/dev/null
+source bench/common.sh
+bench_build "$BUILD" bench/texture_bench playground
 unset DISPLAY WAYLAND_DISPLAY
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+echo "machine: $(bench_machine)"
 echo "renderer: $("$BUILD/playground" --headless --gl-info)"
 "$BUILD/bench/texture_bench" --benchmark_repetitions="$REPS" --benchmark_report_aggregates_only=true \
-  --benchmark_format=console 2>&1 | grep -E "median|Benchmark|---"
+  --benchmark_format=console 2>&1 | grep -E "median|Benchmark|---|^BM_.*real_time +[0-9]"

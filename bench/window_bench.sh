@@ -11,10 +11,8 @@ BUILD=${1:-build-bench}
 RUNS=${2:-11}
 N1=10
 N2=610
-if [ ! -x "$BUILD/playground" ]; then
-  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSP_BUILD_BENCH=ON -DSP_BUILD_TESTS=OFF >/dev/null
-fi
-cmake --build "$BUILD" >/dev/null
+source bench/common.sh
+bench_build "$BUILD" playground
 if [ -z "${SP_BENCH_UNDER_XVFB:-}" ]; then
   SP_BENCH_UNDER_XVFB=1 exec tests/window/with_xvfb.sh "$0" "$@"
 fi
@@ -40,7 +38,7 @@ ui=$(printf '%s\n' "${ui_runs[@]}" | median)
 hidden=$(printf '%s\n' "${hidden_runs[@]}" | median)
 headless=$(printf '%s\n' "${headless_runs[@]}" | median)
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), Xvfb 1280x800x24"
+echo "machine: $(bench_machine), Xvfb 1280x800x24"
 echo "renderer: $("$BUILD/playground" --headless --gl-info)"
 echo "window: median swap interval over $N2 frames (from frame 10); headless: (t($N2) - t($N1)) / $((N2 - N1)); $RUNS interleaved runs, medians; Mesa shader cache warm"
 awk -v ui="$ui" -v hid="$hidden" -v hl="$headless" 'BEGIN {
