@@ -5,20 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include "preset_errors.h"
 #include "scene/preset.h"
 
 namespace sp {
 namespace {
-
-PresetError errorOf(const std::string& text, const std::vector<Override>& ov = {}) {
-    try {
-        loadPresetFromString(text, "p.toml", ov);
-    } catch (const PresetError& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no error for:\n" << text;
-    return PresetError("", 0, 0, "", "", false);
-}
 
 TEST(Preset, EmptyFileGivesDefaults) {
     Scene s = loadPresetFromString("", "empty.toml");

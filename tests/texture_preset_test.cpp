@@ -2,19 +2,14 @@
 // their positions, and the round trip through saving.
 #include <gtest/gtest.h>
 
+#include "preset_errors.h"
 #include "scene/preset.h"
 
 namespace sp {
 namespace {
 
 std::string errorText(const std::string& text, const std::vector<Override>& ov = {}) {
-    try {
-        loadPresetFromString(text, "t.toml", ov);
-    } catch (const PresetError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no error for:\n" << text;
-    return "";
+    return errorOf(text, ov, "t.toml").what();
 }
 
 TEST(TexturePreset, Defaults) {
