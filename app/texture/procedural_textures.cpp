@@ -88,7 +88,7 @@ void drawText(Image& img, int x0, int y_top, int scale, const std::string& text,
         const char* g = glyph(text[k]);
         for (int gy = 0; gy < 5; ++gy)
             for (int gx = 0; gx < 3; ++gx) {
-                if (size_t(gy * 3 + gx) >= std::char_traits<char>::length(g) || g[gy * 3 + gx] != '#') continue;
+                if (g[gy * 3 + gx] != '#') continue;  // every glyph is 15 characters
                 for (int sy = 0; sy < scale; ++sy)
                     for (int sx = 0; sx < scale; ++sx) {
                         int x = x0 + int(k) * 4 * scale + gx * scale + sx;
