@@ -24,7 +24,8 @@ find_library(STB_LIBRARY stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
 # One library per concern; target_link_libraries states who may use whom.
-add_library(sp_core STATIC app/core/atomic_file.cpp)
+add_library(sp_core STATIC app/core/atomic_file.cpp app/core/bounded_read.cpp app/core/watchdog.cpp)
+target_link_libraries(sp_core PUBLIC Threads::Threads)
 target_include_directories(sp_core PUBLIC app)
 
 add_library(sp_scene STATIC app/scene/scene.cpp app/scene/preset.cpp)
@@ -39,7 +40,7 @@ add_library(sp_texture STATIC app/texture/procedural_textures.cpp)
 target_link_libraries(sp_texture PUBLIC sp_core glm::glm)
 
 add_library(sp_io STATIC
-  app/io/glsl_include.cpp app/io/model_loader.cpp app/io/mesh_source.cpp
+  app/io/glsl_include.cpp app/io/model_loader.cpp app/io/model_import_sandbox.cpp app/io/mesh_source.cpp
   app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
   app/io/file_listing.cpp app/io/image_loader.cpp)
 target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE assimp::assimp ${STB_LIBRARY})

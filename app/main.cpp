@@ -17,8 +17,17 @@ int main(int argc, char** argv) {
     app.add_option("--out", opt.out, "the PNG to write (headless)");
     app.add_option("--all", opt.all_dir, "render every *.toml in this folder (headless)");
     app.add_option("--out-dir", opt.out_dir, "where --all writes its PNGs");
-    app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 16384));
-    app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 16384));
+    app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 1 << 20));
+    app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 1 << 20));
+    app.add_option("--max-output-size", opt.max_output_side,
+                   "headless: the widest and tallest image allowed (default 8192)")
+        ->check(CLI::Range(1, 1 << 20));
+    app.add_option("--max-output-samples", opt.max_output_samples,
+                   "headless: most samples allowed, width x height x max(1, msaa) (default 16777216)")
+        ->check(CLI::Range(1ll, 1ll << 40));
+    app.add_option("--timeout", opt.timeout_seconds,
+                   "headless: seconds one preset may take to load, render and write (default 60); past it, exit 2")
+        ->check(CLI::Range(0.01, 86400.0));
     int frames = 0;
     app.add_option("--frames", frames, "headless: render N frames and write the last; window: close after N frames")
         ->check(CLI::Range(1, 100000000));
@@ -36,6 +45,12 @@ int main(int argc, char** argv) {
     bool frame_times = false;
     app.add_flag("--log-frame-times", frame_times,
                  "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
+    std::string model_memory = "2G";
+    app.add_option("--model-memory-limit", model_memory,
+                   "most memory one model import may take, e.g. 512M, 4G (default 2G); past it the file is refused");
+    app.add_option("--model-time-limit", opt.model_limits.seconds,
+                   "most seconds one model import may take (default 30); past it the file is refused")
+        ->check(CLI::Range(0.1, 86400.0));
     bool gl_info = false;
     app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
     try {
@@ -55,6 +70,13 @@ int main(int argc, char** argv) {
         return sp::kExitBadInput;
     }
     if (frames > 0) opt.frames = frames;
+    try {
+        opt.model_limits.memory_bytes = sp::parseByteSize(model_memory);
+        if (opt.model_limits.memory_bytes < (size_t(16) << 20)) throw std::invalid_argument("at least 16M");
+    } catch (const std::exception& e) {
+        std::cerr << "playground: --model-memory-limit " << model_memory << ": " << e.what() << "\n";
+        return sp::kExitBadInput;
+    }
     if (gl_info) return sp::printGlInfo();
     sp::ResourceDirs dirs;
     try {
@@ -77,6 +99,7 @@ int main(int argc, char** argv) {
         w.hide_ui = hide_ui;
         w.log_reload_timing = reload_timing;
         w.log_frame_times = frame_times;
+        w.model_limits = opt.model_limits;
         return sp::runWindow(w, dirs);
     }
     const bool single = !opt.preset.empty() || !opt.out.empty();

@@ -14,7 +14,8 @@ add_dependencies(sp_test_support playground)
 # Unit tests: no GL, no binary.
 add_executable(unit_tests
   preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp orbit_camera_test.cpp
-  file_watcher_test.cpp texture_preset_test.cpp tangent_space_test.cpp procedural_textures_test.cpp)
+  file_watcher_test.cpp texture_preset_test.cpp tangent_space_test.cpp procedural_textures_test.cpp
+  hardening_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -22,7 +23,8 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # Tests of the headless program: pixels against the formulas, exit codes, messages.
 add_executable(headless_tests
-  shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp custom_shader_test.cpp texture_test.cpp)
+  shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp custom_shader_test.cpp texture_test.cpp
+  hostile_input_test.cpp)
 target_link_libraries(headless_tests PRIVATE sp_test_support sp_render sp_texture GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

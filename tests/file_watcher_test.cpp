@@ -2,6 +2,8 @@
 // unchanged bytes are none, swap files are ignored, a burst is one change.
 #include <filesystem>
 #include <fstream>
+#include <atomic>
+#include <optional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -155,6 +157,111 @@ TEST(FileWatcher, DetectionIsTimestampedByTheReaderThread) {
     ASSERT_EQ(c.size(), 1u);
     EXPECT_GE(c[0].first_event, before);
     EXPECT_LT(c[0].first_event - before, std::chrono::milliseconds(50));
+}
+
+}  // namespace
+}  // namespace sp
+
+// Issue #9: the watch survives its folders.
+namespace sp {
+namespace {
+
+// The last change seen for `file` within `wait_s`, if any.
+std::optional<FileWatcher::Change> lastChangeOf(Fixture& f, const std::string& file, double wait_s = 1.0) {
+    std::optional<FileWatcher::Change> last;
+    for (auto& c : f.changes(wait_s))
+        if (c.path == file) last = c;
+    return last;
+}
+
+TEST(FileWatcherFolders, FolderDeletedThenRecreatedIsWatchedAgain) {
+    Fixture f("folder_deleted");
+    fs::remove_all(f.dir);
+    auto gone = lastChangeOf(f, f.file);
+    ASSERT_TRUE(gone);
+    EXPECT_FALSE(gone->exists);
+    fs::create_directories(f.dir);
+    std::ofstream(f.file) << "version 2\n";
+    auto back = lastChangeOf(f, f.file);
+    ASSERT_TRUE(back) << "the recreated folder's file was not seen";
+    EXPECT_TRUE(back->exists);
+    // Later saves in the new folder are seen within a second.
+    std::ofstream(f.file) << "version 3\n";
+    auto later = lastChangeOf(f, f.file);
+    ASSERT_TRUE(later) << "a save after the folder came back was not seen";
+}
+
+TEST(FileWatcherFolders, FolderRenamedAwayAndBackIsWatchedAgain) {
+    Fixture f("folder_renamed");
+    const std::string away = f.dir + ".away";
+    fs::remove_all(away);
+    fs::rename(f.dir, away);
+    auto gone = lastChangeOf(f, f.file);
+    ASSERT_TRUE(gone);
+    EXPECT_FALSE(gone->exists);
+    // Edits in the folder while it is elsewhere are not the watched file's.
+    std::ofstream(away + "/shader.frag") << "version 2\n";
+    fs::rename(away, f.dir);
+    auto back = lastChangeOf(f, f.file);
+    ASSERT_TRUE(back);
+    EXPECT_TRUE(back->exists);
+    std::ofstream(f.file) << "version 3\n";
+    ASSERT_TRUE(lastChangeOf(f, f.file)) << "a save after the rename back was not seen";
+}
+
+TEST(FileWatcherFolders, FolderReplacedAsByGitCheckoutIsWatchedAgain) {
+    Fixture f("folder_checkout");
+    // git checkout of a branch where the folder differs: the folder is removed whole and written anew.
+    const std::string fresh = f.dir + ".new";
+    fs::remove_all(fresh);
+    fs::create_directories(fresh);
+    std::ofstream(fresh + "/shader.frag") << "other branch\n";
+    fs::remove_all(f.dir);
+    fs::rename(fresh, f.dir);
+    auto c = lastChangeOf(f, f.file);
+    ASSERT_TRUE(c);
+    EXPECT_TRUE(c->exists);
+    std::ofstream(f.file) << "edited on the other branch\n";
+    ASSERT_TRUE(lastChangeOf(f, f.file));
+}
+
+TEST(FileWatcherFolders, FolderMissingAtFirstIsWatchedWhenItAppears) {
+    const std::string dir = std::string(SP_TEST_OUTPUT_DIR) + "/watcher/late_folder";
+    fs::remove_all(dir);
+    FileWatcher w;
+    w.setFiles({dir + "/a.glsl"});
+    fs::create_directories(dir);
+    std::ofstream(dir + "/a.glsl") << "x\n";
+    bool seen = false;
+    for (int i = 0; i < 100 && !seen; ++i) {
+        for (auto& c : w.takeSettled(Clock::now())) seen |= c.path == dir + "/a.glsl" && c.exists;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(seen);
+}
+
+TEST(FileWatcherFolders, QueueOverflowRescansEveryFile) {
+    Fixture f("overflow");
+    const std::string other = f.dir + "/other.glsl";
+    std::ofstream(other) << "1\n";
+    f.watcher.setFiles({f.file, other});
+    // Stall the reader thread inside its wake-up call while far more events than the kernel's queue
+    // holds (fs.inotify.max_queued_events, 16384 by default) arrive; the last change is then lost
+    // from the queue and only a rescan can find it.
+    std::atomic<bool> stall{true};
+    f.watcher.setWakeup([&] {
+        while (stall) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    });
+    std::ofstream(f.file) << "start\n";  // wakes the reader, which then stalls
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    int max_events = 16384;
+    std::ifstream("/proc/sys/fs/inotify/max_queued_events") >> max_events;
+    for (int i = 0; i < max_events + 100; ++i) std::ofstream(f.dir + "/noise.tmp") << i;
+    std::ofstream(other) << "2\n";
+    stall = false;
+    auto c = lastChangeOf(f, other);
+    ASSERT_TRUE(c) << "the change behind the overflow was lost";
+    EXPECT_TRUE(c->exists);
 }
 
 }  // namespace

@@ -54,6 +54,39 @@ RunResult runPlayground(const std::vector<std::string>& args) {
     return r;
 }
 
+MeasuredRun runPlaygroundMeasured(const std::vector<std::string>& args, double timeout_s, const std::string& cwd,
+                                  const std::string& env) {
+    static int counter = 0;
+    std::string dir = scratchDir("runs");
+    std::string base = dir + "/measured" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+    // GNU time reports the peak RSS (of the program and the children it waited for) and how it ended;
+    // timeout kills a hang with SIGKILL.
+    std::string cmd = (cwd.empty() ? std::string() : "cd " + quote(cwd) + " && ") + "env -u DISPLAY -u WAYLAND_DISPLAY " +
+                      env + " /usr/bin/time -o " + quote(base + ".time") + " -f '%e %M %x' timeout -s KILL " +
+                      std::to_string(timeout_s) + " " + quote(PLAYGROUND_BIN);
+    for (const auto& a : args) cmd += " " + quote(a);
+    cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
+    int status = std::system(cmd.c_str());
+    MeasuredRun r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = slurp(base + ".out");
+    r.err = slurp(base + ".err");
+    // "Command terminated by signal N" or "Command exited with non-zero status N" may precede the numbers.
+    std::istringstream times(slurp(base + ".time"));
+    std::string line, last;
+    while (std::getline(times, line)) {
+        if (line.find("terminated by signal") != std::string::npos) r.signalled = true;
+        if (!line.empty()) last = line;
+    }
+    std::istringstream nums(last);
+    nums >> r.seconds >> r.peak_rss_kb;
+    // timeout exits 137 when it had to kill (SIGKILL of the program); a signal of the program's own
+    // shows as 128 + N from timeout too, so tell them apart by the time taken.
+    if (r.exit_code == 137 && r.seconds >= timeout_s - 0.5) r.killed = true;
+    else if (r.exit_code > 128) r.signalled = true;
+    return r;
+}
+
 glm::vec3 Image::at(int x, int y) const {
     size_t i = (size_t(y) * size_t(width) + size_t(x)) * 3;
     return glm::vec3(rgb[i], rgb[i + 1], rgb[i + 2]) / 255.0f;

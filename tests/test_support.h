@@ -19,6 +19,19 @@ struct RunResult {
 // DISPLAY and WAYLAND_DISPLAY unset.
 RunResult runPlayground(const std::vector<std::string>& args);
 
+// A run under a hard limit, measured: what a hostile-input test checks.
+struct MeasuredRun : RunResult {
+    bool killed = false;        // still running at `timeout_s`: a hang
+    bool signalled = false;     // ended by a signal of its own (a crash)
+    double seconds = 0.0;       // wall time
+    long peak_rss_kb = 0;       // the process and the children it waited for
+};
+
+// Runs build/playground with `args` in `cwd` ("" = here), killed after
+// `timeout_s`, with no memory limit of its own.
+MeasuredRun runPlaygroundMeasured(const std::vector<std::string>& args, double timeout_s = 60.0,
+                                  const std::string& cwd = "", const std::string& env = "");
+
 struct Image {
     int width = 0, height = 0;
     std::vector<uint8_t> rgb;  // top row first

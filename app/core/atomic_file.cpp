@@ -1,36 +1,95 @@
 #include "core/atomic_file.h"
 
 #include <cerrno>
+#include <climits>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
 #include <unistd.h>
 
 namespace sp {
 
+namespace fs = std::filesystem;
+
 namespace {
 std::runtime_error osError(const std::string& what, const std::string& path) {
     return std::runtime_error(what + " " + path + ": " + std::strerror(errno));
 }
+
+std::string kindOf(const struct stat& st) {
+    if (S_ISDIR(st.st_mode)) return "a folder";
+    if (S_ISFIFO(st.st_mode)) return "a FIFO (named pipe)";
+    if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "a device";
+    if (S_ISSOCK(st.st_mode)) return "a socket";
+    return "not a regular file";
+}
+
+// SP_FAULT_KILL_DURING_SAVE, or -1.
+long long faultPoint() {
+    const char* v = std::getenv("SP_FAULT_KILL_DURING_SAVE");
+    if (!v || !*v) return -1;
+    return std::strtoll(v, nullptr, 10);
+}
+
+void killHere() {
+    ::raise(SIGKILL);
+    ::_exit(137);  // not reached
+}
 }  // namespace
 
+bool isTemporaryName(const std::string& n) {
+    // ".NAME.tmp-XXXXXX": mkstemp fills the six X.
+    const size_t at = n.rfind(".tmp-");
+    return n.size() > 1 && n[0] == '.' && at != std::string::npos && at > 0 && n.size() - at == 11;
+}
+
+std::string checkWritableTarget(const std::string& path) {
+    if (path.empty()) throw WriteRefused("no output file named");
+    struct stat st {};
+    std::string target = path;
+    if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+        char buf[PATH_MAX];
+        if (!::realpath(path.c_str(), buf))
+            throw WriteRefused(path + ": is a symlink to a missing file; refusing to write through it");
+        target = buf;
+    }
+    if (::stat(target.c_str(), &st) == 0) {
+        if (!S_ISREG(st.st_mode))
+            throw WriteRefused(path + ": is " + kindOf(st) + "; only regular files are written");
+        return target;
+    }
+    if (errno != ENOENT) throw WriteRefused(path + ": " + std::strerror(errno));
+    const fs::path parent = fs::path(target).parent_path();
+    const std::string dir = parent.empty() ? std::string(".") : parent.string();
+    if (::stat(dir.c_str(), &st) != 0) throw WriteRefused(path + ": the folder " + dir + " does not exist");
+    if (!S_ISDIR(st.st_mode)) throw WriteRefused(path + ": " + dir + " is not a folder");
+    return target;
+}
+
 void writeFileAtomically(const std::string& path, std::string_view bytes) {
-    namespace fs = std::filesystem;
-    fs::path target(path);
-    fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const std::string target = checkWritableTarget(path);
+    const fs::path t(target);
+    const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
     // A leading '.' and a '.tmp-' infix so that file watchers can ignore it.
-    std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    std::string tmpl = (dir / ("." + t.filename().string() + ".tmp-XXXXXX")).string();
     int fd = ::mkstemp(tmpl.data());
     if (fd < 0) throw osError("cannot create a temporary file for", path);
+    const long long fault = faultPoint();
     const char* p = bytes.data();
     size_t left = bytes.size();
     while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
+        size_t chunk = left;
+        const size_t done = bytes.size() - left;
+        if (fault >= 0 && size_t(fault) <= bytes.size()) {
+            if (size_t(fault) == done) killHere();
+            if (size_t(fault) > done) chunk = std::min(chunk, size_t(fault) - done);
+        }
+        ssize_t n = ::write(fd, p, chunk);
         if (n < 0) {
             if (errno == EINTR) continue;
             auto err = osError("cannot write", tmpl);
@@ -41,6 +100,7 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
         p += n;
         left -= static_cast<size_t>(n);
     }
+    if (fault >= 0 && size_t(fault) == bytes.size()) killHere();
     // mkstemp creates 0600; a written preset or image should be as readable as any file.
     ::fchmod(fd, 0644);
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
@@ -48,20 +108,29 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
         ::unlink(tmpl.c_str());
         throw err;
     }
-    if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+    if (fault >= 0 && size_t(fault) == bytes.size() + 1) killHere();
+    if (std::rename(tmpl.c_str(), target.c_str()) != 0) {
         auto err = osError("cannot rename the temporary file over", path);
         ::unlink(tmpl.c_str());
         throw err;
     }
+    if (fault >= 0 && size_t(fault) == bytes.size() + 2) killHere();
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw osError("cannot open", path);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw osError("cannot read", path);
-    return ss.str();
+int removeStaleTemporaries(const std::string& folder, std::chrono::seconds age) {
+    std::error_code ec;
+    int removed = 0;
+    const auto now = fs::file_time_type::clock::now();
+    fs::directory_iterator it(folder.empty() ? "." : folder, ec), end;
+    // A folder of a million files is not ours to sweep: look at a bounded number of entries.
+    for (int seen = 0; !ec && it != end && seen < 100000; it.increment(ec), ++seen) {
+        const std::string name = it->path().filename().string();
+        if (!isTemporaryName(name) || !it->is_regular_file(ec)) continue;
+        const auto written = fs::last_write_time(it->path(), ec);
+        if (ec || now - written < age) continue;
+        if (fs::remove(it->path(), ec)) ++removed;
+    }
+    return removed;
 }
 
 }  // namespace sp

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
+
+#include "core/text_scan.h"
 
 namespace sp::gl {
 
@@ -15,15 +16,6 @@ std::string Diagnostic::format() const {
 }
 
 namespace {
-
-std::string lineOf(const std::string& file, int line) {
-    if (line <= 0) return {};
-    std::ifstream in(file);
-    std::string text;
-    for (int i = 0; i < line && std::getline(in, text); ++i) {
-    }
-    return in ? text : std::string();
-}
 
 std::string shaderLog(GLuint shader) {
     GLint len = 0;
@@ -45,32 +37,66 @@ std::string programLog(GLuint program) {
 
 }  // namespace
 
+namespace {
+
+// A log line's place and message: Mesa "0:LINE(COL): message" or NVIDIA
+// "0(LINE) : message". Scanned left to right, no regex.
+struct LogLine {
+    int line = 0;
+    std::string_view message;
+};
+
+std::optional<LogLine> scanLogLine(std::string_view text) {
+    LineScanner s(text);
+    s.skipSpace();
+    if (!s.number()) return std::nullopt;
+    LogLine out;
+    if (s.eat(':')) {  // Mesa
+        auto line = s.number();
+        if (!line || !s.eat('(') || !s.number() || !s.eat(')') || !s.eat(':')) return std::nullopt;
+        out.line = *line;
+    } else if (s.eat('(')) {  // NVIDIA
+        auto line = s.number();
+        if (!line || !s.eat(')')) return std::nullopt;
+        s.skipSpace();
+        if (!s.eat(':')) return std::nullopt;
+        out.line = *line;
+    } else {
+        return std::nullopt;
+    }
+    s.skipSpace();
+    out.message = s.rest();
+    return out;
+}
+
+}  // namespace
+
 std::vector<Diagnostic> parseInfoLog(const std::string& log, const ShaderSource* source,
                                      const std::string& fallback_file) {
-    static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(.*)$)");
-    static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(.*)$)");
     std::vector<Diagnostic> out;
-    std::istringstream in(log);
-    std::string text;
-    while (std::getline(in, text)) {
+    std::string_view rest(log);
+    while (!rest.empty()) {
+        const size_t nl = rest.find('\n');
+        std::string_view text = rest.substr(0, nl);
+        rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
         if (text.empty()) continue;
-        std::smatch m;
         Diagnostic d;
         d.file = fallback_file;
-        if (std::regex_match(text, m, mesa) || std::regex_match(text, m, nvidia)) {
-            int line = std::stoi(m[2].str());
+        if (auto parsed = scanLogLine(text)) {
             if (source) {
-                SourceLocation loc = source->locate(line);
+                SourceLocation loc = source->locate(parsed->line);
                 d.file = loc.file.empty() ? fallback_file : loc.file;
                 d.line = loc.line;
+                // The line as the compiler saw it: never re-read from disk (a file may have changed,
+                // and only shader text that was compiled is ever quoted).
+                if (loc.line > 0) d.source_line = source->lineText(parsed->line);
             } else {
-                d.line = line;
+                d.line = parsed->line;
             }
-            d.message = m[m.size() - 1].str();
+            d.message = std::string(parsed->message);
         } else {
-            d.message = text;
+            d.message = std::string(text);
         }
-        d.source_line = lineOf(d.file, d.line);
         out.push_back(std::move(d));
     }
     return out;

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include <epoxy/gl.h>
 
+#include "core/atomic_file.h"
+#include "core/watchdog.h"
 #include "io/file_listing.h"
 #include "io/png_writer.h"
 #include "io/resource_paths.h"
@@ -24,19 +27,51 @@ struct BadInput : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The output's size and samples within the budget, before any allocation.
+void checkOutputBudget(const HeadlessOptions& opt, const Scene& scene, const PresetLocations& where,
+                       const std::string& preset_path) {
+    const long long w = scene.output.width, h = scene.output.height, samples = std::max(1, scene.output.msaa);
+    auto refuse = [&](const std::string& key, const std::string& given, const std::string& why) {
+        throw BadInput(given.empty() ? describeKeyProblem(where, preset_path, key, why) : given + ": " + why);
+    };
+    if (w > opt.max_output_side)
+        refuse("output.width", opt.width > 0 ? "--width " + std::to_string(opt.width) : "",
+               "wider than the output limit of " + std::to_string(opt.max_output_side) + " (--max-output-size raises it)");
+    if (h > opt.max_output_side)
+        refuse("output.height", opt.height > 0 ? "--height " + std::to_string(opt.height) : "",
+               "taller than the output limit of " + std::to_string(opt.max_output_side) + " (--max-output-size raises it)");
+    if (w * h * samples > opt.max_output_samples)
+        throw BadInput(preset_path + ": output " + std::to_string(w) + "x" + std::to_string(h) + " with " +
+                       std::to_string(samples) + " sample(s) a pixel is " + std::to_string(w * h * samples) +
+                       " samples; the limit is " + std::to_string(opt.max_output_samples) +
+                       " (--max-output-samples raises it)");
+}
+
 // Renders one preset to one PNG. Throws PresetError / BadInput for bad input.
 void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
                const std::string& out_path) {
-    Scene scene = loadPresetFile(preset_path, opt.overrides);
+    PresetLocations where;
+    Scene scene = loadPresetFile(preset_path, opt.overrides, &where);
     if (opt.width > 0) scene.output.width = opt.width;
     if (opt.height > 0) scene.output.height = opt.height;
 
-    Renderer renderer({dirs.shaders, dirs.assets});
-    PrepareReport report = renderer.prepare(scene, fs::path(preset_path).parent_path().string());
+    checkOutputBudget(opt, scene, where, preset_path);
+    // Refuse a FIFO, device or folder as --out before spending a render on it.
+    try {
+        checkWritableTarget(out_path);
+    } catch (const WriteRefused& e) {
+        throw BadInput(std::string("--out ") + e.what());
+    }
+
+    Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
+    // The preset's absolute folder anchors its relative paths, however the preset path was written
+    // ("x.toml", "./x.toml", "../presets/x.toml").
+    PrepareReport report = renderer.prepare(scene, presetFolder(preset_path));
     for (const auto& w : report.warnings) std::cerr << attributedWarning(w, preset_path) << "\n";
     if (!report.ok()) {
         std::string msg;
-        for (const auto& e : report.asset_errors) msg += (msg.empty() ? "" : "\n") + e;
+        for (const auto& e : report.asset_errors)
+            msg += (msg.empty() ? "" : "\n") + describeKeyProblem(where, preset_path, e.key, e.message);
         for (const auto& d : report.shader_errors) {
             msg += (msg.empty() ? "" : "\n") + d.format();
             if (!d.source_line.empty()) msg += "\n    " + d.source_line;
@@ -113,6 +148,10 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
         return kExitEnvironment;
     }
 
+    // Saves killed half-way by an earlier run leave temporaries beside their targets.
+    removeStaleTemporaries(opt.all_dir.empty() ? fs::path(opt.out).parent_path().string() : opt.out_dir);
+
+    Watchdog watchdog(kExitBadInput);
     int worst = kExitOk;
     for (size_t i = 0; i < jobs.size(); ++i) {
         const auto& [preset, out] = jobs[i];
@@ -120,7 +159,12 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
         int code = kExitOk;
         std::string error;
         try {
+            std::ostringstream seconds;
+            seconds << opt.timeout_seconds;
+            watchdog.arm(opt.timeout_seconds,
+                         preset + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
             renderOne(opt, dirs, preset, out);
+            watchdog.disarm();
         } catch (const PresetError& e) {
             code = kExitBadInput;
             error = e.what();
@@ -134,6 +178,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
             code = kExitEnvironment;
             error = preset + ": " + e.what();
         }
+        watchdog.disarm();
         if (!error.empty()) std::cerr << error << "\n";
         if (jobs.size() > 1) {
             double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

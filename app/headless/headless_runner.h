@@ -1,11 +1,12 @@
 // The headless front end: presets in, PNGs out, through an EGL context with
 // no display. Exit codes: 0 success, 2 bad input (preset, shader, asset,
-// argument), 1 environment or internal failure.
+// argument, a render past --timeout), 1 environment or internal failure.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "io/model_loader.h"
 #include "io/resource_paths.h"
 #include "scene/preset.h"
 
@@ -19,6 +20,12 @@ struct HeadlessOptions {
     int width = 0, height = 0; // 0 = from the preset
     int frames = 1;
     std::vector<Override> overrides;
+    ModelImportLimits model_limits;  // --model-memory-limit, --model-time-limit
+    // The output budget, checked before anything is allocated: each side at
+    // most max_output_side, width x height x max(1, msaa) at most max_output_samples.
+    int max_output_side = 8192;            // --max-output-size
+    long long max_output_samples = 16ll << 20;  // --max-output-samples (16 Mi)
+    double timeout_seconds = 60.0;         // --timeout: one preset's load + render + write
 };
 
 enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2 };

@@ -2,13 +2,15 @@
 
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <poll.h>
 #include <stdexcept>
 #include <sys/eventfd.h>
 #include <sys/inotify.h>
 #include <unistd.h>
 
+#include "core/bounded_read.h"
 #include "core/hash.h"
 
 namespace sp {
@@ -16,7 +18,10 @@ namespace sp {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr uint32_t kMask = IN_CLOSE_WRITE | IN_MOVED_TO | IN_MOVED_FROM | IN_CREATE | IN_DELETE | IN_MODIFY;
+constexpr uint32_t kMask = IN_CLOSE_WRITE | IN_MOVED_TO | IN_MOVED_FROM | IN_CREATE | IN_DELETE | IN_MODIFY |
+                           IN_DELETE_SELF | IN_MOVE_SELF | IN_ONLYDIR;
+// How often folders that are gone are looked for again.
+constexpr int kMissingRetryMs = 100;
 }  // namespace
 
 bool FileWatcher::ignoredName(const std::string& n) {
@@ -29,14 +34,29 @@ bool FileWatcher::ignoredName(const std::string& n) {
 }
 
 uint64_t FileWatcher::contentHash(const std::string& path, bool& exists) {
-    std::ifstream in(path, std::ios::binary);
-    exists = bool(in);
+    // A watched name may be replaced by a FIFO or a device: never block on one or read it
+    // without end. Such a file hashes by its kind alone; the loaders then refuse it.
     Fnv1a h;
-    char buf[65536];
-    while (in) {
-        in.read(buf, sizeof buf);
-        h.bytes(buf, size_t(in.gcount()));
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+    exists = fd >= 0;
+    if (fd < 0) return h.h;
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        h.bytes("special", 7);
+        ::close(fd);
+        return h.h;
     }
+    char buf[65536];
+    size_t total = 0;
+    for (;;) {
+        ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        h.bytes(buf, size_t(n));
+        total += size_t(n);
+        if (total > kMaxModelFileBytes) break;  // the largest file any loader accepts
+    }
+    ::close(fd);
     return h.h;
 }
 
@@ -44,6 +64,7 @@ FileWatcher::FileWatcher() {
     fd_ = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
     if (fd_ < 0) throw std::runtime_error(std::string("inotify is not available: ") + std::strerror(errno));
     stop_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+    retry_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     reader_ = std::thread([this] { run(); });
 }
 
@@ -53,6 +74,7 @@ FileWatcher::~FileWatcher() {
     }
     if (reader_.joinable()) reader_.join();
     close(stop_fd_);
+    close(retry_fd_);
     close(fd_);
 }
 
@@ -79,12 +101,18 @@ void FileWatcher::setFiles(const std::set<std::string>& files) {
         dir_of_wd_.erase(it->second);
         it = wd_of_dir_.erase(it);
     }
+    for (auto it = missing_dirs_.begin(); it != missing_dirs_.end();)
+        it = dirs.count(*it) ? std::next(it) : missing_dirs_.erase(it);
+    bool had_missing = !missing_dirs_.empty();
     for (const std::string& d : dirs) {
         if (wd_of_dir_.count(d)) continue;
-        int wd = inotify_add_watch(fd_, d.c_str(), kMask);
-        if (wd < 0) continue;  // a folder that does not exist (yet): nothing to watch
-        wd_of_dir_[d] = wd;
-        dir_of_wd_[wd] = d;
+        watchDir(d);  // a folder that does not exist (yet) is looked for again
+    }
+    // The reader thread sleeps without a timeout while nothing is missing: wake it to start retrying.
+    if (!had_missing && !missing_dirs_.empty()) {
+        uint64_t one = 1;
+        if (write(retry_fd_, &one, sizeof one) < 0) {
+        }
     }
     for (const std::string& f : files) {
         if (files_.count(f)) continue;
@@ -95,27 +123,91 @@ void FileWatcher::setFiles(const std::set<std::string>& files) {
     files_ = files;
 }
 
+bool FileWatcher::watchDir(const std::string& dir) {
+    int wd = inotify_add_watch(fd_, dir.c_str(), kMask);
+    if (wd < 0) {
+        missing_dirs_.insert(dir);
+        return false;
+    }
+    missing_dirs_.erase(dir);
+    wd_of_dir_[dir] = wd;
+    dir_of_wd_[wd] = dir;
+    return true;
+}
+
+void FileWatcher::rescan(const std::string& dir, Clock::time_point now) {
+    for (const std::string& f : files_) {
+        if (!dir.empty() && fs::path(f).parent_path().string() != dir) continue;
+        Pending& pend = pending_[f];
+        if (pend.first == Clock::time_point{}) pend.first = now;
+        pend.last = now;
+        pend.complete = true;
+        pend.written = true;
+    }
+}
+
+bool FileWatcher::retryMissing(Clock::time_point now) {
+    bool back = false;
+    const std::set<std::string> missing = missing_dirs_;
+    for (const std::string& d : missing) {
+        if (!watchDir(d)) continue;
+        rescan(d, now);  // whatever is in it now may differ from what was hashed
+        back = true;
+    }
+    return back;
+}
+
 void FileWatcher::run() {
     alignas(inotify_event) char buf[16384];
-    pollfd fds[2] = {{fd_, POLLIN, 0}, {stop_fd_, POLLIN, 0}};
+    pollfd fds[3] = {{fd_, POLLIN, 0}, {stop_fd_, POLLIN, 0}, {retry_fd_, POLLIN, 0}};
     for (;;) {
-        if (poll(fds, 2, -1) < 0) {
+        bool retrying;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            retrying = !missing_dirs_.empty();
+        }
+        const int ready = poll(fds, 3, retrying ? kMissingRetryMs : -1);
+        if (ready < 0) {
             if (errno == EINTR) continue;
             return;
         }
         if (fds[1].revents) return;
-        ssize_t n = read(fd_, buf, sizeof buf);
-        if (n <= 0) continue;
+        if (fds[2].revents) {
+            uint64_t count;
+            if (read(retry_fd_, &count, sizeof count) < 0) {
+            }
+        }
+        ssize_t n = fds[0].revents ? read(fd_, buf, sizeof buf) : 0;
         const auto now = Clock::now();
         std::function<void()> wake;
         bool relevant = false;  // an event on a watched file: others (an editor's temporary file) wake nobody
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            for (char* p = buf; p < buf + n;) {
+            if (!missing_dirs_.empty() && retryMissing(now)) relevant = true;
+            for (char* p = buf; n > 0 && p < buf + n;) {
                 auto* e = reinterpret_cast<inotify_event*>(p);
                 p += sizeof(inotify_event) + e->len;
+                if (e->mask & IN_Q_OVERFLOW) {
+                    // Events were lost: hash every file again.
+                    rescan("", now);
+                    relevant = true;
+                    continue;
+                }
                 auto dir = dir_of_wd_.find(e->wd);
-                if (dir == dir_of_wd_.end() || e->len == 0) continue;
+                if (dir == dir_of_wd_.end()) continue;
+                if (e->mask & (IN_DELETE_SELF | IN_MOVE_SELF | IN_IGNORED)) {
+                    // The folder is gone (or now elsewhere): its files count as deleted, and its
+                    // name is looked for again until a folder is back there.
+                    const std::string gone = dir->second;
+                    if (!(e->mask & IN_IGNORED)) inotify_rm_watch(fd_, e->wd);
+                    dir_of_wd_.erase(dir);
+                    wd_of_dir_.erase(gone);
+                    missing_dirs_.insert(gone);
+                    rescan(gone, now);
+                    relevant = true;
+                    continue;
+                }
+                if (e->len == 0) continue;
                 std::string name(e->name);
                 if (ignoredName(name)) continue;
                 std::string path = (fs::path(dir->second) / name).string();

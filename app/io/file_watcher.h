@@ -15,7 +15,13 @@
 //   an editor looks like; a burst still coalesces after its first save);
 // - unchanged bytes (by content hash) are not a change;
 // - editors' swap and backup files (`*.swp`, `*~`, `4913`, `.#*`) and our
-//   own temporary files (`.NAME.tmp-XXXXXX`) are ignored.
+//   own temporary files (`.NAME.tmp-XXXXXX`) are ignored;
+// - the watch survives its folders: a watched folder that is deleted or
+//   renamed away (its files then count as deleted) is looked for again every
+//   100 ms and rewatched when a folder of that name is back (recreated,
+//   renamed back, `git checkout` of another branch), and an inotify queue
+//   overflow (IN_Q_OVERFLOW) rescans every file: in both cases the files are
+//   hashed again and those that differ are reported as changes.
 #pragma once
 
 #include <chrono>
@@ -70,13 +76,21 @@ private:
         bool written = false;     // ... and it was a finished write or a rename onto the file
     };
     void run();
+    // With mutex_ held: watch `dir` if it exists now (else it is missing); whether it is watched.
+    bool watchDir(const std::string& dir);
+    // With mutex_ held: every watched file in `dir` ("" = all) is to be hashed again.
+    void rescan(const std::string& dir, Clock::time_point now);
+    // With mutex_ held: retry the missing folders; whether any came back.
+    bool retryMissing(Clock::time_point now);
 
     int fd_ = -1;
     int stop_fd_ = -1;
+    int retry_fd_ = -1;  // wakes the reader to start retrying missing folders
     std::thread reader_;
     std::mutex mutex_;
     std::map<int, std::string> dir_of_wd_;
     std::map<std::string, int> wd_of_dir_;
+    std::set<std::string> missing_dirs_;  // folders of watched files that are not there (yet)
     std::set<std::string> files_;
     std::map<std::string, uint64_t> hashes_;
     std::map<std::string, bool> existed_;

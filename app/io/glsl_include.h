@@ -6,6 +6,14 @@
 // cannot do it: Mesa keeps the line but ignores the file number.) Includes
 // resolve relative to the including file; a cycle or a missing file is an
 // error naming the file and line of the `#include`.
+//
+// User text is hostile input: every file is read only if it is a regular file,
+// and the main file with everything it includes (each time it is included)
+// counts against one cap of kMaxTextFileBytes; includes nest at most
+// kMaxIncludeDepth deep; lines are parsed by a linear scanner; and an include
+// must resolve (after symlinks) inside the main file's folder or one of the
+// library folders: `#include "/etc/passwd"` or "../../x" is refused with
+// `file:line: include outside the allowed folders`.
 #pragma once
 
 #include <stdexcept>
@@ -26,6 +34,8 @@ struct ShaderSource {
 
     // Where line `line` of the spliced text came from; {files[0], line} if unknown.
     SourceLocation locate(int line) const;
+    // Line `line` of the spliced text itself (what the compiler saw), "" if none.
+    std::string lineText(int line) const;
 };
 
 struct IncludeError : std::runtime_error {
@@ -38,6 +48,8 @@ struct IncludeError : std::runtime_error {
           line(line_),
           message(std::move(message_)) {}
 };
+
+constexpr int kMaxIncludeDepth = 32;
 
 // Reads `path`, expands its includes, and puts `defines` (lines such as
 // "#define NUM_LIGHTS 2") right after its `#version` line. An include is

@@ -2,7 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <cstdlib>
 #include <memory>
+
+#include "core/bounded_read.h"
 
 #include <stb/stb_image.h>
 
@@ -15,22 +18,87 @@ const std::set<std::string>& imageFileExtensions() {
     return kExtensions;
 }
 
+namespace {
+
+uint32_t be32(const std::string& s, size_t i) {
+    return uint32_t(uint8_t(s[i])) << 24 | uint32_t(uint8_t(s[i + 1])) << 16 | uint32_t(uint8_t(s[i + 2])) << 8 |
+           uint8_t(s[i + 3]);
+}
+uint32_t be16(const std::string& s, size_t i) { return uint32_t(uint8_t(s[i])) << 8 | uint8_t(s[i + 1]); }
+uint32_t le16(const std::string& s, size_t i) { return uint32_t(uint8_t(s[i + 1])) << 8 | uint8_t(s[i]); }
+int32_t le32(const std::string& s, size_t i) { return int32_t(le16(s, i) | le16(s, i + 2) << 16); }
+
+[[noreturn]] void refuseSize(const std::string& path, long long w, long long h) {
+    throw AssetError(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + "; the limit is " +
+                               std::to_string(kMaxImageDimension) + " texels a side and " +
+                               std::to_string(kMaxImageTexels / (1024 * 1024)) + " Mi texels in all");
+}
+
+bool tooLarge(long long w, long long h) {
+    return w > kMaxImageDimension || h > kMaxImageDimension || w * h > kMaxImageTexels;
+}
+
+}  // namespace
+
+bool headerImageSize(const std::string& s, long long& w, long long& h) {
+    if (s.size() >= 24 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 && s.compare(12, 4, "IHDR") == 0) {
+        w = be32(s, 16), h = be32(s, 20);
+        return true;
+    }
+    if (s.size() >= 26 && s.compare(0, 2, "BM") == 0) {
+        w = std::llabs(le32(s, 18)), h = std::llabs(le32(s, 22));
+        return true;
+    }
+    if (s.size() >= 10 && s.compare(0, 4, "GIF8") == 0) {
+        w = le16(s, 6), h = le16(s, 8);
+        return true;
+    }
+    if (s.size() >= 22 && s.compare(0, 4, "8BPS") == 0) {
+        h = be32(s, 14), w = be32(s, 18);
+        return true;
+    }
+    if (s.size() >= 4 && uint8_t(s[0]) == 0xFF && uint8_t(s[1]) == 0xD8) {
+        // JPEG: walk the marker segments to the first start-of-frame (linear, bounded by the header read).
+        size_t i = 2;
+        while (i + 9 < s.size()) {
+            if (uint8_t(s[i]) != 0xFF) return false;
+            const uint8_t marker = uint8_t(s[i + 1]);
+            if (marker == 0xFF) {
+                ++i;
+                continue;
+            }
+            if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC) {
+                h = be16(s, i + 5), w = be16(s, i + 7);
+                return true;
+            }
+            i += 2 + be16(s, i + 2);
+        }
+    }
+    return false;
+}
+
 Image loadImageFile(const std::string& path, ImageRows rows) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw AssetError(path, "no such image file");
-    if (fs::is_directory(path, ec)) throw AssetError(path, "is a folder, not an image file");
+    try {
+        checkRegularFile(path, kMaxImageFileBytes);
+    } catch (const FileRefused& e) {
+        throw AssetError(path, e.reason == "no such file" ? "no such image file" : e.reason);
+    }
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) throw AssetError(path, "cannot be opened for reading");
 
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_file(file.get(), &w, &h, &channels))
+    if (!stbi_info_from_file(file.get(), &w, &h, &channels)) {
+        // stb refuses headers of huge images without saying so; say the size when the header gives it.
+        std::string header(64 * 1024, '\0');
+        std::fseek(file.get(), 0, SEEK_SET);
+        header.resize(std::fread(header.data(), 1, header.size(), file.get()));
+        long long hw = 0, hh = 0;
+        if (headerImageSize(header, hw, hh) && tooLarge(hw, hh)) refuseSize(path, hw, hh);
         throw AssetError(path, std::string("not a readable image (") + stbi_failure_reason() +
                                    "); PNG, JPEG, TGA, BMP, GIF, PSD, PNM and HDR are supported");
+    }
     if (w <= 0 || h <= 0) throw AssetError(path, "image has no texels");
-    if (w > kMaxImageDimension || h > kMaxImageDimension || (long long)w * h > kMaxImageTexels)
-        throw AssetError(path, "image is " + std::to_string(w) + "x" + std::to_string(h) +
-                                   "; the limit is " + std::to_string(kMaxImageDimension) + " texels a side and " +
-                                   std::to_string(kMaxImageTexels / (1024 * 1024)) + " Mi texels in all");
+    if (tooLarge(w, h)) refuseSize(path, w, h);
 
     // stb's flip flag is global state; set it for this call only (the loader runs on one thread).
     stbi_set_flip_vertically_on_load(rows == ImageRows::BottomUp ? 1 : 0);

@@ -19,6 +19,14 @@ namespace sp {
 // and most GPUs), and at most 64 Mi texels (256 MiB as RGBA8).
 inline constexpr int kMaxImageDimension = 16384;
 inline constexpr long long kMaxImageTexels = 64ll * 1024 * 1024;
+// The file itself (a regular file, core/bounded_read.h).
+inline constexpr size_t kMaxImageFileBytes = size_t(256) << 20;
+
+// The size an image file's header claims (PNG, BMP, GIF, PSD, JPEG), read
+// without stb: stbi_info refuses a PNG over 2^30 bytes decoded with "unknown
+// image type", and the user should hear the size instead. False when the
+// header is not one of these or is cut short.
+bool headerImageSize(const std::string& header, long long& width, long long& height);
 
 enum class ImageRows {
     BottomUp,  // row 0 is the bottom of the picture: 2D textures, (0,0) bottom-left

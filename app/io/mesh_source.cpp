@@ -18,18 +18,19 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
 }
 
 MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
-                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents) {
+                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents,
+                       const ModelImportLimits& limits) {
     MeshData mesh;
     if (auto builtin = makeBuiltinMesh(settings.source, settings.resolution)) {
         mesh = std::move(*builtin);
     } else {
         std::string path = resolveMeshPath(settings.source, preset_dir, assets_dir);
         if (path.empty())
-            throw AssetError(settings.source,
-                             "mesh.source is neither a built-in (sphere, cube, plane, quad, triangle, torus, "
+            throw AssetError(AssetError::Unresolved{}, settings.source,
+                             "is neither a built-in (sphere, cube, plane, quad, triangle, torus, "
                              "cylinder) nor a file found relative to " +
                                  (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir);
-        LoadedModel model = loadModelFile(path);
+        LoadedModel model = loadModelFile(path, limits);
         for (auto& w : model.warnings) warnings.push_back(path + ": warning: " + w);
         mesh = std::move(model.mesh);
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geometry/mesh_data.h"
+#include "io/model_loader.h"
 #include "scene/scene.h"
 
 namespace sp {
@@ -18,6 +19,7 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
 // With `tangents`, fills Vertex::tangent (geometry/tangent_space.h); without,
 // it keeps its default, which nothing reads then.
 MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
-                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents = true);
+                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents = true,
+                       const ModelImportLimits& limits = {});
 
 }  // namespace sp

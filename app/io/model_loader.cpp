@@ -1,12 +1,13 @@
 #include "io/model_loader.h"
 
-#include "core/atomic_file.h"
+#include "core/bounded_read.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -34,6 +35,7 @@ struct Collector {
     void addMesh(const aiMesh* mesh, const glm::mat4& transform) {
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(transform)));
         MeshData part;
+        if (!mesh->mVertices || (mesh->mNumFaces > 0 && !mesh->mFaces)) return;
         part.vertices.resize(mesh->mNumVertices);
         std::vector<bool> bad(mesh->mNumVertices, false);
         for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
@@ -95,12 +97,26 @@ struct Collector {
         for (uint32_t idx : part.point_indices) out.mesh.point_indices.push_back(base + idx);
     }
 
-    void visit(const aiNode* node, const glm::mat4& parent) {
-        glm::mat4 transform = parent * toGlm(node->mTransformation);
-        for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-            if (node->mMeshes[i] < scene->mNumMeshes) addMesh(scene->mMeshes[node->mMeshes[i]], transform);
+    // Depth-first over the node tree with an explicit stack (a file's nesting
+    // never becomes C++ recursion); null children and out-of-range mesh indices,
+    // which broken files have (RAW/WithColor.raw), are skipped.
+    void visitAll(const aiNode* root) {
+        constexpr size_t kMaxNodes = 1u << 22;
+        std::vector<std::pair<const aiNode*, glm::mat4>> todo{{root, glm::mat4(1.0f)}};
+        size_t seen = 0;
+        while (!todo.empty()) {
+            auto [node, parent] = todo.back();
+            todo.pop_back();
+            if (!node || ++seen > kMaxNodes) continue;
+            const glm::mat4 transform = parent * toGlm(node->mTransformation);
+            if (node->mMeshes)
+                for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+                    const unsigned m = node->mMeshes[i];
+                    if (m < scene->mNumMeshes && scene->mMeshes && scene->mMeshes[m]) addMesh(scene->mMeshes[m], transform);
+                }
+            if (node->mChildren)
+                for (unsigned i = node->mNumChildren; i-- > 0;) todo.emplace_back(node->mChildren[i], transform);
         }
-        for (unsigned i = 0; i < node->mNumChildren; ++i) visit(node->mChildren[i], transform);
     }
 };
 
@@ -146,35 +162,35 @@ std::optional<std::string> utf16ToUtf8(const std::string& bytes) {
 
 }  // namespace
 
-LoadedModel loadModelFile(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw AssetError(path, "no such model file");
-    Assimp::Importer importer;
-    // Triangulate polygons; keep lines and points (they are drawn unlit when
-    // a file has nothing else); merge identical vertices so that computed
-    // normals are smooth across shared corners.
-    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindInvalidData;
-    const aiScene* scene = nullptr;
-    std::string converted;
-    {
-        std::ifstream in(path, std::ios::binary);
-        char bom[2] = {0, 0};
-        in.read(bom, 2);
-        if (in.gcount() == 2 && ((uint8_t(bom[0]) == 0xFE && uint8_t(bom[1]) == 0xFF) ||
-                                 (uint8_t(bom[0]) == 0xFF && uint8_t(bom[1]) == 0xFE))) {
-            converted = utf16ToUtf8(readFile(path)).value_or(std::string());
+namespace {
+
+// Files assimp opens itself (an OBJ's .mtl, a glTF's .bin) are held to the
+// same rule as the model: regular files only, within the model cap.
+class CheckedIOSystem : public Assimp::DefaultIOSystem {
+public:
+    bool Exists(const char* file) const override {
+        try {
+            checkRegularFile(file, kMaxModelFileBytes);
+            return true;
+        } catch (const FileRefused&) {
+            return false;
         }
     }
-    if (!converted.empty()) {
-        std::string hint = std::filesystem::path(path).extension().string();
-        if (!hint.empty()) hint.erase(0, 1);
-        scene = importer.ReadFileFromMemory(converted.data(), converted.size(), flags, hint.c_str());
-    } else {
-        scene = importer.ReadFile(path, flags);
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (std::string_view(mode).find_first_of("wa+") != std::string_view::npos) return nullptr;
+        if (!Exists(file)) return nullptr;
+        return Assimp::DefaultIOSystem::Open(file, mode);
     }
-    if (!scene) throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString());
+};
+
+// Triangulate polygons; keep lines and points (they are drawn unlit when a file
+// has nothing else); merge identical vertices so that computed normals are
+// smooth across shared corners.
+constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindInvalidData;
+
+LoadedModel collect(const aiScene* scene, const std::string& path) {
     Collector c{scene, {}};
-    if (scene->mRootNode) c.visit(scene->mRootNode, glm::mat4(1.0f));
+    if (scene->mRootNode) c.visitAll(scene->mRootNode);
     if (c.skipped_faces > 0)
         c.out.warnings.push_back(std::to_string(c.skipped_faces) +
                                  " faces skipped: they reference missing or non-finite vertices");
@@ -192,6 +208,47 @@ LoadedModel loadModelFile(const std::string& path) {
                                  std::to_string(m.line_indices.size() / 2) + " lines and " +
                                  std::to_string(m.point_indices.size()) + " points unlit");
     return std::move(c.out);
+}
+
+}  // namespace
+
+LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name) {
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
+    if (!scene) throw AssetError(name, std::string("cannot be loaded: ") + importer.GetErrorString());
+    return collect(scene, name);
+}
+
+LoadedModel importModelInProcess(const std::string& path) {
+    try {
+        checkRegularFile(path, kMaxModelFileBytes);
+    } catch (const FileRefused& e) {
+        throw AssetError(path, e.reason == "no such file" ? "no such model file" : e.reason);
+    }
+    // assimp 5.2 reads a UTF-16 OBJ as an empty scene, so such a file is converted first.
+    std::string head;
+    {
+        std::ifstream in(path, std::ios::binary);
+        char bom[2] = {0, 0};
+        in.read(bom, 2);
+        head.assign(bom, size_t(in.gcount()));
+    }
+    if (head.size() == 2 && utf16ToUtf8(head)) {
+        std::string hint = std::filesystem::path(path).extension().string();
+        if (!hint.empty()) hint.erase(0, 1);
+        std::string converted;
+        try {
+            converted = utf16ToUtf8(readRegularFile(path, kMaxModelFileBytes)).value_or(std::string());
+        } catch (const FileRefused& e) {
+            throw AssetError(path, e.reason);
+        }
+        return importModelFromMemory(converted, hint, path);
+    }
+    Assimp::Importer importer;
+    importer.SetIOHandler(new CheckedIOSystem);  // the importer owns and deletes it
+    const aiScene* scene = importer.ReadFile(path, kImportFlags);
+    if (!scene) throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString());
+    return collect(scene, path);
 }
 
 }  // namespace sp

@@ -45,6 +45,13 @@ ResourceDirs findResourceDirs(const std::string& shader_dir_override) {
                              "; reinstall, or pass --shader-dir");
 }
 
+std::string presetFolder(const std::string& preset_path) {
+    std::error_code ec;
+    fs::path abs = fs::absolute(fs::path(preset_path), ec);
+    if (ec) abs = fs::path(preset_path);
+    return abs.lexically_normal().parent_path().string();
+}
+
 std::string resolveAssetPath(const std::string& path, const std::string& preset_dir, const std::string& assets_dir) {
     std::error_code ec;
     std::filesystem::path p(path);

@@ -19,6 +19,10 @@ struct ResourceDirs {
 // Throws std::runtime_error when no folder with shaders/ is found.
 ResourceDirs findResourceDirs(const std::string& shader_dir_override = "");
 
+// The absolute, normalized folder of a preset file ("x.toml" -> "/cwd"):
+// what relative asset and shader paths in it are taken against.
+std::string presetFolder(const std::string& preset_path);
+
 // The file (or folder) an asset path in a preset names: as given when
 // absolute, else relative to the preset's folder, then to assets/. "" when
 // it exists in none of them.

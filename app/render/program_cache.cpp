@@ -1,8 +1,12 @@
 #include "render/program_cache.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
-#include <regex>
-#include <sstream>
+#include <optional>
+
+#include "core/text_scan.h"
 
 namespace sp {
 
@@ -39,7 +43,7 @@ std::string ProgramVariant::name() const {
 }
 
 std::string ProgramVariant::key() const {
-    std::string k = std::to_string(static_cast<int>(kind)) + "|" + vertex_path + "|" + fragment_path;
+    std::string k = std::to_string(static_cast<int>(kind)) + "|" + vertex_path + "|" + fragment_path + "|" + preset_dir;
     for (const auto& d : defines()) k += "|" + d;
     return k;
 }
@@ -59,6 +63,7 @@ ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, con
         };
         v.vertex_path = resolve(scene.shading.vertex);
         v.fragment_path = resolve(scene.shading.fragment);
+        v.preset_dir = preset_dir.empty() ? std::string(".") : preset_dir;
     }
     v.num_lights = 0;
     for (const Light& l : scene.lights) v.num_lights += l.enabled ? 1 : 0;
@@ -86,34 +91,67 @@ bool isRendererUniform(const std::string& name) {
     return kNames.count(name) > 0;
 }
 
+namespace {
+
+// `uniform TYPE NAME [= ...]; // ui: WORDS`: the name and the words, scanned
+// left to right (no regex: a 100,000-character line costs linear time).
+std::optional<std::pair<std::string_view, std::string_view>> scanAnnotation(std::string_view line) {
+    LineScanner s(line);
+    s.skipSpace();
+    if (!s.eatWord("uniform")) return std::nullopt;
+    s.skipSpace();
+    if (s.identifier().empty()) return std::nullopt;
+    s.skipSpace();
+    std::string_view name = s.identifier();
+    if (name.empty()) return std::nullopt;
+    s.skipSpace();
+    if (s.eat('=')) {
+        if (!s.until(';')) return std::nullopt;
+    } else if (!s.eat(';')) {
+        return std::nullopt;
+    }
+    s.skipSpace();
+    if (!s.eat('/') || !s.eat('/')) return std::nullopt;
+    s.skipSpace();
+    if (!s.eatWord("ui") || !s.eat(':')) return std::nullopt;
+    s.skipSpace();
+    return std::make_pair(name, s.rest());
+}
+
+}  // namespace
+
 std::map<std::string, CustomUniform> parseUniformAnnotations(const std::string& glsl) {
-    static const std::regex decl(R"(^\s*uniform\s+\w+\s+(\w+)\s*(?:=[^;]*)?;\s*//\s*ui:\s*(.*)$)");
     std::map<std::string, CustomUniform> out;
-    std::istringstream in(glsl);
-    std::string line;
-    while (std::getline(in, line)) {
-        std::smatch m;
-        if (!std::regex_match(line, m, decl)) continue;
+    std::string_view rest(glsl);
+    while (!rest.empty()) {
+        const size_t nl = rest.find('\n');
+        std::string_view line = rest.substr(0, nl);
+        rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
+        auto found = scanAnnotation(line);
+        if (!found) continue;
         CustomUniform u;
-        u.name = m[1].str();
-        std::istringstream words(m[2].str());
+        u.name = std::string(found->first);
         std::vector<float> numbers;
-        std::string w;
-        while (words >> w) {
+        LineScanner words(found->second);
+        for (;;) {
+            words.skipSpace();
+            if (words.atEnd()) break;
+            const std::string w(words.token());
             if (w == "color" || w == "colour") {
                 u.color = true;
                 continue;
             }
-            try {
-                numbers.push_back(std::stof(w));
-            } catch (const std::exception&) {
-            }
+            // Numbers only: a word that is not one (or is not finite) is ignored.
+            char* end = nullptr;
+            const float f = std::strtof(w.c_str(), &end);
+            if (end && *end == '\0' && end != w.c_str() && std::isfinite(f)) numbers.push_back(f);
         }
         if (numbers.size() >= 2) {
-            u.min = numbers[0];
-            u.max = numbers[1];
+            u.min = std::min(numbers[0], numbers[1]);
+            u.max = std::max(numbers[0], numbers[1]);
         }
         u.defaults.assign(numbers.begin() + std::min<size_t>(2, numbers.size()), numbers.end());
+        if (u.defaults.size() > 4) u.defaults.resize(4);
         out[u.name] = u;
     }
     return out;
@@ -198,7 +236,9 @@ void ProgramCache::build(Entry& entry) {
     std::string all_text;
     try {
         for (auto& [stage, path] : stageFiles(entry.variant)) {
-            stages.push_back({stage, expandShaderFile(path, entry.variant.defines(), {shader_dir_}, &files)});
+            std::vector<std::string> library{shader_dir_};
+            if (!entry.variant.preset_dir.empty()) library.push_back(entry.variant.preset_dir);
+            stages.push_back({stage, expandShaderFile(path, entry.variant.defines(), library, &files)});
             all_text += stages.back().source.text;
         }
     } catch (const IncludeError& e) {

@@ -37,6 +37,7 @@ struct ProgramVariant {
     ParallaxMode parallax = ParallaxMode::Off;
     int environment = 0;      // 0 none, 1 background colour, 2 skybox
     std::string vertex_path, fragment_path;  // Custom only, resolved
+    std::string preset_dir;                  // Custom only: a folder its includes may come from
 
     std::vector<std::string> defines() const;  // "#define NUM_LIGHTS 2", ...
     // Whether the program reads vertex tangents (attribute 3): normal mapping,

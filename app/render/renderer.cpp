@@ -22,7 +22,8 @@ std::string attributedWarning(const std::string& warning, const std::string& pre
     return warning.rfind("warning:", 0) == 0 && !preset_path.empty() ? preset_path + ": " + warning : warning;
 }
 
-Renderer::Renderer(ResourcePaths paths) : paths_(std::move(paths)), programs_(paths_.shader_dir) {}
+Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
+    : paths_(std::move(paths)), model_limits_(model_limits), programs_(paths_.shader_dir) {}
 
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
     PrepareReport report;
@@ -50,12 +51,13 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
                 variant.readsTangents()};
     if (!mesh_key_ || !mesh_key_->serves(key)) {
         try {
-            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings, key.tangents);
+            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings, key.tangents,
+                                          model_limits_);
             mesh_ = std::make_unique<GpuMesh>(data);
             mesh_key_ = key;
             mesh_path_ = key.resolved_path;
         } catch (const AssetError& e) {
-            report.asset_errors.push_back(e.what());
+            report.asset_errors.push_back({"mesh.source", e.what()});
         }
     }
     if (programs_.get(variant, &report.shader_errors)) variant_ = variant;

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "gl/shader_program.h"
+#include "io/asset_error.h"
+#include "io/model_loader.h"
 #include "render/gpu_mesh.h"
 #include "render/program_cache.h"
 #include "render/skybox.h"
@@ -37,7 +39,7 @@ struct FrameInput {
 // good mesh and program stay in use.
 struct PrepareReport {
     std::vector<gl::Diagnostic> shader_errors;
-    std::vector<std::string> asset_errors;  // "file: message"
+    std::vector<AssetProblem> asset_errors;  // by the preset key that names the asset
     std::vector<std::string> warnings;
 
     bool ok() const { return shader_errors.empty() && asset_errors.empty(); }
@@ -56,7 +58,7 @@ struct RenderStats {
 
 class Renderer {
 public:
-    explicit Renderer(ResourcePaths paths);
+    explicit Renderer(ResourcePaths paths, ModelImportLimits model_limits = {});
 
     // `preset_dir` anchors relative mesh paths.
     PrepareReport prepare(const Scene& scene, const std::string& preset_dir);
@@ -97,6 +99,7 @@ private:
     void setUniforms(const CachedProgram& program, const Scene& scene, const FrameInput& frame) const;
 
     ResourcePaths paths_;
+    ModelImportLimits model_limits_;
     ProgramCache programs_;
     TextureSet textures_;
     Skybox skybox_;

@@ -22,7 +22,7 @@ std::array<Image, 6> loadFolder(const std::string& folder, std::vector<std::stri
     for (int f = 0; f < 6; ++f) {
         const std::string found = cubeFaceFile(folder, kCubeFaceNames[f]);
         if (found.empty())
-            throw AssetError(folder, std::string("skybox.source: no ") + kCubeFaceNames[f] +
+            throw AssetError(folder, std::string("no ") + kCubeFaceNames[f] +
                                          ".* image in this folder (it needs px, nx, py, ny, pz, nz)");
         files.push_back(found);
         faces[size_t(f)] = loadImageFile(found, ImageRows::TopDown);
@@ -52,12 +52,12 @@ bool isCubeMapFolder(const std::string& folder) {
 Skybox::Skybox() : vao_(gl::makeVertexArray("skybox")) {}
 
 void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_dir, const std::string& assets_dir,
-                     std::vector<std::string>& errors) {
+                     std::vector<AssetProblem>& errors) {
     const std::string& source = settings.source;
     std::string folder = source.empty() || source == "gradient" ? "" : resolveAssetPath(source, preset_dir, assets_dir);
     std::string key = source.empty() ? "" : source + "|" + folder;
     if (key == key_) {
-        if (!error_.empty()) errors.push_back(error_);
+        if (!error_.empty()) errors.push_back({"skybox.source", error_});
         return;
     }
     key_ = key;
@@ -73,7 +73,7 @@ void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_d
         if (source == "gradient") {
             faces = makeGradientSkybox(128);
         } else if (folder.empty()) {
-            throw AssetError(source, "skybox.source is neither \"gradient\" nor a folder found relative to " +
+            throw AssetError(AssetError::Unresolved{}, source, "is neither \"gradient\" nor a folder found relative to " +
                                          (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir);
         } else if (!fs::is_directory(folder)) {
             throw AssetError(folder, "skybox.source must be a folder with px/nx/py/ny/pz/nz images");
@@ -82,7 +82,7 @@ void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_d
         }
     } catch (const AssetError& e) {
         error_ = e.what();
-        errors.push_back(error_);
+        errors.push_back({"skybox.source", error_});
         files_ = files;  // watch what was found, so fixing a face reloads
         return;
     }

@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "gl/gl_objects.h"
+#include "io/asset_error.h"
 #include "render/program_cache.h"
 #include "scene/scene.h"
 
@@ -34,7 +35,7 @@ public:
     // Loads the cube map when [skybox] source changes; on error the previous
     // one stays and `errors` says why ("file: message").
     void prepare(const SkyboxSettings& settings, const std::string& preset_dir, const std::string& assets_dir,
-                 std::vector<std::string>& errors);
+                 std::vector<AssetProblem>& errors);
 
     bool ready() const { return bool(cube_); }
     // Binds the cube map to its unit (kUnitEnvironment), or unbinds it.

@@ -89,7 +89,7 @@ TextureSet::TextureSet() : sampler_(gl::makeSampler("scene textures")) {
 }
 
 void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, const std::string& assets_dir,
-                         std::vector<std::string>& errors, std::vector<std::string>& warnings) {
+                         std::vector<AssetProblem>& errors, std::vector<std::string>& warnings) {
     const TextureSettings& ts = scene.texture;
     for (int i = 0; i < kSlots; ++i) {
         Slot& slot = slots_[size_t(i)];
@@ -108,14 +108,14 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
                     if (auto builtin = makeProceduralTexture(source, role)) {
                         img = std::move(*builtin);
                     } else if (path.empty()) {
-                        error = source + ": " + slotKey(i) +
+                        error = source +
                                 " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
                                 (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
                     } else {
                         img = loadImageFile(path);
                     }
                 } catch (const AssetError& e) {
-                    error = std::string(e.what()) + " (" + slotKey(i) + ")";
+                    error = e.what();
                 }
                 if (!error.empty()) img = makeMissingTexture();
                 slot.gpu = uploadTexture2D(img, ts.mipmaps, slotKey(i));
@@ -129,7 +129,7 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
                 slot.gpu.error = error;
             }
         }
-        if (!slot.gpu.error.empty()) errors.push_back(slot.gpu.error);
+        if (!slot.gpu.error.empty()) errors.push_back({slotKey(i), slot.gpu.error});
     }
 
     // The "mip_levels" view samples a texture of the diffuse texture's size whose every level is one colour.

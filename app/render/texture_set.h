@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gl/gl_objects.h"
+#include "io/asset_error.h"
 #include "scene/scene.h"
 #include "texture/procedural_textures.h"
 
@@ -44,9 +45,9 @@ public:
 
     TextureSet();
 
-    // Loads what changed; appends load errors ("file: message") and warnings.
+    // Loads what changed; appends load errors (by texture.* key) and warnings.
     void prepare(const Scene& scene, const std::string& preset_dir, const std::string& assets_dir,
-                 std::vector<std::string>& errors, std::vector<std::string>& warnings);
+                 std::vector<AssetProblem>& errors, std::vector<std::string>& warnings);
 
     // Binds the slots in use and the "mip_levels" texture to their units,
     // with the sampler state of scene.texture; unbind() restores units 0..5.

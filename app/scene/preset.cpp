@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 
 namespace sp {
 
@@ -21,7 +22,8 @@ PresetError::PresetError(std::string file_, int line_, int column_, std::string 
           if (from_override_) {
               s = "--set " + key_ + ": " + message_;
           } else {
-              s = file_ + ":" + std::to_string(line_) + ":" + std::to_string(column_) + ": ";
+              // Line 0: about the file as a whole (it cannot be read), not a place in it.
+              s = line_ > 0 ? file_ + ":" + std::to_string(line_) + ":" + std::to_string(column_) + ": " : file_ + ": ";
               if (!key_.empty()) s += key_ + ": ";
               s += message_;
           }
@@ -42,6 +44,17 @@ namespace {
 struct Context {
     std::string file;
     std::unordered_map<const toml::node*, std::string> override_of;  // node -> --set key
+    PresetLocations* locations = nullptr;  // filled with where each key read was, when wanted
+
+    void remember(const toml::node* node, const std::string& key) const {
+        if (!locations || !node) return;
+        KeyLocation& at = (*locations)[key];
+        if (override_of.count(node)) {
+            at = KeyLocation{0, 0, true};
+        } else {
+            at = KeyLocation{int(node->source().begin.line), int(node->source().begin.column), false};
+        }
+    }
 
     [[noreturn]] void fail(const toml::node* node, const std::string& key,
                            const std::string& message) const {
@@ -108,7 +121,9 @@ public:
 
     const toml::node* get(std::string_view key) {
         used_.insert(std::string(key));
-        return table_.get(key);
+        const toml::node* n = table_.get(key);
+        ctx_.remember(n, path(key));
+        return n;
     }
 
     [[noreturn]] void fail(const toml::node* node, std::string_view key, const std::string& msg) const {
@@ -581,10 +596,23 @@ Override parseOverride(const std::string& text) {
     return Override{text.substr(0, eq), text.substr(eq + 1)};
 }
 
+std::string describeKeyProblem(const PresetLocations& where, const std::string& preset_path, const std::string& key,
+                               const std::string& message) {
+    auto it = where.find(key);
+    if (it != where.end() && it->second.from_override) return "--set " + key + ": " + message;
+    if (it != where.end() && it->second.line > 0)
+        return preset_path + ":" + std::to_string(it->second.line) + ":" + std::to_string(it->second.column) + ": " +
+               key + ": " + message;
+    // The key's default (the preset does not say it), or a scene made in the window.
+    return (preset_path.empty() ? std::string() : preset_path + ": ") + key + ": " + message;
+}
+
 Scene loadPresetFromString(const std::string& toml_text, const std::string& file,
-                           const std::vector<Override>& overrides) {
+                           const std::vector<Override>& overrides, PresetLocations* locations) {
     Context ctx;
     ctx.file = file;
+    ctx.locations = locations;
+    if (locations) locations->clear();
     toml::table root;
     try {
         root = toml::parse(toml_text, file);
@@ -606,14 +634,14 @@ Scene loadPresetFromString(const std::string& toml_text, const std::string& file
     return readScene(ctx, root);
 }
 
-Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides) {
+Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides, PresetLocations* locations) {
     std::string text;
     try {
-        text = readFile(path);
-    } catch (const std::exception& e) {
-        throw PresetError(path, 0, 0, "", e.what(), false);
+        text = readRegularFile(path, kMaxTextFileBytes);
+    } catch (const FileRefused& e) {
+        throw PresetError(path, 0, 0, "", e.reason, false);
     }
-    return loadPresetFromString(text, path, overrides);
+    return loadPresetFromString(text, path, overrides, locations);
 }
 
 // ---------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 // `--set KEY: what is wrong` for a command-line override.
 #pragma once
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,13 +37,29 @@ struct Override {
 // Splits "KEY=VALUE"; throws PresetError (from_override) when there is no '='.
 Override parseOverride(const std::string& text);
 
-// Reads a preset from TOML text; `file` is the name used in messages.
-// Overrides are applied on top, as if the file had said them.
-Scene loadPresetFromString(const std::string& toml_text, const std::string& file,
-                           const std::vector<Override>& overrides = {});
+// Where a key's value was written: for messages about the value found later
+// (a mesh file that does not load is reported at its `mesh.source` line).
+struct KeyLocation {
+    int line = 0, column = 0;    // 1-based; 0 when not in the file
+    bool from_override = false;  // given by --set
+};
+using PresetLocations = std::map<std::string, KeyLocation>;  // dotted key path -> where
 
-// Reads a preset file. A file that cannot be read is a PresetError at line 0.
-Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides = {});
+// "FILE:LINE:COL: KEY: MESSAGE" for a key the file holds, "--set KEY: MESSAGE"
+// for an override, "FILE: KEY: MESSAGE" for a key left at its default.
+std::string describeKeyProblem(const PresetLocations& where, const std::string& preset_path, const std::string& key,
+                               const std::string& message);
+
+// Reads a preset from TOML text; `file` is the name used in messages.
+// Overrides are applied on top, as if the file had said them. `locations`,
+// when given, receives where every key read came from.
+Scene loadPresetFromString(const std::string& toml_text, const std::string& file,
+                           const std::vector<Override>& overrides = {}, PresetLocations* locations = nullptr);
+
+// Reads a preset file: a regular file of at most 1 MiB (core/bounded_read.h);
+// a file that cannot be read is a PresetError at line 0 saying why.
+Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides = {},
+                     PresetLocations* locations = nullptr);
 
 // Writes every key of the scene as a preset that loads back to the same scene.
 std::string savePresetToString(const Scene& scene);

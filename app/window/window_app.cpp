@@ -16,6 +16,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include "core/atomic_file.h"
 #include "headless/headless_runner.h"
 #include "io/file_listing.h"
 #include "io/image_loader.h"
@@ -61,6 +62,7 @@ struct WindowState {
     Scene scene;
     Scene loaded;             // as the preset file said: R resets the camera to loaded.camera
     std::string preset_path;  // "" when none
+    PresetLocations preset_locations;  // where the loaded preset said each key, for asset errors
     int last_toon_levels = 4; // what T turns toon shading back on to
     bool show_ui = true;
     bool dirty = true;        // the renderer must reconcile with the scene
@@ -88,7 +90,9 @@ bool loadInto(WindowState& s, const std::string& given, const std::vector<Overri
     // Absolute, so that it compares with the paths the file watcher reports.
     const std::string path = fs::absolute(given).lexically_normal().string();
     try {
-        Scene scene = loadPresetFile(path, overrides);
+        PresetLocations where;
+        Scene scene = loadPresetFile(path, overrides, &where);
+        s.preset_locations = std::move(where);
         s.scene = scene;
         s.loaded = scene;
         s.preset_path = path;
@@ -268,6 +272,17 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         std::cerr << s.presets.message << "\n";
         return kExitBadInput;
     }
+    // Saves killed half-way by an earlier run leave temporaries beside their targets.
+    removeStaleTemporaries(presetDir(s));
+    if (fs::path(presetDir(s)) != fs::path(dirs.presets)) removeStaleTemporaries(dirs.presets);
+    if (!opt.screenshot.empty()) {
+        try {
+            checkWritableTarget(opt.screenshot);
+        } catch (const WriteRefused& e) {
+            std::cerr << "playground: --screenshot " << e.what() << "\n";
+            return kExitBadInput;
+        }
+    }
 
     std::unique_ptr<GlfwWindow> window;
     try {
@@ -292,7 +307,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
 
     int exit_code = kExitOk;
     {
-        Renderer renderer({dirs.shaders, dirs.assets});
+        Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
         std::unique_ptr<OffscreenTarget> target;
         s.live.renderer = window->description();
         // Panels change rarely; the layer re-renders them only when they do.
@@ -411,7 +426,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             if (s.dirty) {
                 PrepareReport report = renderer.prepare(s.scene, presetDir(s));
                 s.problems.clear();
-                for (const auto& e : report.asset_errors) s.problems.push_back({e, {}});
+                for (const auto& e : report.asset_errors)
+                    s.problems.push_back({describeKeyProblem(s.preset_locations, s.preset_path, e.key, e.message), {}});
                 for (size_t i = 0; i < report.shader_errors.size(); ++i) {
                     const gl::Diagnostic& d = report.shader_errors[i];
                     // The offending line once per line, not under each of its messages.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/model_loader.h"
 #include "io/resource_paths.h"
 #include "scene/preset.h"
 
@@ -21,6 +22,7 @@ struct WindowAppOptions {
     bool hide_ui = false;
     bool log_reload_timing = false;  // one "reload-timing:" line per reload, for bench/reload_latency
     bool log_frame_times = false;    // on closing, the median interval between swaps (frames 10 on)
+    ModelImportLimits model_limits;  // --model-memory-limit, --model-time-limit
 };
 
 // Exit codes as headless mode: 0 ok, 2 bad input or no display, 1 environment.

@@ -1,0 +1,261 @@
+// loadModelFile: the import in a child process under budgets (model_loader.h).
+//
+// Why a child and not a thread: a budgeted allocator cannot see what assimp
+// allocates through its own containers, and a crash or an endless loop in a
+// thread takes the whole program down or cannot be stopped. A forked child
+// gets RLIMIT_DATA = its current data size + the budget, so an allocation past
+// the budget fails inside the child (std::bad_alloc), and the parent kills it
+// at the deadline. The mesh comes back over a pipe; the parent checks every
+// size it reads against the same budget before allocating.
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <new>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "io/model_loader.h"
+
+namespace sp {
+
+size_t parseByteSize(const std::string& text) {
+    size_t i = 0;
+    unsigned long long v = 0;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') {
+        if (v > (1ull << 50)) throw std::invalid_argument("too large: " + text);
+        v = v * 10 + unsigned(text[i++] - '0');
+    }
+    if (i == 0) throw std::invalid_argument("expected a size such as 2G, 512M or 1048576, not '" + text + "'");
+    std::string unit = text.substr(i);
+    if (!unit.empty() && (unit.back() == 'B' || unit.back() == 'b')) unit.pop_back();
+    if (!unit.empty() && (unit.back() == 'i')) unit.pop_back();
+    unsigned shift = 0;
+    if (unit.empty()) shift = 0;
+    else if (unit == "K" || unit == "k") shift = 10;
+    else if (unit == "M" || unit == "m") shift = 20;
+    else if (unit == "G" || unit == "g") shift = 30;
+    else throw std::invalid_argument("unknown unit '" + unit + "' in '" + text + "' (use K, M or G)");
+    if (v > (~0ull >> shift)) throw std::invalid_argument("too large: " + text);
+    return size_t(v << shift);
+}
+
+namespace {
+
+constexpr uint32_t kMagic = 0x53504d31;  // "SPM1"
+enum : uint8_t { kOk = 0, kFailed = 1, kOutOfMemory = 2 };
+constexpr size_t kMaxMessage = 64 * 1024;
+constexpr uint32_t kMaxWarnings = 1000;
+
+// The data segment's current size (VmData), the base the budget is added to.
+size_t dataSegmentBytes() {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmData:", 0) == 0) return size_t(std::strtoull(line.c_str() + 7, nullptr, 10)) * 1024;
+    return 0;
+}
+
+// ---- child side: write everything, then _exit (no destructors, no atexit of the parent's state).
+
+struct Writer {
+    int fd;
+    bool ok = true;
+    void bytes(const void* p, size_t n) {
+        const char* c = static_cast<const char*>(p);
+        while (ok && n > 0) {
+            ssize_t w = ::write(fd, c, n);
+            if (w < 0 && errno == EINTR) continue;
+            if (w <= 0) {
+                ok = false;
+                return;
+            }
+            c += w;
+            n -= size_t(w);
+        }
+    }
+    template <class T>
+    void value(const T& v) { bytes(&v, sizeof v); }
+    void text(const std::string& s) {
+        const uint32_t n = uint32_t(std::min(s.size(), kMaxMessage));
+        value(n);
+        bytes(s.data(), n);
+    }
+    template <class T>
+    void array(const std::vector<T>& v) {
+        value(uint64_t(v.size()));
+        bytes(v.data(), v.size() * sizeof(T));
+    }
+};
+
+bool g_out_of_memory = false;
+
+[[noreturn]] void runChild(int fd, const std::string& path, const ModelImportLimits& limits, size_t base) {
+    // The budget: the heap may grow by memory_bytes from what the parent already had.
+    rlimit data{base + limits.memory_bytes, base + limits.memory_bytes};
+    ::setrlimit(RLIMIT_DATA, &data);
+    // A second stop beside the parent's deadline, should the parent be gone.
+    const rlim_t cpu = rlim_t(limits.seconds) + 5;
+    rlimit cpu_limit{cpu, cpu + 1};
+    ::setrlimit(RLIMIT_CPU, &cpu_limit);
+    std::set_new_handler([] {
+        g_out_of_memory = true;
+        std::set_new_handler(nullptr);
+        throw std::bad_alloc();
+    });
+    Writer w{fd};
+    w.value(kMagic);
+    try {
+        LoadedModel m = importModelInProcess(path);
+        w.value(kOk);
+        w.array(m.mesh.vertices);
+        w.array(m.mesh.indices);
+        w.array(m.mesh.line_indices);
+        w.array(m.mesh.point_indices);
+        const uint32_t n = uint32_t(std::min<size_t>(m.warnings.size(), kMaxWarnings));
+        w.value(n);
+        for (uint32_t i = 0; i < n; ++i) w.text(m.warnings[i]);
+    } catch (const std::bad_alloc&) {
+        w.value(kOutOfMemory);
+    } catch (const AssetError& e) {
+        // assimp turns a std::bad_alloc inside it into an error string.
+        const bool oom = g_out_of_memory || std::strstr(e.what(), "bad_alloc") != nullptr;
+        w.value(oom ? kOutOfMemory : kFailed);
+        w.text(e.what());
+    } catch (const std::exception& e) {
+        w.value(g_out_of_memory ? kOutOfMemory : kFailed);
+        w.text(path + ": cannot be loaded: " + e.what());
+    }
+    ::_exit(w.ok ? 0 : 3);
+}
+
+// ---- parent side: read with a deadline, budget every size before allocating.
+
+struct Deadline {};
+
+struct Reader {
+    int fd;
+    std::chrono::steady_clock::time_point deadline;
+    void bytes(void* p, size_t n) {
+        char* c = static_cast<char*>(p);
+        while (n > 0) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+            if (left.count() <= 0) throw Deadline{};
+            pollfd pfd{fd, POLLIN, 0};
+            int r = ::poll(&pfd, 1, int(std::min<long long>(left.count(), 1000)));
+            if (r < 0 && errno == EINTR) continue;
+            if (r < 0) throw std::runtime_error(std::strerror(errno));
+            if (r == 0) continue;
+            ssize_t got = ::read(fd, c, n);
+            if (got < 0 && errno == EINTR) continue;
+            if (got <= 0) throw std::runtime_error("the importer stopped before sending the whole mesh");
+            c += got;
+            n -= size_t(got);
+        }
+    }
+    template <class T>
+    T value() {
+        T v{};
+        bytes(&v, sizeof v);
+        return v;
+    }
+    std::string text() {
+        const uint32_t n = value<uint32_t>();
+        if (n > kMaxMessage) throw std::runtime_error("the importer sent a malformed reply");
+        std::string s(n, '\0');
+        bytes(s.data(), n);
+        return s;
+    }
+    template <class T>
+    void array(std::vector<T>& v, size_t& budget) {
+        const uint64_t n = value<uint64_t>();
+        if (n > budget / sizeof(T)) throw std::runtime_error("the mesh is larger than the memory budget");
+        budget -= size_t(n) * sizeof(T);
+        v.resize(size_t(n));
+        bytes(v.data(), size_t(n) * sizeof(T));
+    }
+};
+
+std::string secondsText(double s) {
+    std::string t = std::to_string(s);
+    t.erase(t.find_last_not_of('0') + 1);
+    if (!t.empty() && t.back() == '.') t.pop_back();
+    return t;
+}
+
+}  // namespace
+
+LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    const size_t base = dataSegmentBytes();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        runChild(fds[1], path, limits, base);
+    }
+    ::close(fds[1]);
+    const std::string memory_text = "needs more than the model memory budget of " +
+                                    std::to_string(limits.memory_bytes >> 20) +
+                                    " MiB to import (--model-memory-limit raises it)";
+    Reader r{fds[0], std::chrono::steady_clock::now() +
+                         std::chrono::milliseconds(static_cast<long long>(limits.seconds * 1000.0))};
+    LoadedModel out;
+    std::string failure;
+    bool timed_out = false;
+    try {
+        if (r.value<uint32_t>() != kMagic) throw std::runtime_error("the importer sent a malformed reply");
+        const uint8_t status = r.value<uint8_t>();
+        if (status == kOk) {
+            size_t budget = limits.memory_bytes;
+            r.array(out.mesh.vertices, budget);
+            r.array(out.mesh.indices, budget);
+            r.array(out.mesh.line_indices, budget);
+            r.array(out.mesh.point_indices, budget);
+            const uint32_t n = r.value<uint32_t>();
+            if (n > kMaxWarnings) throw std::runtime_error("the importer sent a malformed reply");
+            for (uint32_t i = 0; i < n; ++i) out.warnings.push_back(r.text());
+        } else if (status == kOutOfMemory) {
+            failure = path + ": " + memory_text;
+        } else {
+            failure = r.text();
+        }
+    } catch (const Deadline&) {
+        timed_out = true;
+    } catch (const std::exception& e) {
+        failure = e.what();
+    }
+    ::close(fds[0]);
+    if (timed_out || !failure.empty()) ::kill(pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (timed_out)
+        throw AssetError(path, "import took longer than the model time limit of " + secondsText(limits.seconds) +
+                                   " s and was stopped (--model-time-limit raises it)");
+    if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+        failure = "the importer did not finish";
+    if (!failure.empty()) {
+        if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL) {
+            const int sig = WTERMSIG(status);
+            if (sig == SIGXCPU) throw AssetError(path, "import used more CPU time than the model time limit allows");
+            throw AssetError(path, std::string("the model importer crashed on this file (signal ") +
+                                       std::to_string(sig) + ", " + strsignal(sig) + "); the file is broken or unsupported");
+        }
+        if (failure.rfind(path + ": ", 0) == 0) throw AssetError(path, failure.substr(path.size() + 2));
+        throw AssetError(path, failure);
+    }
+    return out;
+}
+
+}  // namespace sp
