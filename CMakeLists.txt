@@ -9,6 +9,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Sanitizer builds (issue #9): SP_SANITIZE=ON builds everything with ASan +
+# UBSan (scripts/test.sh runs the suite that way after the normal one);
+# SP_FUZZ=ON is the clang libFuzzer build of tests/fuzz (scripts/fuzz.sh).
+option(SP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SP_SANITIZE OR SP_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -83,7 +96,9 @@ install(TARGETS playground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)
 
 option(SP_BUILD_TESTS "Build the tests" ON)
-if(SP_BUILD_TESTS)
+if(SP_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(SP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -2,9 +2,10 @@
 # The one place that knows Shader Playground's dependencies: installs the
 # Debian 12 packages that are missing, then configures and builds.
 #   scripts/setup.sh [BUILD_DIR]      (default: build)
+#   scripts/setup.sh --fuzz-tools     only installs what scripts/fuzz.sh needs
+#                                     beside the above (clang's libFuzzer)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-BUILD_DIR=${1:-build}
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
@@ -15,18 +16,32 @@ PACKAGES=(
   assimp-testmodels
   xvfb xauth xdotool imagemagick x11-utils time
 )
+# libFuzzer: clang with its runtime (scripts/fuzz.sh). The sanitizer build of
+# the test suite uses gcc's own ASan/UBSan and needs nothing more.
+FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
-missing=()
-for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "setup: installing ${missing[*]}"
-  SUDO=""
-  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-  $SUDO apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_missing() {
+  local missing=()
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "setup: installing ${missing[*]}"
+    local SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    $SUDO apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+  fi
+}
+
+if [ "${1:-}" = "--fuzz-tools" ]; then
+  install_missing "${PACKAGES[@]}" "${FUZZ_PACKAGES[@]}"
+  exit 0
 fi
 
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+BUILD_DIR=${1:-build}
+shift || true
+install_missing "${PACKAGES[@]}"
+# Further arguments are CMake options for this build folder (scripts/test.sh's sanitizer build).
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
 cmake --build "$BUILD_DIR" -j "$(nproc)"

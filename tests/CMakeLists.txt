@@ -39,6 +39,9 @@ add_test(NAME window_tests
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/with_xvfb.sh $<TARGET_FILE:window_tests>)
 set_tests_properties(window_tests PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
+# Every fuzz target's corpus, replayed once (tests/fuzz).
+add_subdirectory(fuzz)
+
 # 1,000 program rebuilds against a real (EGL) context: memory and GL objects stay flat.
 add_executable(reload_soak_tests reload_soak_test.cpp)
 target_link_libraries(reload_soak_tests PRIVATE sp_render sp_platform GTest::gtest_main)

@@ -257,6 +257,15 @@ void ProgramCache::build(Entry& entry) {
     auto program = std::make_unique<CachedProgram>(std::move(*built.program));
     if (entry.variant.kind == ProgramKind::Custom)
         program->custom_uniforms = introspect(program->id(), parseUniformAnnotations(all_text));
+    if (trial_) {
+        if (std::optional<std::string> rejected = trial_(*program)) {
+            const std::string main = stages.empty() || stages.back().source.files.empty()
+                                         ? entry.variant.name()
+                                         : stages.back().source.files.front();
+            entry.diagnostics.push_back({main, 0, *rejected, {}});
+            return;  // the last good program stays
+        }
+    }
     entry.program = std::move(program);
 }
 

@@ -12,6 +12,8 @@
 
 #include <map>
 #include <memory>
+#include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -112,6 +114,11 @@ public:
     // Which files a variant is built from.
     std::vector<std::pair<GLenum, std::string>> stageFiles(const ProgramVariant& variant) const;
 
+    // A check a newly built program must pass before it replaces the last good
+    // one (the window's watchdog draw, renderer.h): an error message rejects it.
+    using Trial = std::function<std::optional<std::string>(const CachedProgram&)>;
+    void setTrial(Trial trial) { trial_ = std::move(trial); }
+
     const std::string& shaderDir() const { return shader_dir_; }
     size_t size() const { return entries_.size(); }
     uint64_t builds() const { return builds_; }
@@ -128,6 +135,7 @@ private:
     std::string shader_dir_;
     std::map<std::string, Entry> entries_;
     uint64_t builds_ = 0;
+    Trial trial_;
 };
 
 }  // namespace sp

@@ -1,11 +1,13 @@
 #include "render/renderer.h"
 
 #include <cmath>
+#include <sstream>
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include "io/mesh_source.h"
 #include "io/model_loader.h"
+#include "render/offscreen_target.h"
 #include "render/transforms.h"
 
 namespace sp {
@@ -25,8 +27,55 @@ std::string attributedWarning(const std::string& warning, const std::string& pre
 Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
     : paths_(std::move(paths)), model_limits_(model_limits), programs_(paths_.shader_dir) {}
 
+void Renderer::enableProgramTrials(double seconds) {
+    trial_seconds_ = seconds;
+    programs_.setTrial([this](const CachedProgram& p) { return trialDraw(p); });
+}
+
+std::optional<std::string> Renderer::trialDraw(const CachedProgram& program) {
+    if (!mesh_ || !trial_scene_) return std::nullopt;  // nothing to draw with yet
+    GLint previous_fbo = 0, viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    if (!trial_target_) trial_target_ = std::make_unique<OffscreenTarget>(64, 64, 0);
+    trial_target_->bind();
+    glViewport(0, 0, 64, 64);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    textures_.bind(trial_scene_->texture);
+    skybox_.bind();
+    glUseProgram(program.id());
+    setUniforms(program, *trial_scene_, FrameInput{64, 64, 0.0, 0});
+    mesh_->drawTriangles();
+    glUseProgram(0);
+    glBindVertexArray(0);
+    textures_.unbind();
+    skybox_.unbind();
+    // The fence is passed when the GPU (llvmpipe's threads) has finished the draw.
+    GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    const GLuint64 timeout_ns = GLuint64(trial_seconds_ * 1e9);
+    const GLenum waited = glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, timeout_ns);
+    glDeleteSync(fence);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous_fbo));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    // A driver with robustness (GL 4.5 or KHR_robustness) says when its watchdog reset the GPU.
+    if ((epoxy_gl_version() >= 45 || epoxy_has_gl_extension("GL_KHR_robustness")) &&
+        glGetGraphicsResetStatus() != GL_NO_ERROR)
+        return std::string("the GPU driver reset the context while this program drew a test frame "
+                           "(a shader may loop forever); restart the playground");
+    if (waited == GL_TIMEOUT_EXPIRED || waited == GL_WAIT_FAILED) {
+        std::ostringstream s;
+        s << "program rejected: it did not finish drawing a 64x64 test frame in " << trial_seconds_
+          << " s (a shader may loop forever); drawing with the last good program";
+        return s.str();
+    }
+    return std::nullopt;
+}
+
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
     PrepareReport report;
+    if (trial_seconds_ > 0.0) trial_scene_ = scene;
     textures_.prepare(scene, preset_dir, paths_.assets_dir, report.asset_errors, report.warnings);
     skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
     BoundTextures bound{textures_.slot(TextureRole::Diffuse) != nullptr, textures_.slot(TextureRole::Normal) != nullptr,

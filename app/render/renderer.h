@@ -16,6 +16,7 @@
 #include "io/asset_error.h"
 #include "io/model_loader.h"
 #include "render/gpu_mesh.h"
+#include "render/offscreen_target.h"
 #include "render/program_cache.h"
 #include "render/skybox.h"
 #include "render/texture_set.h"
@@ -81,6 +82,13 @@ public:
     uint64_t programBuilds() const { return programs_.builds(); }
     // Whether the picture changes with time alone: the program in use reads `time`.
     bool animated();
+    // The window's watchdog: from now on every newly built program first draws
+    // the current mesh into a 64x64 target, and a fence is waited on for at
+    // most `seconds`; a program that does not finish is rejected ("a shader may
+    // loop forever") and the last good one keeps drawing. docs/reliability.md
+    // says what this can and cannot stop on llvmpipe and on a GPU driver.
+    void enableProgramTrials(double seconds);
+
     // The loaded textures, for the UI's previews and the driver's limits.
     const TextureSet& textures() const { return textures_; }
 
@@ -97,6 +105,7 @@ private:
         }
     };
     void setUniforms(const CachedProgram& program, const Scene& scene, const FrameInput& frame) const;
+    std::optional<std::string> trialDraw(const CachedProgram& program);
 
     ResourcePaths paths_;
     ModelImportLimits model_limits_;
@@ -107,6 +116,9 @@ private:
     std::optional<MeshKey> mesh_key_;
     std::optional<ProgramVariant> variant_;  // last good one
     std::string mesh_path_;                  // the model file of the mesh, "" for built-ins
+    double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
+    std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
+    std::unique_ptr<OffscreenTarget> trial_target_;
 };
 
 }  // namespace sp

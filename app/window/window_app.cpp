@@ -308,6 +308,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
     int exit_code = kExitOk;
     {
         Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
+        // A saved shader that loops forever must not replace the program drawing now.
+        renderer.enableProgramTrials(2.0);
         std::unique_ptr<OffscreenTarget> target;
         s.live.renderer = window->description();
         // Panels change rarely; the layer re-renders them only when they do.

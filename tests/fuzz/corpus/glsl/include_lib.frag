@@ -1,0 +1,4 @@
+#version 330 core
+#include "lib.glsl"
+#  include   "x" // c
+#include <y>
