@@ -1,9 +1,22 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test (headless, no GPU or
-# display needed: window tests start their own Xvfb).
+# display needed: window tests start their own Xvfb). Then builds the same
+# tree with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan) and
+# runs the whole suite again under them (SP_SKIP_SANITIZERS=1 skips that).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
 # Tests must not depend on a display the developer happens to have.
 unset DISPLAY WAYLAND_DISPLAY
 ctest --test-dir build --output-on-failure -j 2 "$@"
+
+if [ "${SP_SKIP_SANITIZERS:-0}" = 1 ]; then exit 0; fi
+echo "test: the same suite under ASan + UBSan (build-asan)"
+scripts/setup.sh build-asan -DSP_SANITIZE=ON
+# allocator_may_return_null: a hostile file's huge allocation must fail as std::bad_alloc (the model
+# import's budget relies on it), as it does without ASan. detect_leaks with the suppressions of the
+# GL stack only (tests/sanitizers/lsan.supp).
+export ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir build-asan --output-on-failure -j 2 "$@"

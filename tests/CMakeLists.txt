@@ -48,3 +48,13 @@ target_link_libraries(reload_soak_tests PRIVATE sp_render sp_platform GTest::gte
 target_compile_definitions(reload_soak_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(reload_soak_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "DISPLAY=")
+
+# Under ASan the soak tests' bound on RSS growth would measure ASan's quarantine
+# (freed blocks held back, 256 MiB by default, to catch use after free), not
+# the program: those two tests run with quarantine_size_mb=0, every other test
+# with the quarantine on.
+if(SP_SANITIZE)
+  set_tests_properties(window_tests PROPERTIES
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::quarantine_size_mb=0")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_soak.cmake)
+endif()

@@ -240,3 +240,93 @@ TEST(LiveReload, SoakThroughTheWindowKeepsMemoryFlat) {
 
 }  // namespace
 }  // namespace sp::test
+
+// Issue #9: hostile saves, runaway shaders and vanishing folders, in the window.
+namespace sp::test {
+namespace {
+
+TEST(HostileReload, HugeLinesSavedWhileTheWindowRunsKeepItAlive) {
+    ShaderProject p("hostile_lines");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
+    const std::string lines[] = {
+        std::string(40000, ' '),
+        "float " + std::string(100000, 'a') + ";",
+        "uniform float k; // ui: " + std::string(100000, '7'),
+        "#include \"" + std::string(100000, 'a') + "\"",
+    };
+    for (const std::string& line : lines) {
+        writeFile(p.dir, "solid.frag", "#version 330 core\n" + line + "\n" + ShaderProject::fragmentFile("").substr(18));
+        settle(0.5);
+        ASSERT_GT(w.residentKiB(), 0) << "the window died on a " << line.size() << "-character line\n" << w.readLog();
+    }
+    // Still the last good picture, and a good save still shows.
+    writeFile(p.dir, "colour.glsl", ShaderProject::colourFile(0.9f, 0.1f, 0.3f));
+    writeFile(p.dir, "solid.frag", ShaderProject::fragmentFile(""));
+    EXPECT_GE(waitForColour(w, {0.9f, 0.1f, 0.3f}), 0.0) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(HostileReload, RunawayShaderIsRejectedAndTheLastGoodProgramKeepsDrawing) {
+    ShaderProject p("hostile_loop");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
+    // About 5 s at 64x64 on llvmpipe (which ends the loop after ~65,535 turns): past the 2 s watchdog.
+    std::string loop = "float x = gl_FragCoord.x;\nwhile (true) {\n";
+    for (int i = 0; i < 16; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
+    loop += "  if (x > 2.0) break;\n}\n";
+    writeFile(p.dir, "solid.frag", "#version 330 core\n#include \"colour.glsl\"\nlayout(location = 0) out vec4 FragColor;\n"
+                                   "void main() {\n" + loop + "FragColor = vec4(vec3(x), 1.0); }\n");
+    const auto start = Clock::now();
+    std::string log;
+    while (Clock::now() - start < std::chrono::seconds(40) && log.find("program rejected") == std::string::npos) {
+        settle(0.5);
+        log = w.readLog();
+    }
+    EXPECT_NE(log.find("solid.frag: program rejected: it did not finish drawing a 64x64 test frame in 2 s"),
+              std::string::npos) << log;
+    EXPECT_GT(w.residentKiB(), 0);
+    EXPECT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}, 20.0), 0.0) << "the last good program stopped drawing\n" << w.readLog();
+    writeFile(p.dir, "colour.glsl", ShaderProject::colourFile(0.1f, 0.8f, 0.2f));
+    writeFile(p.dir, "solid.frag", ShaderProject::fragmentFile(""));
+    EXPECT_GE(waitForColour(w, {0.1f, 0.8f, 0.2f}, 20.0), 0.0) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(HostileReload, ShaderFolderDeletedAndRecreatedIsWatchedAgain) {
+    ShaderProject p("hostile_folder");
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
+    // The folder goes (as `rm -r`, or a `git checkout` of a branch without it) and comes back.
+    const std::string saved = p.dir + ".saved";
+    fs::remove_all(saved);
+    fs::rename(p.dir, saved);
+    settle(0.5);
+    ASSERT_GT(w.residentKiB(), 0);
+    fs::create_directories(p.dir);
+    for (auto& e : fs::directory_iterator(saved)) fs::copy(e.path(), p.dir + "/" + e.path().filename().string());
+    writeFile(p.dir, "colour.glsl", ShaderProject::colourFile(0.7f, 0.7f, 0.1f));
+    EXPECT_GE(waitForColour(w, {0.7f, 0.7f, 0.1f}, 3.0), 0.0) << "the recreated folder was not seen\n" << w.readLog();
+    // Saves after that are seen within a second.
+    writeFile(p.dir, "colour.glsl", ShaderProject::colourFile(0.3f, 0.1f, 0.9f));
+    EXPECT_GE(waitForColour(w, {0.3f, 0.1f, 0.9f}, 1.5), 0.0) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
+TEST(HostileReload, BrokenModelFileOpensAndTheWindowStaysAlive) {
+    const std::string raw = "/usr/share/assimp/models/RAW/WithColor.raw";
+    if (!fs::exists(raw)) GTEST_SKIP() << "assimp-testmodels missing";
+    std::string dir = scratchDir("live_reload/hostile_model");
+    std::string preset = writeFile(dir, "raw.toml", "[mesh]\nsource = \"" + raw + "\"\n");
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    settle(0.5);
+    EXPECT_GT(w.residentKiB(), 0);
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    EXPECT_EQ(w.close(), 0) << w.readLog();
+}
+
+}  // namespace
+}  // namespace sp::test
