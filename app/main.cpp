@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
     app.add_flag("--headless", headless, "render without a window (EGL, no display needed)");
     app.add_option("--preset", opt.preset, "the preset (TOML) to render");
     app.add_option("--out", opt.out, "the PNG to write (headless)");
+    app.add_option("--save-preset", opt.save_preset,
+                   "headless: write the loaded preset (after --set) to this TOML file; without --out, render nothing");
     app.add_option("--all", opt.all_dir, "render every *.toml in this folder (headless)");
     app.add_option("--out-dir", opt.out_dir, "where --all writes its PNGs");
     app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 1 << 20));
@@ -86,8 +88,8 @@ int main(int argc, char** argv) {
         return sp::kExitEnvironment;
     }
     if (!headless) {
-        if (!opt.out.empty() || !opt.all_dir.empty() || !opt.out_dir.empty()) {
-            std::cerr << "playground: --out, --all and --out-dir need --headless\n";
+        if (!opt.out.empty() || !opt.all_dir.empty() || !opt.out_dir.empty() || !opt.save_preset.empty()) {
+            std::cerr << "playground: --out, --save-preset, --all and --out-dir need --headless\n";
             return sp::kExitBadInput;
         }
         sp::WindowAppOptions w;
@@ -104,9 +106,11 @@ int main(int argc, char** argv) {
     }
     const bool single = !opt.preset.empty() || !opt.out.empty();
     const bool all = !opt.all_dir.empty() || !opt.out_dir.empty();
-    if (single == all || (single && (opt.preset.empty() || opt.out.empty())) ||
+    if (single == all || (single && (opt.preset.empty() || (opt.out.empty() && opt.save_preset.empty()))) ||
+        (all && !opt.save_preset.empty()) ||
         (all && (opt.all_dir.empty() || opt.out_dir.empty()))) {
-        std::cerr << "playground: --headless needs either --preset FILE --out IMAGE.png, or --all DIR --out-dir DIR\n";
+        std::cerr << "playground: --headless needs either --preset FILE with --out IMAGE.png and/or --save-preset "
+                     "FILE.toml, or --all DIR --out-dir DIR\n";
         return sp::kExitBadInput;
     }
     return sp::runHeadless(opt, dirs);

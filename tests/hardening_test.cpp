@@ -267,6 +267,23 @@ TEST(ModelSandbox, AnImportPastItsBudgetsIsStopped) {
         EXPECT_NE(std::string(e.what()).find(d + "/big.off: "), std::string::npos) << e.what();
     }
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+    // A file that takes longer than the time limit to import: a large generated OBJ.
+    {
+        std::ofstream obj(d + "/slow.obj");
+        for (int i = 0; i < 300000; ++i) obj << "v " << i % 1000 << " " << i / 1000 << " " << (i * 7) % 13 << "\n";
+        for (int i = 0; i + 2 < 300000; i += 3) obj << "f " << i + 1 << " " << i + 2 << " " << i + 3 << "\n";
+    }
+    ModelImportLimits quick;
+    quick.seconds = 0.05;
+    const auto slow_start = std::chrono::steady_clock::now();
+    try {
+        loadModelFile(d + "/slow.obj", quick);
+        FAIL() << "no error";
+    } catch (const AssetError& e) {
+        EXPECT_NE(std::string(e.what()).find("import took longer than the model time limit of 0.05 s"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - slow_start, std::chrono::seconds(2));
     // A real model within the budgets comes back whole.
     LoadedModel m = loadModelFile(std::string(SP_SOURCE_DIR) + "/assets/models/cube_with_normals.obj", small);
     EXPECT_EQ(m.mesh.triangleCount(), 12u);

@@ -198,6 +198,26 @@ TEST(HostileInput, OutputMustBeARegularFile) {
     EXPECT_FALSE(fs::exists(s.dir + "/missing.png"));
 }
 
+TEST(HostileInput, SavePresetWritesTheLoadedSceneToRegularFilesOnly) {
+    Scratch s("save_preset");
+    const std::string preset = s.preset("in.toml", "[mesh]\nsource = \"torus\"\n");
+    const std::string saved = s.dir + "/saved.toml";
+    MeasuredRun r = runPlaygroundMeasured({"--headless", "--preset", preset, "--set", "fog.enabled=true", "--save-preset", saved});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(s.dir + "/out.png"));
+    const std::string text = readText(saved);
+    EXPECT_NE(text.find("source = 'torus'"), std::string::npos) << text;
+    // What was written loads back and renders.
+    EXPECT_EQ(s.render(saved).exit_code, 0);
+    const std::string fifo = s.dir + "/fifo.toml";
+    ::unlink(fifo.c_str());
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    r = runPlaygroundMeasured({"--headless", "--preset", preset, "--save-preset", fifo}, 20);
+    expectSurvived(r, "--save-preset FIFO");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--save-preset " + fifo + ": is a FIFO"), std::string::npos) << r.err;
+}
+
 TEST(HostileInput, StaleTemporariesOfAKilledSaveAreRemovedOnTheNextStart) {
     Scratch s("stale_tmp");
     const std::string preset = s.preset("ok.toml", "[mesh]\nsource = \"cube\"\n");

@@ -115,7 +115,31 @@ int printGlInfo() {
     }
 }
 
+namespace {
+// --save-preset: the scene as loaded, through the writer the window's Ctrl+S uses.
+int savePresetOnly(const HeadlessOptions& opt) {
+    try {
+        Scene scene = loadPresetFile(opt.preset, opt.overrides);
+        if (opt.width > 0) scene.output.width = opt.width;
+        if (opt.height > 0) scene.output.height = opt.height;
+        removeStaleTemporaries(fs::path(opt.save_preset).parent_path().string());
+        savePresetFile(scene, opt.save_preset);
+        return kExitOk;
+    } catch (const PresetError& e) {
+        std::cerr << e.what() << "\n";
+    } catch (const WriteRefused& e) {
+        std::cerr << "--save-preset " << e.what() << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "--save-preset " << opt.save_preset << ": " << e.what() << "\n";
+    }
+    return kExitBadInput;
+}
+}  // namespace
+
 int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
+    if (!opt.save_preset.empty()) {
+        if (int code = savePresetOnly(opt); code != kExitOk || opt.out.empty()) return code;
+    }
     // Jobs: one preset, or every *.toml of a folder in name order.
     std::vector<std::pair<std::string, std::string>> jobs;
     if (!opt.all_dir.empty()) {

@@ -1,5 +1,6 @@
 // The headless front end: presets in, PNGs out, through an EGL context with
-// no display. Exit codes: 0 success, 2 bad input (preset, shader, asset,
+// no display. `--save-preset` writes the loaded scene (after --set) with the
+// window's writer, atomically; with no --out nothing is rendered. Exit codes: 0 success, 2 bad input (preset, shader, asset,
 // argument, a render past --timeout), 1 environment or internal failure.
 #pragma once
 
@@ -15,6 +16,7 @@ namespace sp {
 struct HeadlessOptions {
     std::string preset;        // --preset FILE
     std::string out;           // --out IMAGE.png
+    std::string save_preset;   // --save-preset FILE.toml
     std::string all_dir;       // --all DIR
     std::string out_dir;       // --out-dir DIR
     int width = 0, height = 0; // 0 = from the preset
