@@ -3,6 +3,8 @@
 // The bar for every one: exit 0, 1 or 2 (never a signal), no hang past the
 // documented limits, peak RSS under 600 MB with no ulimit, and a message that
 // names the preset file, line and key or the file refused and why.
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -311,6 +313,54 @@ TEST(HostileInput, RunawayShaderEndsAtTheTimeout) {
     EXPECT_LT(r.seconds, 10.0);
     EXPECT_NE(r.err.find("render timed out after 3 s (a shader may loop forever)"), std::string::npos) << r.err;
 }
+
+}  // namespace
+}  // namespace sp::test
+
+// Every file of assimp-testmodels (valid and broken, every format), as mesh.source: loaded or refused
+// with a message naming the preset key, never a signal, a hang or 600 MB. One test per folder, so that
+// CTest spreads them over the cores; bench/hostile_sweep.sh reports the same run's figures.
+namespace sp::test {
+namespace {
+
+std::vector<std::string> modelFolders() {
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (auto& e : fs::directory_iterator(kModels, ec))
+        if (e.is_directory()) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    if (out.empty()) out.push_back("none");  // assimp-testmodels missing: the test says so
+    return out;
+}
+
+class EveryTestModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryTestModel, IsLoadedOrRefusedCleanly) {
+    const std::string folder = std::string(kModels) + "/" + GetParam();
+    ASSERT_TRUE(fs::is_directory(folder)) << "assimp-testmodels missing (scripts/setup.sh installs it)";
+    Scratch s("models_" + GetParam());
+    std::vector<std::string> files;
+    for (auto& e : fs::recursive_directory_iterator(folder))
+        if (e.is_regular_file()) files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    for (const std::string& f : files) {
+        std::string escaped;
+        for (char c : f) escaped += (c == '\\' || c == '"') ? std::string("\\") + c : std::string(1, c);
+        MeasuredRun r = s.render(s.preset("model.toml", "[mesh]\nsource = \"" + escaped + "\"\n"), {}, 60);
+        expectSurvived(r, f);
+        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2) << f << ": exit " << r.exit_code << "\n" << r.err;
+        if (r.exit_code == 2) {
+            EXPECT_EQ(firstLine(r.err).rfind(s.dir + "/model.toml:2:10: mesh.source: ", 0), 0u) << f << ": " << r.err;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AssimpTestModels, EveryTestModel, ::testing::ValuesIn(modelFolders()),
+                         [](const auto& info) {
+                             std::string n;
+                             for (char c : info.param) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                             return n;
+                         });
 
 }  // namespace
 }  // namespace sp::test
