@@ -330,3 +330,21 @@ TEST(HostileReload, BrokenModelFileOpensAndTheWindowStaysAlive) {
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+TEST(HostileReload, StaleTemporariesBesideThePresetAreSweptAtStart) {
+    ShaderProject p("hostile_stale");
+    const std::string old_tmp = writeFile(p.dir, ".live.toml.tmp-Q1w2E3", "half a preset");
+    const std::string fresh_tmp = writeFile(p.dir, ".live.toml.tmp-R4t5Y6", "a save in progress");
+    fs::last_write_time(old_tmp, fs::file_time_type::clock::now() - std::chrono::minutes(3));
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    EXPECT_FALSE(fs::exists(old_tmp));
+    EXPECT_TRUE(fs::exists(fresh_tmp));
+    EXPECT_EQ(w.close(), 0);
+}
+
+}  // namespace
+}  // namespace sp::test
