@@ -124,7 +124,9 @@ TEST(GlslIncludeHardening, HugeLinesAreScannedInLinearTime) {
     EXPECT_EQ(e.line, 4);
     EXPECT_EQ(e.message.rfind("malformed #include", 0), 0u);
     put(d + "/b.frag", "#version 330 core\n#include \"" + huge_name + "\"\n");
-    EXPECT_EQ(includeError(d + "/b.frag").line, 2);
+    IncludeError long_name = includeError(d + "/b.frag");
+    EXPECT_EQ(long_name.line, 2);
+    EXPECT_NE(long_name.message.find("300000 characters; at most 1024"), std::string::npos) << long_name.message;
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
 }
 

@@ -50,6 +50,8 @@ bool inside(const std::string& path, const std::string& root) {
     return path.size() > root.size() && path.compare(0, root.size(), root) == 0 && path[root.size()] == '/';
 }
 
+constexpr size_t kMaxIncludeName = 1024;
+
 struct Expander {
     ShaderSource out;
     std::vector<std::string> stack;  // files being expanded, for cycle detection
@@ -131,7 +133,14 @@ struct Expander {
             if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
             const Directive d = classify(line);
             switch (d.kind) {
-                case Directive::Include: expand(resolve(file, d.name), file, number); break;
+                case Directive::Include:
+                    // Longer than any path the OS resolves: say so rather than "outside" or "missing".
+                    if (d.name.size() > kMaxIncludeName)
+                        throw IncludeError(file, number, "#include names a file of " + std::to_string(d.name.size()) +
+                                                             " characters; at most " + std::to_string(kMaxIncludeName) +
+                                                             " are allowed");
+                    expand(resolve(file, d.name), file, number);
+                    break;
                 case Directive::BadInclude:
                     throw IncludeError(file, number, "malformed #include: expected #include \"file.glsl\"");
                 case Directive::Version:
