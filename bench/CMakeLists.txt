@@ -9,3 +9,8 @@ add_executable(reload_latency reload_latency.cpp)
 find_package(benchmark REQUIRED)
 add_executable(texture_bench texture_bench.cpp)
 target_link_libraries(texture_bench PRIVATE sp_render sp_platform sp_scene sp_io benchmark::benchmark)
+
+# The model import's child process against importing in process (issue #9).
+add_executable(model_import_bench model_import_bench.cpp)
+target_link_libraries(model_import_bench PRIVATE sp_io benchmark::benchmark)
+target_compile_definitions(model_import_bench PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -40,18 +40,8 @@ int countOccurrences(const std::string& text, const std::string& needle) {
 }
 
 RunResult runPlayground(const std::vector<std::string>& args) {
-    static int counter = 0;
-    std::string dir = scratchDir("runs");
-    std::string base = dir + "/run" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-    std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + quote(PLAYGROUND_BIN);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " >" + quote(base + ".out") + " 2>" + quote(base + ".err") + " </dev/null";
-    int status = std::system(cmd.c_str());
-    RunResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(base + ".out");
-    r.err = slurp(base + ".err");
-    return r;
+    // A generous limit: a test that expects a hang says so with its own.
+    return runPlaygroundMeasured(args, 600.0);
 }
 
 MeasuredRun runPlaygroundMeasured(const std::vector<std::string>& args, double timeout_s, const std::string& cwd,
