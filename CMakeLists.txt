@@ -17,6 +17,7 @@ option(SP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 if(SP_SANITIZE OR SP_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(SP_SANITIZER_BUILD=1)
 endif()
 if(SP_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
@@ -70,11 +71,16 @@ add_library(sp_render STATIC
   app/render/texture_previews.cpp)
 target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
 
+# Sanitizer builds keep the GL driver mapped to the end, for LeakSanitizer (driver_pins.h).
+add_library(sp_driver_pins STATIC app/platform/driver_pins.cpp)
+target_include_directories(sp_driver_pins PUBLIC app)
+target_link_libraries(sp_driver_pins PRIVATE ${CMAKE_DL_LIBS})
+
 add_library(sp_platform STATIC app/platform/egl_context.cpp)
-target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY)
+target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY PRIVATE sp_driver_pins)
 
 add_library(sp_platform_window STATIC app/platform/glfw_window.cpp)
-target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE PkgConfig::GLFW)
+target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE PkgConfig::GLFW sp_driver_pins)
 
 # Panels edit scene structs; the orbit camera is plain maths on CameraSettings.
 add_library(sp_ui STATIC

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include <unistd.h>
 
 #include "io/model_loader.h"
+
 
 namespace sp {
 
@@ -94,6 +96,29 @@ struct Writer {
 };
 
 bool g_out_of_memory = false;
+
+// What the child wrote to stderr (it is a pipe to the parent), at most 64 KiB, read once it has
+// ended. Under AddressSanitizer an operator new refused by RLIMIT_DATA ends the child with ASan's
+// "out of memory" report instead of std::bad_alloc (allocator_may_return_null covers malloc only):
+// the report says it was the budget. (Counting bytes with ASan's allocation hooks instead was tried:
+// they run only after ASan has poisoned the shadow of the whole block, 2 GB and 10 s for
+// OutOfMemory.off.)
+std::string drain(int fd) {
+    std::string out;
+    char buf[4096];
+    while (out.size() < kMaxMessage) {
+        ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        out.append(buf, size_t(n));
+    }
+    return out;
+}
+
+bool reportsOutOfMemory(const std::string& err) {
+    return err.find("out of memory") != std::string::npos || err.find("out-of-memory") != std::string::npos ||
+           err.find("allocation-size-too-big") != std::string::npos;
+}
 
 [[noreturn]] void runChild(int fd, const std::string& path, const ModelImportLimits& limits, size_t base) {
     // The budget: the heap may grow by memory_bytes from what the parent already had.
@@ -191,20 +216,26 @@ std::string secondsText(double s) {
 }  // namespace
 
 LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits) {
-    int fds[2];
+    int fds[2], err[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    if (::pipe2(err, O_CLOEXEC | O_NONBLOCK) != 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    }
     const size_t base = dataSegmentBytes();
     const pid_t pid = ::fork();
     if (pid < 0) {
-        ::close(fds[0]);
-        ::close(fds[1]);
+        for (int f : {fds[0], fds[1], err[0], err[1]}) ::close(f);
         throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
     }
     if (pid == 0) {
         ::close(fds[0]);
+        ::dup2(err[1], 2);  // the child's messages (assimp's, a sanitizer's) go to the parent
         runChild(fds[1], path, limits, base);
     }
     ::close(fds[1]);
+    ::close(err[1]);
     const std::string memory_text = "needs more than the model memory budget of " +
                                     std::to_string(limits.memory_bytes >> 20) +
                                     " MiB to import (--model-memory-limit raises it)";
@@ -240,12 +271,16 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
+    const std::string child_err = drain(err[0]);
+    ::close(err[0]);
     if (timed_out)
         throw AssetError(path, "import took longer than the model time limit of " + secondsText(limits.seconds) +
                                    " s and was stopped (--model-time-limit raises it)");
     if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
         failure = "the importer did not finish";
+    if (!failure.empty() && reportsOutOfMemory(child_err)) throw AssetError(path, memory_text);
     if (!failure.empty()) {
+        if (!child_err.empty()) std::fputs(child_err.c_str(), stderr);  // what the importer said, as it said it
         if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL) {
             const int sig = WTERMSIG(status);
             if (sig == SIGXCPU) throw AssetError(path, "import used more CPU time than the model time limit allows");

@@ -1,5 +1,7 @@
 #include "platform/egl_context.h"
 
+#include "platform/driver_pins.h"
+
 #include <cstring>
 #include <string>
 #include <vector>
@@ -70,6 +72,7 @@ EglContext::EglContext() {
         throw EnvironmentError("cannot create an OpenGL 3.3 core context through EGL: " + std::string(kInstallHint));
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
         throw EnvironmentError("eglMakeCurrent without a surface failed: " + std::string(kInstallHint));
+    pinGlDriverModules();
 }
 
 EglContext::~EglContext() {

@@ -1,5 +1,7 @@
 #include "platform/glfw_window.h"
 
+#include "platform/driver_pins.h"
+
 #include <cstdlib>
 #include <utility>
 
@@ -37,6 +39,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
                                " (install Mesa: apt-get install libgl1-mesa-dri libglx-mesa0)");
     }
     glfwMakeContextCurrent(window_);
+    pinGlDriverModules();
     glfwSwapInterval(o.vsync ? 1 : 0);
     // Installed before Dear ImGui's backend, which chains to them.
     glfwSetWindowUserPointer(window_, this);
