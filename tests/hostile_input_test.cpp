@@ -204,6 +204,7 @@ TEST(HostileInput, SavePresetWritesTheLoadedSceneToRegularFilesOnly) {
     Scratch s("save_preset");
     const std::string preset = s.preset("in.toml", "[mesh]\nsource = \"torus\"\n");
     const std::string saved = s.dir + "/saved.toml";
+    fs::remove(s.dir + "/out.png");
     MeasuredRun r = runPlaygroundMeasured({"--headless", "--preset", preset, "--set", "fog.enabled=true", "--save-preset", saved});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(fs::exists(s.dir + "/out.png"));
