@@ -71,16 +71,15 @@ add_library(sp_render STATIC
   app/render/texture_previews.cpp)
 target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
 
-# Sanitizer builds keep the GL driver mapped to the end, for LeakSanitizer (driver_pins.h).
-add_library(sp_driver_pins STATIC app/platform/driver_pins.cpp)
-target_include_directories(sp_driver_pins PUBLIC app)
-target_link_libraries(sp_driver_pins PRIVATE ${CMAKE_DL_LIBS})
+# Sanitizer builds check for leaks while the GL driver is loaded (leak_check.h).
+add_library(sp_leak_check STATIC app/platform/leak_check.cpp)
+target_include_directories(sp_leak_check PUBLIC app)
 
 add_library(sp_platform STATIC app/platform/egl_context.cpp)
-target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY PRIVATE sp_driver_pins)
+target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY PRIVATE sp_leak_check)
 
 add_library(sp_platform_window STATIC app/platform/glfw_window.cpp)
-target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE PkgConfig::GLFW sp_driver_pins)
+target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE PkgConfig::GLFW sp_leak_check)
 
 # Panels edit scene structs; the orbit camera is plain maths on CameraSettings.
 add_library(sp_ui STATIC

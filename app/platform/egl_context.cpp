@@ -1,6 +1,6 @@
 #include "platform/egl_context.h"
 
-#include "platform/driver_pins.h"
+#include "platform/leak_check.h"
 
 #include <cstring>
 #include <string>
@@ -72,11 +72,11 @@ EglContext::EglContext() {
         throw EnvironmentError("cannot create an OpenGL 3.3 core context through EGL: " + std::string(kInstallHint));
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
         throw EnvironmentError("eglMakeCurrent without a surface failed: " + std::string(kInstallHint));
-    pinGlDriverModules();
 }
 
 EglContext::~EglContext() {
     if (display_ != EGL_NO_DISPLAY) {
+        checkLeaksBeforeDriverUnloads();
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
         eglTerminate(display_);

@@ -1,6 +1,6 @@
 #include "platform/glfw_window.h"
 
-#include "platform/driver_pins.h"
+#include "platform/leak_check.h"
 
 #include <cstdlib>
 #include <utility>
@@ -39,7 +39,6 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
                                " (install Mesa: apt-get install libgl1-mesa-dri libglx-mesa0)");
     }
     glfwMakeContextCurrent(window_);
-    pinGlDriverModules();
     glfwSwapInterval(o.vsync ? 1 : 0);
     // Installed before Dear ImGui's backend, which chains to them.
     glfwSetWindowUserPointer(window_, this);
@@ -63,6 +62,7 @@ void GlfwWindow::cursorPosition(double& x, double& y) const { glfwGetCursorPos(w
 bool GlfwWindow::mouseButtonDown(int button) const { return glfwGetMouseButton(window_, button) == GLFW_PRESS; }
 
 GlfwWindow::~GlfwWindow() {
+    checkLeaksBeforeDriverUnloads();
     if (window_) glfwDestroyWindow(window_);
     glfwTerminate();
 }
