@@ -41,8 +41,17 @@ case "$TARGET" in
   compiler_log) ;;
 esac
 
+# -timeout: 10 s an input; 30 for images, where a GIF of a few bytes may ask for a canvas at the
+# texel cap (64 Mi), which stb allocates and clears (12 s under ASan; tests/fuzz/corpus/image/finding-*).
+timeout=10
+[ "$TARGET" = image ] && timeout=30
 # -rss_limit_mb / -malloc_limit_mb: the program's own budget for a model import is 2 GiB in a child
 # process; in process here, an allocation past 1 GiB counts as a finding only if it is ours.
-exec "build-fuzz/tests/fuzz/fuzz_$TARGET" -max_total_time="$SECONDS_TO_RUN" -timeout=10 -rss_limit_mb=2560 \
+# model: assimp leaks and crashes on broken files of its own (in the program each import is a child
+# process that exits, so neither can reach it). Fork mode keeps fuzzing past them, each written to
+# the artifacts folder for a regression test through the sandbox (tests/fuzz/findings/model/).
+extra=()
+[ "$TARGET" = model ] && extra=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1 -detect_leaks=0)
+exec "build-fuzz/tests/fuzz/fuzz_$TARGET" "${extra[@]}" -max_total_time="$SECONDS_TO_RUN" -timeout="$timeout" -rss_limit_mb=2560 \
   -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$TARGET/" \
   "build-fuzz/corpus/$TARGET" "tests/fuzz/corpus/$TARGET" "$seeds"

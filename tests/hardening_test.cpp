@@ -239,6 +239,47 @@ TEST(ImageHeaders, ClaimedSizesAreReadWithoutStb) {
     }
 }
 
+// Fuzzing finding (image target, libFuzzer timeout): a 37-byte GIF whose canvas is 7710 x 7710 made
+// stb allocate and clear 59 Mi texels before finding its LZW data corrupt (1.2 s, 12 s under ASan).
+// It stays within the texel cap, so it is refused as corrupt, not for its size; the replayed corpus
+// holds it too.
+TEST(ImageHeaders, FuzzFindingTinyGifWithAHugeCanvasIsRefused) {
+    const std::string path = std::string(SP_SOURCE_DIR) + "/tests/fuzz/corpus/image/finding-gif-huge-canvas-timeout.gif";
+    long long w = 0, h = 0;
+    ASSERT_TRUE(headerImageSize(readRegularFile(path, 1024), w, h));
+    EXPECT_EQ(w, 7710);
+    EXPECT_EQ(h, 7710);
+    try {
+        loadImageFile(path);
+        FAIL();
+    } catch (const AssetError& e) {
+        EXPECT_NE(std::string(e.what()).find("corrupt image"), std::string::npos) << e.what();
+    }
+}
+
+// Fuzzing findings of the model target that are assimp's own (leaks, crashes on broken files; the
+// first byte is the format hint of fuzz_model.cpp): through the sandbox each is loaded or refused,
+// and this process never sees the fault.
+TEST(ModelSandbox, FuzzFindingsInsideAssimpAreContainedByTheChildProcess) {
+    static const char* kHints[] = {"obj", "ply", "stl", "off", "gltf", "glb", "fbx", "dae", "3ds", "raw", "x", "ac"};
+    const std::string d = dir("model_findings");
+    int n = 0;
+    for (auto& e : fs::directory_iterator(std::string(SP_SOURCE_DIR) + "/tests/fuzz/findings/model")) {
+        const std::string bytes = readRegularFile(e.path().string(), kMaxModelFileBytes);
+        ASSERT_FALSE(bytes.empty());
+        const std::string file = d + "/" + e.path().stem().string() + "." + kHints[uint8_t(bytes[0]) % 12];
+        put(file, bytes.substr(1));
+        try {
+            LoadedModel m = loadModelFile(file);
+            EXPECT_FALSE(m.mesh.vertices.empty()) << file;
+        } catch (const AssetError& err) {
+            EXPECT_EQ(std::string(err.what()).rfind(file + ": ", 0), 0u) << err.what();
+        }
+        ++n;
+    }
+    EXPECT_GT(n, 0);
+}
+
 TEST(ModelSandbox, ByteSizesAndRefusals) {
     EXPECT_EQ(parseByteSize("2G"), size_t(2) << 30);
     EXPECT_EQ(parseByteSize("512M"), size_t(512) << 20);

@@ -27,3 +27,10 @@ foreach(t IN LISTS SP_FUZZ_TARGETS)
     set_tests_properties(fuzz_replay_${t} PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# assimp leaks on some broken files (RAW among the seeds): not the program's leak, since each import
+# runs in a child process that exits (io/model_import_sandbox.cpp). Replayed in process here, the
+# model corpus is checked by ASan and UBSan but not for leaks.
+if(SP_SANITIZE AND NOT SP_FUZZ)
+  set_tests_properties(fuzz_replay_model PROPERTIES
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
