@@ -115,6 +115,16 @@ std::string drain(int fd) {
     return out;
 }
 
+// The end of what a child that died wrote (a sanitizer's report, assimp's last message), for the
+// error, after it: the error's first line stays the one that names the preset key.
+std::string lastWords(const std::string& err) {
+    std::string s = err;
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    if (s.empty()) return {};
+    if (s.size() > 600) s = "..." + s.substr(s.size() - 600);
+    return "\n    the importer's last output: " + s;
+}
+
 bool reportsOutOfMemory(const std::string& err) {
     return err.find("out of memory") != std::string::npos || err.find("out-of-memory") != std::string::npos ||
            err.find("allocation-size-too-big") != std::string::npos;
@@ -243,7 +253,7 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
                          std::chrono::milliseconds(static_cast<long long>(limits.seconds * 1000.0))};
     LoadedModel out;
     std::string failure;
-    bool timed_out = false;
+    bool timed_out = false, replied = false;
     try {
         if (r.value<uint32_t>() != kMagic) throw std::runtime_error("the importer sent a malformed reply");
         const uint8_t status = r.value<uint8_t>();
@@ -258,8 +268,10 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
             for (uint32_t i = 0; i < n; ++i) out.warnings.push_back(r.text());
         } else if (status == kOutOfMemory) {
             failure = path + ": " + memory_text;
+            replied = true;
         } else {
             failure = r.text();
+            replied = true;  // the child said why itself; what it printed besides is noise
         }
     } catch (const Deadline&) {
         timed_out = true;
@@ -280,13 +292,14 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
         failure = "the importer did not finish";
     if (!failure.empty() && reportsOutOfMemory(child_err)) throw AssetError(path, memory_text);
     if (!failure.empty()) {
-        if (!child_err.empty()) std::fputs(child_err.c_str(), stderr);  // what the importer said, as it said it
         if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL) {
             const int sig = WTERMSIG(status);
             if (sig == SIGXCPU) throw AssetError(path, "import used more CPU time than the model time limit allows");
             throw AssetError(path, std::string("the model importer crashed on this file (signal ") +
-                                       std::to_string(sig) + ", " + strsignal(sig) + "); the file is broken or unsupported");
+                                       std::to_string(sig) + ", " + strsignal(sig) + "); the file is broken or unsupported" +
+                                       lastWords(child_err));
         }
+        if (!replied) failure += lastWords(child_err);
         if (failure.rfind(path + ": ", 0) == 0) throw AssetError(path, failure.substr(path.size() + 2));
         throw AssetError(path, failure);
     }
