@@ -36,6 +36,11 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
+# libstb first on every link line: assimp's libdraco bundles its own copy of stb_image and exports
+# its symbols, and the library loaded first wins. With draco ahead, every stbi_* call (libstb's own
+# included) went to draco's unpatched copy instead of Debian's (seen with LD_DEBUG=bindings;
+# tests/hardening_test.cpp checks where stbi_load_from_file comes from).
+link_libraries(-Wl,--push-state,--no-as-needed ${STB_LIBRARY} -Wl,--pop-state)
 
 # One library per concern; target_link_libraries states who may use whom.
 add_library(sp_core STATIC app/core/atomic_file.cpp app/core/bounded_read.cpp app/core/watchdog.cpp)
@@ -57,7 +62,7 @@ add_library(sp_io STATIC
   app/io/glsl_include.cpp app/io/model_loader.cpp app/io/model_import_sandbox.cpp app/io/mesh_source.cpp
   app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
   app/io/file_listing.cpp app/io/image_loader.cpp)
-target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE assimp::assimp ${STB_LIBRARY})
+target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE ${STB_LIBRARY} assimp::assimp)
 target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
 # Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.
 target_compile_definitions(sp_io PRIVATE SP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

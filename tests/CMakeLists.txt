@@ -17,6 +17,7 @@ add_executable(unit_tests
   file_watcher_test.cpp texture_preset_test.cpp tangent_space_test.cpp procedural_textures_test.cpp
   hardening_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui GTest::gtest_main)
+target_include_directories(unit_tests PRIVATE ${STB_INCLUDE_DIR})
 target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -7,7 +7,10 @@
 #include <random>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <dlfcn.h>
 #include <unistd.h>
+
+#include <stb/stb_image.h>
 
 #include <gtest/gtest.h>
 
@@ -278,6 +281,27 @@ TEST(ModelSandbox, FuzzFindingsInsideAssimpAreContainedByTheChildProcess) {
         ++n;
     }
     EXPECT_GT(n, 0);
+}
+
+// Fuzzing finding (image target, libFuzzer out-of-memory): a 168-byte PNG whose IDAT chunk claims
+// 1,845,493,745 bytes made stb_image ask for 1.8 GB. The stb that answered was not Debian's libstb
+// but the copy bundled in assimp's libdraco, which was loaded first; Debian's refuses it. The link
+// puts libstb first (CMakeLists.txt); these check both that the right stb answers and the file.
+TEST(ImageHeaders, StbImageComesFromDebiansLibstb) {
+    Dl_info info{};
+    ASSERT_NE(dladdr(reinterpret_cast<void*>(&stbi_load_from_file), &info), 0);
+    ASSERT_NE(info.dli_fname, nullptr);
+    EXPECT_NE(std::string(info.dli_fname).find("libstb.so"), std::string::npos) << info.dli_fname;
+}
+
+TEST(ImageHeaders, FuzzFindingPngChunkClaimingGigabytesIsRefusedCheaply) {
+    const std::string path = std::string(SP_SOURCE_DIR) + "/tests/fuzz/corpus/image/finding-png-idat-claims-1.8GB.png";
+    try {
+        loadImageFile(path);
+        FAIL();
+    } catch (const AssetError& e) {
+        EXPECT_NE(std::string(e.what()).find("corrupt image"), std::string::npos) << e.what();
+    }
 }
 
 TEST(ModelSandbox, ByteSizesAndRefusals) {

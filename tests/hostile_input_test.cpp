@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -362,6 +363,34 @@ INSTANTIATE_TEST_SUITE_P(AssimpTestModels, EveryTestModel, ::testing::ValuesIn(m
                              for (char c : info.param) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
                              return n;
                          });
+
+}  // namespace
+}  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// The program's stb_image is Debian's libstb, not the copy inside assimp's libdraco (which allocated
+// 1.8 GB for a PNG chunk that claims it: tests/fuzz/corpus/image/finding-png-idat-claims-1.8GB.png).
+TEST(HostileInput, EveryStbImageCallBindsToDebiansLibstb) {
+    Scratch s("stb_binding");
+    const std::string preset = s.preset("tex.toml", "[texture]\ndiffuse = \"" + sourceDir() +
+                                                        "/tests/fuzz/corpus/image/tiny.png\"\n");
+    MeasuredRun r = runPlaygroundMeasured({"--headless", "--preset", preset, "--out", s.dir + "/out.png", "--width", "16",
+                                           "--height", "16"},
+                                          60, "", "LD_DEBUG=bindings");
+    ASSERT_EQ(r.exit_code, 0) << r.err.substr(r.err.size() > 2000 ? r.err.size() - 2000 : 0);
+    int stb_bindings = 0;
+    std::istringstream lines(r.err);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.find("symbol `stbi_") == std::string::npos) continue;
+        ++stb_bindings;
+        const size_t to = line.find(" to ");
+        ASSERT_NE(to, std::string::npos) << line;
+        EXPECT_NE(line.find("/libstb.so", to), std::string::npos) << line;
+    }
+    EXPECT_GT(stb_bindings, 0);
+}
 
 }  // namespace
 }  // namespace sp::test
