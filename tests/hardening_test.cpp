@@ -272,8 +272,10 @@ TEST(ModelSandbox, FuzzFindingsInsideAssimpAreContainedByTheChildProcess) {
         ASSERT_FALSE(bytes.empty());
         const std::string file = d + "/" + e.path().stem().string() + "." + kHints[uint8_t(bytes[0]) % 12];
         put(file, bytes.substr(1));
+        ModelImportLimits limits;
+        limits.seconds = 5.0;  // the timeouts among them (assimp loops) are stopped at the deadline
         try {
-            LoadedModel m = loadModelFile(file);
+            LoadedModel m = loadModelFile(file, limits);
             EXPECT_FALSE(m.mesh.vertices.empty()) << file;
         } catch (const AssetError& err) {
             EXPECT_EQ(std::string(err.what()).rfind(file + ": ", 0), 0u) << err.what();
