@@ -286,9 +286,10 @@ TEST(ModelSandbox, FuzzFindingsInsideAssimpAreContainedByTheChildProcess) {
 }
 
 // Fuzzing finding (image target, libFuzzer out-of-memory): a 168-byte PNG whose IDAT chunk claims
-// 1,845,493,745 bytes made stb_image ask for 1.8 GB. The stb that answered was not Debian's libstb
-// but the copy bundled in assimp's libdraco, which was loaded first; Debian's refuses it. The link
-// puts libstb first (CMakeLists.txt); these check both that the right stb answers and the file.
+// 1,845,493,745 bytes made stb_image reserve 1.8 GB before reading it (Debian's libstb and the copy
+// bundled in assimp's libdraco alike; draco's, loaded first, had been answering every stbi_* call).
+// The loader now checks that PNG chunks fit in the file before stb sees it, and the link puts libstb
+// first (CMakeLists.txt); these check both.
 TEST(ImageHeaders, StbImageComesFromDebiansLibstb) {
     Dl_info info{};
     ASSERT_NE(dladdr(reinterpret_cast<void*>(&stbi_load_from_file), &info), 0);
@@ -302,7 +303,9 @@ TEST(ImageHeaders, FuzzFindingPngChunkClaimingGigabytesIsRefusedCheaply) {
         loadImageFile(path);
         FAIL();
     } catch (const AssetError& e) {
-        EXPECT_NE(std::string(e.what()).find("corrupt image"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("corrupt image: a PNG chunk claims 1845493745 bytes, but the file holds"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

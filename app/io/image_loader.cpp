@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 #include "core/bounded_read.h"
@@ -36,6 +37,35 @@ int32_t le32(const std::string& s, size_t i) { return int32_t(le16(s, i) | le16(
 
 bool tooLarge(long long w, long long h) {
     return w > kMaxImageDimension || h > kMaxImageDimension || w * h > kMaxImageTexels;
+}
+
+// A PNG's chunks must fit in the file: stb allocates what a chunk's length
+// field claims before it reads the chunk (a 168-byte file claiming a 1.8 GB
+// IDAT, found by fuzzing). Walks the chunk headers, linear in their number.
+// Leaves the file at its start (stb reads from the current position).
+std::string pngChunkProblem(FILE* f, long long file_size) {
+    unsigned char head[8];
+    const bool png = std::fseek(f, 0, SEEK_SET) == 0 && std::fread(head, 1, 8, f) == 8 &&
+                     std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0;
+    if (!png) {
+        std::fseek(f, 0, SEEK_SET);
+        return {};
+    }
+    long long pos = 8;
+    while (pos + 12 <= file_size) {
+        unsigned char chunk[8];
+        if (std::fseek(f, long(pos), SEEK_SET) != 0 || std::fread(chunk, 1, 8, f) != 8) break;
+        const long long length = (long long)chunk[0] << 24 | chunk[1] << 16 | chunk[2] << 8 | chunk[3];
+        if (length > file_size - pos - 12) {
+            std::fseek(f, 0, SEEK_SET);
+            return "corrupt image: a PNG chunk claims " + std::to_string(length) + " bytes, but the file holds " +
+                   std::to_string(file_size - pos - 12) + " after it";
+        }
+        if (std::memcmp(chunk + 4, "IEND", 4) == 0) break;
+        pos += 12 + length;
+    }
+    std::fseek(f, 0, SEEK_SET);
+    return {};
 }
 
 }  // namespace
@@ -78,22 +108,28 @@ bool headerImageSize(const std::string& s, long long& w, long long& h) {
 }
 
 Image loadImageFile(const std::string& path, ImageRows rows) {
+    size_t file_size = 0;
     try {
-        checkRegularFile(path, kMaxImageFileBytes);
+        file_size = checkRegularFile(path, kMaxImageFileBytes);
     } catch (const FileRefused& e) {
         throw AssetError(path, e.reason == "no such file" ? "no such image file" : e.reason);
     }
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) throw AssetError(path, "cannot be opened for reading");
 
-    int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_file(file.get(), &w, &h, &channels)) {
-        // stb refuses headers of huge images without saying so; say the size when the header gives it.
+    // The size the header claims first: stb refuses headers of huge images without saying so
+    // ("unknown image type"), and a cut file still says how big it wanted to be.
+    {
         std::string header(64 * 1024, '\0');
-        std::fseek(file.get(), 0, SEEK_SET);
         header.resize(std::fread(header.data(), 1, header.size(), file.get()));
+        std::fseek(file.get(), 0, SEEK_SET);
         long long hw = 0, hh = 0;
         if (headerImageSize(header, hw, hh) && tooLarge(hw, hh)) refuseSize(path, hw, hh);
+    }
+    if (std::string problem = pngChunkProblem(file.get(), (long long)file_size); !problem.empty())
+        throw AssetError(path, problem);
+    int w = 0, h = 0, channels = 0;
+    if (!stbi_info_from_file(file.get(), &w, &h, &channels)) {
         throw AssetError(path, std::string("not a readable image (") + stbi_failure_reason() +
                                    "); PNG, JPEG, TGA, BMP, GIF, PSD, PNM and HDR are supported");
     }
