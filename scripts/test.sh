@@ -14,9 +14,11 @@ if [ "${SP_SKIP_SANITIZERS:-0}" = 1 ]; then exit 0; fi
 echo "test: the same suite under ASan + UBSan (build-asan)"
 scripts/setup.sh build-asan -DSP_SANITIZE=ON
 # allocator_may_return_null: a hostile file's huge allocation must fail as std::bad_alloc (the model
-# import's budget relies on it), as it does without ASan. detect_leaks with the suppressions of the
-# GL stack only (tests/sanitizers/lsan.supp).
-export ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+# import's budget relies on it), as it does without ASan. Leak checks: on for the tests without a GL
+# context (unit tests, corpus replays: tests/CMakeLists.txt turns them on), off for processes with
+# one, where gcc 12's LeakSanitizer crashed now and then ("Tracer caught signal 11") while stopping
+# llvmpipe's threads (docs/reliability.md); the suppressions name the GL stack only.
+export ASAN_OPTIONS="allocator_may_return_null=1:detect_leaks=0:abort_on_error=0:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 ctest --test-dir build-asan --output-on-failure -j 2 "$@"

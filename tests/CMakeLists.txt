@@ -20,7 +20,14 @@ target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture s
 target_include_directories(unit_tests PRIVATE ${STB_INCLUDE_DIR})
 target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+# In the sanitizer run (scripts/test.sh) LeakSanitizer is on for the tests without a GL context
+# only: docs/reliability.md, "Sanitizers", says why.
+if(SP_SANITIZE)
+  gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=1")
+else()
+  gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Tests of the headless program: pixels against the formulas, exit codes, messages.
 add_executable(headless_tests

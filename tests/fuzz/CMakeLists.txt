@@ -30,7 +30,9 @@ endforeach()
 # assimp leaks on some broken files (RAW among the seeds): not the program's leak, since each import
 # runs in a child process that exits (io/model_import_sandbox.cpp). Replayed in process here, the
 # model corpus is checked by ASan and UBSan but not for leaks.
+# The others (no GL context) are checked for leaks in the sanitizer run (scripts/test.sh turns
+# LeakSanitizer on per test: docs/reliability.md).
 if(SP_SANITIZE AND NOT SP_FUZZ)
-  set_tests_properties(fuzz_replay_model PROPERTIES
-    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  set_tests_properties(fuzz_replay_preset fuzz_replay_glsl fuzz_replay_compiler_log fuzz_replay_image PROPERTIES
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=1")
 endif()
