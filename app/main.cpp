@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
                  "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
     std::string model_memory = "2G";
     app.add_option("--model-memory-limit", model_memory,
-                   "most memory one model import may take, e.g. 512M, 4G (default 2G); past it the file is refused");
+                   "most memory one model import may take: 512M, 4G, or MiB as a plain number (default 2G); past it the file is refused");
     app.add_option("--model-time-limit", opt.model_limits.seconds,
                    "most seconds one model import may take (default 30); past it the file is refused")
         ->check(CLI::Range(0.1, 86400.0));

@@ -313,10 +313,11 @@ TEST(ModelSandbox, ByteSizesAndRefusals) {
     EXPECT_EQ(parseByteSize("2G"), size_t(2) << 30);
     EXPECT_EQ(parseByteSize("512M"), size_t(512) << 20);
     EXPECT_EQ(parseByteSize("64KiB"), size_t(64) << 10);
-    EXPECT_EQ(parseByteSize("1000"), 1000u);
+    EXPECT_EQ(parseByteSize("1000"), size_t(1000) << 20);  // MiB
     EXPECT_THROW(parseByteSize("lots"), std::invalid_argument);
     EXPECT_THROW(parseByteSize("5T"), std::invalid_argument);
     EXPECT_THROW(parseByteSize("99999999999999999999G"), std::invalid_argument);
+    EXPECT_EQ(parseByteSize("1B"), 1u);
     try {
         loadModelFile("/dev/zero");
         FAIL();

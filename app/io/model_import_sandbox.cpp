@@ -33,12 +33,14 @@ size_t parseByteSize(const std::string& text) {
         if (v > (1ull << 50)) throw std::invalid_argument("too large: " + text);
         v = v * 10 + unsigned(text[i++] - '0');
     }
-    if (i == 0) throw std::invalid_argument("expected a size such as 2G, 512M or 1048576, not '" + text + "'");
+    if (i == 0) throw std::invalid_argument("expected a size such as 2G, 512M or 2048 (MiB), not '" + text + "'");
     std::string unit = text.substr(i);
+    const bool plain = unit.empty();
     if (!unit.empty() && (unit.back() == 'B' || unit.back() == 'b')) unit.pop_back();
     if (!unit.empty() && (unit.back() == 'i')) unit.pop_back();
     unsigned shift = 0;
-    if (unit.empty()) shift = 0;
+    if (plain) shift = 20;  // a plain number is MiB: nobody budgets an import by the byte
+    else if (unit.empty()) shift = 0;  // "1B"
     else if (unit == "K" || unit == "k") shift = 10;
     else if (unit == "M" || unit == "m") shift = 20;
     else if (unit == "G" || unit == "g") shift = 30;

@@ -42,7 +42,8 @@ LoadedModel importModelInProcess(const std::string& path);
 // The same from bytes in memory (`hint`: the format's file extension, "obj").
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name);
 
-// "2G", "512M", "1048576" (bytes; K, M, G are powers of 1024) -> bytes; throws std::invalid_argument.
+// "2G", "512M", "64K", "2GiB" (powers of 1024), or a plain number of MiB ("2048") -> bytes;
+// throws std::invalid_argument.
 size_t parseByteSize(const std::string& text);
 
 }  // namespace sp
