@@ -47,13 +47,19 @@ void checkOutputBudget(const HeadlessOptions& opt, const Scene& scene, const Pre
                        " (--max-output-samples raises it)");
 }
 
+// The preset with the command line's --set, --width and --height on top.
+Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, PresetLocations* where = nullptr) {
+    Scene scene = loadPresetFile(preset_path, opt.overrides, where);
+    if (opt.width > 0) scene.output.width = opt.width;
+    if (opt.height > 0) scene.output.height = opt.height;
+    return scene;
+}
+
 // Renders one preset to one PNG. Throws PresetError / BadInput for bad input.
 void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
                const std::string& out_path) {
     PresetLocations where;
-    Scene scene = loadPresetFile(preset_path, opt.overrides, &where);
-    if (opt.width > 0) scene.output.width = opt.width;
-    if (opt.height > 0) scene.output.height = opt.height;
+    const Scene scene = loadScene(opt, preset_path, &where);
 
     checkOutputBudget(opt, scene, where, preset_path);
     // Refuse a FIFO, device or folder as --out before spending a render on it.
@@ -119,9 +125,7 @@ namespace {
 // --save-preset: the scene as loaded, through the writer the window's Ctrl+S uses.
 int savePresetOnly(const HeadlessOptions& opt) {
     try {
-        Scene scene = loadPresetFile(opt.preset, opt.overrides);
-        if (opt.width > 0) scene.output.width = opt.width;
-        if (opt.height > 0) scene.output.height = opt.height;
+        const Scene scene = loadScene(opt, opt.preset);
         removeStaleTemporaries(fs::path(opt.save_preset).parent_path().string());
         savePresetFile(scene, opt.save_preset);
         return kExitOk;
@@ -188,7 +192,6 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
             watchdog.arm(opt.timeout_seconds,
                          preset + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
             renderOne(opt, dirs, preset, out);
-            watchdog.disarm();
         } catch (const PresetError& e) {
             code = kExitBadInput;
             error = e.what();
