@@ -47,7 +47,7 @@ add_library(sp_core STATIC app/core/atomic_file.cpp app/core/bounded_read.cpp ap
 target_link_libraries(sp_core PUBLIC Threads::Threads)
 target_include_directories(sp_core PUBLIC app)
 
-add_library(sp_scene STATIC app/scene/scene.cpp app/scene/preset.cpp)
+add_library(sp_scene STATIC app/scene/scene.cpp app/scene/schema.cpp app/scene/preset.cpp)
 target_link_libraries(sp_scene PUBLIC sp_core PRIVATE PkgConfig::TOMLPP)
 
 add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp
@@ -89,7 +89,7 @@ target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE
 # Panels edit scene structs; the orbit camera is plain maths on CameraSettings.
 add_library(sp_ui STATIC
   app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp
-  app/ui/texture_panels.cpp)
+  app/ui/texture_panels.cpp app/ui/objects_panel.cpp app/ui/schema_widgets.cpp)
 target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
 
 add_library(sp_headless STATIC app/headless/headless_runner.cpp)

@@ -83,17 +83,17 @@ void drawFrames(benchmark::State& state, const Scene& scene) {
 
 void BM_Parallax(benchmark::State& state) {
     Scene s = benchScene();
-    s.parallax.mode = ParallaxMode(state.range(0));
-    s.parallax.steps = int(state.range(1));
+    s.objects[0].parallax.mode = ParallaxMode(state.range(0));
+    s.objects[0].parallax.steps = int(state.range(1));
     drawFrames(state, s);
 }
 
 void BM_Anisotropy(benchmark::State& state) {
     Scene s = benchScene();
-    s.texture.normal = s.texture.height = "";
-    s.texture.diffuse = "checker";
-    s.texture.uv_scale = {40.0f, 40.0f};
-    s.texture.anisotropy = float(state.range(0));
+    s.objects[0].texture.normal = s.objects[0].texture.height = "";
+    s.objects[0].texture.diffuse = "checker";
+    s.objects[0].texture.uv_scale = {40.0f, 40.0f};
+    s.objects[0].texture.anisotropy = float(state.range(0));
     drawFrames(state, s);
 }
 

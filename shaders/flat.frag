@@ -16,7 +16,7 @@ layout(location = 0) out vec4 FragColor;
 
 void main()
 {
-#if DEBUG_VIEW != 0
+#if DEBUG_VIEW != DEBUG_VIEW_SHADED
     FragColor = vec4(debugColor(g_normal, g_uv, g_world_position, normalize(g_tangent)), 1.0);
 #else
     vec3 c = surfaceColor(g_uv, g_ambient_diffuse) + specularScale(g_uv) * g_specular;

@@ -16,7 +16,7 @@ layout(location = 0) out vec4 FragColor;
 
 void main()
 {
-#if DEBUG_VIEW != 0
+#if DEBUG_VIEW != DEBUG_VIEW_SHADED
     FragColor = vec4(debugColor(normalize(v_normal), v_uv, v_world_position, normalize(v_tangent)), 1.0);
 #else
     vec3 c = surfaceColor(v_uv, v_ambient_diffuse) + specularScale(v_uv) * v_specular;

@@ -4,6 +4,7 @@
 // The terms are kept apart (lighting.glsl: C = ambient_diffuse C_o + specular)
 // so that the fragment stage can bring in the texture colour and specular map.
 #include "lighting.glsl"
+#include "instancing.glsl"
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
@@ -28,7 +29,7 @@ out vec3 v_specular;
 
 void main()
 {
-    vec4 world = model * vec4(position, 1.0);
+    vec4 world = model * vec4(position, 1.0) + vec4(instanceOffset(), 0.0);
     vec3 n = normalize(normal_matrix * normal);
 #if USE_VERTEX_COLOR
     vec3 c_o = color;

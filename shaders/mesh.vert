@@ -6,6 +6,8 @@
 // T = normalize(T - (N.T) N), B = w (N x T) (w: the tangent's handedness, flipped
 // when Model mirrors).
 
+#include "instancing.glsl"
+
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec2 uv;
@@ -29,7 +31,7 @@ out float v_handedness;
 
 void main()
 {
-    vec4 world = model * vec4(position, 1.0);
+    vec4 world = model * vec4(position, 1.0) + vec4(instanceOffset(), 0.0);
     v_world_position = world.xyz;
     vec3 n = normalize(normal_matrix * normal);
     vec3 t = normalize(mat3(model) * tangent.xyz);

@@ -22,14 +22,14 @@ void main()
     vec3 n = normalize(v_normal);  // interpolation shortens normals
     vec2 uv = v_uv;
     mat3 tbn = tangentFrame(n, normalize(v_tangent), v_handedness >= 0.0 ? 1.0 : -1.0);
-#if PARALLAX_MODE != 0
+#if PARALLAX_MODE != PARALLAX_MODE_OFF
     // TBN is orthonormal: its transpose takes world vectors into tangent space.
     uv = parallaxUv(uv, normalize(transpose(tbn) * (camera_position - v_world_position)));
 #endif
 #if NORMAL_MAPPING
     n = mappedNormal(uv, tbn);
 #endif
-#if DEBUG_VIEW != 0
+#if DEBUG_VIEW != DEBUG_VIEW_SHADED
     FragColor = vec4(debugColor(n, uv, v_world_position, tbn[0]), 1.0);
 #else
 #if USE_VERTEX_COLOR

@@ -2,8 +2,8 @@
 // parallax and environment reflection. Specialized by
 //   HAS_DIFFUSE_MAP, HAS_SPECULAR_MAP      (0/1)
 //   NORMAL_MAPPING                         (0/1)
-//   PARALLAX_MODE  0 off, 1 offset, 2 steep, 3 occlusion
-//   ENVIRONMENT    0 none, 1 the background colour, 2 the skybox cube map
+//   PARALLAX_MODE  PARALLAX_MODE_OFF, _OFFSET, _STEEP, _OCCLUSION (parallax.mode)
+//   ENVIRONMENT    ENVIRONMENT_NONE, _BACKGROUND (its colour), _SKYBOX (the cube map)
 // Texture units: 0 diffuse, 1 normal, 2 height, 3 specular, 4 environment, 5 mip levels.
 // Needs lighting.glsl (camera_position) first.
 
@@ -70,10 +70,10 @@ vec3 mappedNormal(vec2 uv, mat3 tbn)
 //              the ray crossed the height field
 vec2 parallaxUv(vec2 uv, vec3 v)
 {
-#if PARALLAX_MODE == 1
+#if PARALLAX_MODE == PARALLAX_MODE_OFFSET
     float h = texture(height_map, uv).r;
     return uv + h * parallax_height_scale * v.xy / v.z;
-#elif PARALLAX_MODE >= 2
+#elif PARALLAX_MODE == PARALLAX_MODE_STEEP || PARALLAX_MODE == PARALLAX_MODE_OCCLUSION
     // Derivatives of the unshifted coordinates: the loop's control flow is not uniform.
     vec2 dx = dFdx(uv), dy = dFdy(uv);
     float layer = 1.0 / float(parallax_steps);
@@ -92,7 +92,7 @@ vec2 parallaxUv(vec2 uv, vec3 v)
         ray -= layer;
         h = textureGrad(height_map, cur, dx, dy).r;
     }
-#if PARALLAX_MODE == 3
+#if PARALLAX_MODE == PARALLAX_MODE_OCCLUSION
     // Where the line between the two layers meets the height field.
     float above = prev_ray - prev_h;  // > 0: the previous layer was above the surface
     float below = ray - h;            // <= 0: this one is at or below it
@@ -107,11 +107,11 @@ vec2 parallaxUv(vec2 uv, vec3 v)
 // C = (1 - k) C + k sky(R), R = reflect(-V, N).
 vec3 environment(vec3 c, vec3 n, vec3 p)
 {
-#if ENVIRONMENT == 0
+#if ENVIRONMENT == ENVIRONMENT_NONE
     return c;
 #else
     vec3 r = reflect(-normalize(camera_position - p), n);
-#if ENVIRONMENT == 2
+#if ENVIRONMENT == ENVIRONMENT_SKYBOX
     vec3 sky = texture(environment_map, r).rgb;
 #else
     vec3 sky = environment_color;

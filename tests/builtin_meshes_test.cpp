@@ -85,12 +85,65 @@ TEST(BuiltinMeshes, TorusAndCylinder) {
     for (const Vertex& v : cyl.vertices) EXPECT_LE(std::fabs(v.position.y), 1.0f);
 }
 
-TEST(BuiltinMeshes, ComputedNormalsAreTheNormalizedSumOfFaceNormals) {
-    MeshData m = makeCube();
-    computeVertexNormals(m);
-    // A cube corner touches three faces: (1,1,1)/sqrt(3).
-    for (const Vertex& v : m.vertices)
-        EXPECT_NEAR(glm::dot(v.normal, glm::normalize(v.position)), 1.0f, 1e-5f);
+// The course's formula, per vertex index: n_i = sum n_t / |sum n_t|.
+TEST(BuiltinMeshes, SmoothNormalsAreTheNormalizedSumOfTheUnitNormalsOfTheTrianglesUsingEachIndex) {
+    // Two triangles share the edge (0,1); index 0 and 1 get the normalized sum of both unit normals,
+    // each weighted once however large its triangle.
+    MeshData m;
+    for (glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 5, 0), glm::vec3(0.5f, 0, -1)})
+        m.vertices.push_back(Vertex{p});
+    m.indices = {0, 1, 2, 1, 0, 3};
+    computeSmoothNormals(m);
+    const glm::vec3 n1(0, 0, 1), n2 = glm::normalize(glm::cross(glm::vec3(-1, 0, 0), glm::vec3(-0.5f, 0, -1)));
+    const glm::vec3 shared = glm::normalize(n1 + n2);
+    for (int i : {0, 1}) EXPECT_NEAR(glm::length(m.vertices[size_t(i)].normal - shared), 0.0f, 1e-6f) << i;
+    EXPECT_NEAR(glm::length(m.vertices[2].normal - n1), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(m.vertices[3].normal - n2), 0.0f, 1e-6f);
+}
+
+TEST(BuiltinMeshes, A24VertexCubeStaysSharpWhenSmoothedAndAWeldedOneIsRound) {
+    MeshData sharp = makeCube();
+    ASSERT_EQ(sharp.vertices.size(), 24u);
+    MeshData face_normals = sharp;
+    computeSmoothNormals(sharp);
+    for (size_t i = 0; i < sharp.vertices.size(); ++i)
+        EXPECT_NEAR(glm::length(sharp.vertices[i].normal - face_normals.vertices[i].normal), 0.0f, 1e-6f) << i;
+
+    MeshData round = makeCube();
+    weldVertices(round);
+    EXPECT_EQ(round.vertices.size(), 8u);
+    EXPECT_EQ(round.indices.size(), 36u);
+    computeSmoothNormals(round);
+    // A corner's index is used by 2 triangles of each of 3 faces, and 2 triangles of one face count twice
+    // when both use it; the sum of unit normals still points along the diagonal only where counts match.
+    for (const Vertex& v : round.vertices) {
+        glm::vec3 sum(0.0f);
+        for (size_t t = 0; t < round.indices.size(); t += 3) {
+            bool uses = false;
+            for (int k = 0; k < 3; ++k) uses |= round.vertices[round.indices[t + size_t(k)]].position == v.position;
+            if (!uses) continue;
+            const glm::vec3 &a = round.vertices[round.indices[t]].position, &b = round.vertices[round.indices[t + 1]].position,
+                            &c = round.vertices[round.indices[t + 2]].position;
+            sum += glm::normalize(glm::cross(b - a, c - a));
+        }
+        EXPECT_NEAR(glm::length(v.normal - glm::normalize(sum)), 0.0f, 1e-5f);
+        EXPECT_GT(glm::dot(v.normal, glm::normalize(v.position)), 0.9f);  // round: it leans along the corner
+    }
+}
+
+TEST(BuiltinMeshes, FlatNormalsDuplicateEveryVertexPerTriangle) {
+    MeshData m = makeSphere(8);
+    const size_t triangles = m.triangleCount();
+    makeFlatNormals(m);
+    ASSERT_EQ(m.vertices.size(), 3 * triangles);
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 &a = m.vertices[m.indices[t]].position, &b = m.vertices[m.indices[t + 1]].position,
+                        &c = m.vertices[m.indices[t + 2]].position;
+        glm::vec3 n = glm::cross(b - a, c - a);
+        if (glm::length(n) == 0.0f) continue;
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(glm::length(m.vertices[m.indices[t + size_t(k)]].normal - glm::normalize(n)), 0.0f, 1e-5f);
+    }
 }
 
 TEST(BuiltinMeshes, FitCentresAndScalesIntoTheUnitSphere) {

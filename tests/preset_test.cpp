@@ -15,11 +15,11 @@ TEST(Preset, EmptyFileGivesDefaults) {
     Scene s = loadPresetFromString("", "empty.toml");
     EXPECT_EQ(s.camera.position, (Vec3{0, 0, 3}));
     EXPECT_EQ(s.camera.fov_y, 50.0f);
-    EXPECT_EQ(s.mesh.source, "sphere");
-    EXPECT_EQ(s.mesh.resolution, 64);
-    EXPECT_FALSE(effectiveFit(s.mesh));
-    EXPECT_EQ(s.material.color, (Vec3{0.8f, 0.5f, 0.3f}));
-    EXPECT_EQ(s.material.shininess, 64.0f);
+    EXPECT_EQ(s.objects[0].mesh.source, "sphere");
+    EXPECT_EQ(s.objects[0].mesh.resolution, 64);
+    EXPECT_FALSE(effectiveFit(s.objects[0].mesh));
+    EXPECT_EQ(s.objects[0].material.color, (Vec3{0.8f, 0.5f, 0.3f}));
+    EXPECT_EQ(s.objects[0].material.shininess, 64.0f);
     EXPECT_EQ(s.shading.model, ShadingModel::Phong);
     ASSERT_EQ(s.lights.size(), 1u);
     EXPECT_EQ(s.lights[0].position, (Vec3{2, 2, 3}));
@@ -84,10 +84,10 @@ view = "normals"
     EXPECT_EQ(s.title, "T");
     EXPECT_EQ(s.camera.projection, Projection::Orthographic);
     EXPECT_EQ(s.camera.ortho_height, 3.0f);
-    EXPECT_EQ(s.mesh.source, "torus");
-    EXPECT_TRUE(effectiveFit(s.mesh));
-    EXPECT_EQ(s.transform.rotate, (Vec3{0, 90, 0}));
-    EXPECT_TRUE(s.material.use_vertex_color);
+    EXPECT_EQ(s.objects[0].mesh.source, "torus");
+    EXPECT_TRUE(effectiveFit(s.objects[0].mesh));
+    EXPECT_EQ(s.objects[0].transform.rotate, (Vec3{0, 90, 0}));
+    EXPECT_TRUE(s.objects[0].material.use_vertex_color);
     EXPECT_EQ(s.shading.model, ShadingModel::Gouraud);
     EXPECT_EQ(s.shading.toon_levels, 3);
     ASSERT_EQ(s.lights.size(), 2u);
@@ -100,9 +100,9 @@ view = "normals"
 }
 
 TEST(Preset, FilesFitByDefaultBuiltinsDoNot) {
-    EXPECT_TRUE(effectiveFit(loadPresetFromString("[mesh]\nsource = \"a.obj\"\n", "p.toml").mesh));
-    EXPECT_FALSE(effectiveFit(loadPresetFromString("[mesh]\nsource = \"cube\"\n", "p.toml").mesh));
-    EXPECT_FALSE(effectiveFit(loadPresetFromString("[mesh]\nsource = \"a.obj\"\nfit = false\n", "p.toml").mesh));
+    EXPECT_TRUE(effectiveFit(loadPresetFromString("[mesh]\nsource = \"a.obj\"\n", "p.toml").objects[0].mesh));
+    EXPECT_FALSE(effectiveFit(loadPresetFromString("[mesh]\nsource = \"cube\"\n", "p.toml").objects[0].mesh));
+    EXPECT_FALSE(effectiveFit(loadPresetFromString("[mesh]\nsource = \"a.obj\"\nfit = false\n", "p.toml").objects[0].mesh));
 }
 
 TEST(Preset, EmptyLightListMeansNoLights) {
@@ -177,7 +177,7 @@ TEST(Preset, SetOverridesKeys) {
     EXPECT_TRUE(s.fog.enabled);
     ASSERT_EQ(s.lights.size(), 1u);
     EXPECT_EQ(s.lights[0].position, (Vec3{1, 2, 3}));
-    EXPECT_EQ(s.material.shininess, 8.0f);
+    EXPECT_EQ(s.objects[0].material.shininess, 8.0f);
 }
 
 TEST(Preset, SetAcceptsABareWordAsAString) {
@@ -230,7 +230,7 @@ enabled = true
     Scene back = loadPresetFromString(savePresetToString(s), "saved.toml");
     EXPECT_EQ(savePresetToString(back), savePresetToString(s));
     EXPECT_EQ(back.camera.fov_y, 33.3f);
-    EXPECT_EQ(back.material.color, s.material.color);
+    EXPECT_EQ(back.objects[0].material.color, s.objects[0].material.color);
     ASSERT_EQ(back.lights.size(), 2u);
     EXPECT_EQ(back.lights[0].attenuation_distance, 4.5f);
     EXPECT_FALSE(back.lights[1].enabled);

@@ -14,15 +14,15 @@ std::string errorText(const std::string& text, const std::vector<Override>& ov =
 
 TEST(TexturePreset, Defaults) {
     Scene s = loadPresetFromString("", "empty.toml");
-    EXPECT_EQ(s.texture.diffuse, "");
-    EXPECT_EQ(s.texture.mag_filter, TextureFilter::Linear);
-    EXPECT_EQ(s.texture.min_filter, TextureFilter::LinearMipmapLinear);
-    EXPECT_TRUE(s.texture.mipmaps);
-    EXPECT_EQ(s.texture.anisotropy, 1.0f);
-    EXPECT_EQ(s.texture.wrap_s, WrapMode::Repeat);
-    EXPECT_EQ(s.texture.uv_scale, (Vec2{1, 1}));
-    EXPECT_FALSE(s.normal_map.enabled);
-    EXPECT_EQ(s.parallax.mode, ParallaxMode::Off);
+    EXPECT_EQ(s.objects[0].texture.diffuse, "");
+    EXPECT_EQ(s.objects[0].texture.mag_filter, TextureFilter::Linear);
+    EXPECT_EQ(s.objects[0].texture.min_filter, TextureFilter::LinearMipmapLinear);
+    EXPECT_TRUE(s.objects[0].texture.mipmaps);
+    EXPECT_EQ(s.objects[0].texture.anisotropy, 1.0f);
+    EXPECT_EQ(s.objects[0].texture.wrap_s, WrapMode::Repeat);
+    EXPECT_EQ(s.objects[0].texture.uv_scale, (Vec2{1, 1}));
+    EXPECT_FALSE(s.objects[0].normal_map.enabled);
+    EXPECT_EQ(s.objects[0].parallax.mode, ParallaxMode::Off);
     EXPECT_EQ(s.skybox.source, "");
     EXPECT_EQ(s.environment.reflect, 0.0f);
 }
@@ -60,7 +60,7 @@ reflect = 0.3
 [debug]
 view = "mip_levels"
 )", "t.toml");
-    const TextureSettings& t = s.texture;
+    const TextureSettings& t = s.objects[0].texture;
     EXPECT_EQ(t.diffuse, "uv_grid");
     EXPECT_EQ(t.normal, "bricks");
     EXPECT_EQ(t.height, "maps/h.png");
@@ -77,11 +77,11 @@ view = "mip_levels"
     EXPECT_EQ(t.border_color, (Vec4{1, 0.5f, 0, 0.25f}));
     EXPECT_EQ(t.uv_scale, (Vec2{3, 2}));
     EXPECT_EQ(t.uv_offset, (Vec2{-1, 0.5f}));
-    EXPECT_TRUE(s.normal_map.enabled);
-    EXPECT_EQ(s.normal_map.strength, 2.0f);
-    EXPECT_EQ(s.parallax.mode, ParallaxMode::Occlusion);
-    EXPECT_EQ(s.parallax.steps, 64);
-    EXPECT_EQ(s.parallax.height_scale, 0.1f);
+    EXPECT_TRUE(s.objects[0].normal_map.enabled);
+    EXPECT_EQ(s.objects[0].normal_map.strength, 2.0f);
+    EXPECT_EQ(s.objects[0].parallax.mode, ParallaxMode::Occlusion);
+    EXPECT_EQ(s.objects[0].parallax.steps, 64);
+    EXPECT_EQ(s.objects[0].parallax.height_scale, 0.1f);
     EXPECT_EQ(s.skybox.source, "gradient");
     EXPECT_EQ(s.environment.reflect, 0.3f);
     EXPECT_EQ(s.debug.view, DebugView::MipLevels);
@@ -92,17 +92,17 @@ TEST(TexturePreset, EveryFilterAndWrapNameReads) {
     for (const char* f : {"nearest", "linear", "nearest_mipmap_nearest", "linear_mipmap_nearest", "nearest_mipmap_linear",
                           "linear_mipmap_linear"}) {
         Scene s = loadPresetFromString(std::string("[texture]\nmin_filter = \"") + f + "\"\n", "t.toml");
-        EXPECT_STREQ(toString(s.texture.min_filter), f);
+        EXPECT_STREQ(toString(s.objects[0].texture.min_filter), f);
     }
     for (const char* w : {"repeat", "mirrored_repeat", "clamp_to_edge", "clamp_to_border"}) {
         Scene s = loadPresetFromString(std::string("[texture]\nwrap_t = \"") + w + "\"\n", "t.toml");
-        EXPECT_STREQ(toString(s.texture.wrap_t), w);
+        EXPECT_STREQ(toString(s.objects[0].texture.wrap_t), w);
     }
 }
 
 TEST(TexturePreset, RgbBorderColourIsOpaque) {
     Scene s = loadPresetFromString("[texture]\nborder_color = [0.2, 0.4, 0.6]\n", "t.toml");
-    EXPECT_EQ(s.texture.border_color, (Vec4{0.2f, 0.4f, 0.6f, 1.0f}));
+    EXPECT_EQ(s.objects[0].texture.border_color, (Vec4{0.2f, 0.4f, 0.6f, 1.0f}));
 }
 
 TEST(TexturePreset, ErrorsNameFileLineAndKey) {
@@ -153,11 +153,11 @@ reflect = 0.45
     const std::string saved = savePresetToString(s);
     Scene back = loadPresetFromString(saved, "saved.toml");
     EXPECT_EQ(savePresetToString(back), saved);
-    EXPECT_EQ(back.texture.min_filter, TextureFilter::LinearMipmapNearest);
-    EXPECT_EQ(back.texture.border_color, (Vec4{0.1f, 0.2f, 0.3f, 0.4f}));
-    EXPECT_EQ(back.texture.lod_bias, 0.7f);
-    EXPECT_EQ(back.parallax.steps, 12);
-    EXPECT_EQ(back.parallax.mode, ParallaxMode::Steep);
+    EXPECT_EQ(back.objects[0].texture.min_filter, TextureFilter::LinearMipmapNearest);
+    EXPECT_EQ(back.objects[0].texture.border_color, (Vec4{0.1f, 0.2f, 0.3f, 0.4f}));
+    EXPECT_EQ(back.objects[0].texture.lod_bias, 0.7f);
+    EXPECT_EQ(back.objects[0].parallax.steps, 12);
+    EXPECT_EQ(back.objects[0].parallax.mode, ParallaxMode::Steep);
     EXPECT_EQ(back.environment.reflect, 0.45f);
     EXPECT_EQ(back.skybox.source, "gradient");
     EXPECT_NE(saved.find("[parallax]"), std::string::npos);

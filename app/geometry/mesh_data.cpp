@@ -1,6 +1,7 @@
 #include "geometry/mesh_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -8,35 +9,74 @@
 
 namespace sp {
 
-void computeVertexNormals(MeshData& mesh) {
-    auto key = [](const glm::vec3& p) { return std::make_tuple(p.x, p.y, p.z); };
-    // The distinct unit face normals around each position: the triangles a
-    // polygon face was split into count once, as the face they came from.
-    std::map<std::tuple<float, float, float>, std::vector<glm::vec3>> around;
+namespace {
+// The unit normal of triangle t (counter-clockwise), or nullopt when degenerate.
+bool triangleNormal(const MeshData& mesh, size_t t, glm::vec3& n) {
+    const glm::vec3& a = mesh.vertices[mesh.indices[t]].position;
+    const glm::vec3& b = mesh.vertices[mesh.indices[t + 1]].position;
+    const glm::vec3& c = mesh.vertices[mesh.indices[t + 2]].position;
+    n = glm::cross(b - a, c - a);
+    const float len = glm::length(n);
+    if (!(len > 0.0f) || !std::isfinite(len)) return false;
+    n /= len;
+    return true;
+}
+}  // namespace
+
+void computeSmoothNormals(MeshData& mesh) {
+    std::vector<glm::vec3> sum(mesh.vertices.size(), glm::vec3(0.0f));
+    std::vector<bool> used(mesh.vertices.size(), false);
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const glm::vec3& a = mesh.vertices[mesh.indices[t]].position;
-        const glm::vec3& b = mesh.vertices[mesh.indices[t + 1]].position;
-        const glm::vec3& c = mesh.vertices[mesh.indices[t + 2]].position;
-        glm::vec3 n = glm::cross(b - a, c - a);
-        float len = glm::length(n);
-        if (!(len > 0.0f)) continue;
-        n /= len;
+        glm::vec3 n;
+        for (int k = 0; k < 3; ++k) used[mesh.indices[t + size_t(k)]] = true;
+        if (!triangleNormal(mesh, t, n)) continue;
+        for (int k = 0; k < 3; ++k) sum[mesh.indices[t + size_t(k)]] += n;
+    }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        if (!used[i]) continue;
+        const float len = glm::length(sum[i]);
+        // Only degenerate triangles (or normals that cancel) around it: +Z keeps it finite.
+        mesh.vertices[i].normal = len > 1e-12f ? sum[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+}
+
+void weldVertices(MeshData& mesh) {
+    std::map<std::tuple<float, float, float>, uint32_t> first;
+    std::vector<uint32_t> remap(mesh.vertices.size());
+    std::vector<Vertex> kept;
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const glm::vec3& p = mesh.vertices[i].position;
+        auto [it, fresh] = first.emplace(std::make_tuple(p.x, p.y, p.z), uint32_t(kept.size()));
+        if (fresh) kept.push_back(mesh.vertices[i]);
+        remap[i] = it->second;
+    }
+    for (auto* list : {&mesh.indices, &mesh.line_indices, &mesh.point_indices})
+        for (uint32_t& idx : *list) idx = remap[idx];
+    mesh.vertices = std::move(kept);
+}
+
+void makeFlatNormals(MeshData& mesh) {
+    std::vector<Vertex> out;
+    out.reserve(mesh.indices.size() + mesh.vertices.size());
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        glm::vec3 n;
+        const bool ok = triangleNormal(mesh, t, n);
         for (int k = 0; k < 3; ++k) {
-            auto& normals = around[key(mesh.vertices[mesh.indices[t + k]].position)];
-            bool seen = std::any_of(normals.begin(), normals.end(),
-                                    [&](const glm::vec3& m) { return glm::dot(m, n) > 0.99999f; });
-            if (!seen) normals.push_back(n);
+            Vertex v = mesh.vertices[mesh.indices[t + size_t(k)]];
+            if (ok) v.normal = n;
+            out.push_back(v);
         }
     }
-    for (Vertex& v : mesh.vertices) {
-        auto it = around.find(key(v.position));
-        glm::vec3 n(0.0f);
-        if (it != around.end())
-            for (const glm::vec3& f : it->second) n += f;
-        float len = glm::length(n);
-        // A vertex of degenerate faces only has no direction; +Z keeps it finite.
-        v.normal = len > 0.0f ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    const uint32_t base = uint32_t(out.size());
+    const bool lines_or_points = !mesh.line_indices.empty() || !mesh.point_indices.empty();
+    if (lines_or_points) {
+        out.insert(out.end(), mesh.vertices.begin(), mesh.vertices.end());
+        for (auto* list : {&mesh.line_indices, &mesh.point_indices})
+            for (uint32_t& idx : *list) idx += base;
     }
+    mesh.indices.resize(base);
+    for (uint32_t i = 0; i < base; ++i) mesh.indices[i] = i;
+    mesh.vertices = std::move(out);
 }
 
 void fitToUnitSphere(MeshData& mesh) {

@@ -16,6 +16,8 @@ struct Vertex {
     glm::vec2 uv{0.0f};
     glm::vec3 color{1.0f};
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // geometry/tangent_space.h
+
+    bool operator==(const Vertex&) const = default;
 };
 
 struct MeshData {
@@ -25,13 +27,23 @@ struct MeshData {
     std::vector<uint32_t> point_indices;  // point faces of a model file
 
     size_t triangleCount() const { return indices.size() / 3; }
+    bool operator==(const MeshData&) const = default;
 };
 
-// Vertex normals as the normalized sum of the unit normals of the faces around
-// each position (vertices at the same position share the sum, so a UV seam
-// does not crease the surface). Coplanar triangles of one polygon count as one
-// face; degenerate faces add nothing.
-void computeVertexNormals(MeshData& mesh);
+// The course's smooth vertex normals: for each vertex index i,
+// n_i = sum n_t / |sum n_t| over the triangles t that use index i, with n_t the
+// triangle's unit normal. Vertices duplicated in the mesh (a 24-vertex cube)
+// keep separate normals; degenerate triangles add nothing; a vertex no
+// triangle uses keeps its normal.
+void computeSmoothNormals(MeshData& mesh);
+
+// Merges vertices of equal position into the first of them (its normal, UV
+// and colour stay), renumbering every index list.
+void weldVertices(MeshData& mesh);
+
+// One vertex per triangle corner, with the triangle's unit normal: flat
+// shading whatever the shading model. Lines and points keep their vertices.
+void makeFlatNormals(MeshData& mesh);
 
 // Centres the mesh on the bounding-box centre of the vertices its faces use and
 // scales it uniformly so that the farthest of them lies on the unit sphere.

@@ -34,6 +34,10 @@ MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_d
         for (auto& w : model.warnings) warnings.push_back(path + ": warning: " + w);
         mesh = std::move(model.mesh);
     }
+    // The course's order: the vertices first (weld), then their normals.
+    if (settings.weld) weldVertices(mesh);
+    if (settings.normals == MeshNormals::Smooth) computeSmoothNormals(mesh);
+    if (settings.normals == MeshNormals::Flat) makeFlatNormals(mesh);
     if (effectiveFit(settings)) fitToUnitSphere(mesh);
     // Built-ins and imported models alike, when normal or parallax mapping needs them.
     if (tangents) computeTangents(mesh);

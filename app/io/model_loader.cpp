@@ -72,7 +72,7 @@ struct Collector {
         if (mesh->mNumFaces == 0)
             for (unsigned i = 0; i < mesh->mNumVertices; ++i)
                 if (!bad[i]) part.point_indices.push_back(i);
-        // Files without normals get the normalized sum of adjacent face normals.
+        // Files without normals get smooth ones: n_i = sum n_t / |sum n_t| per vertex index.
         bool normals_ok = mesh->HasNormals();
         if (normals_ok) {
             for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
@@ -89,7 +89,7 @@ struct Collector {
                 out.warnings.push_back(std::string("mesh '") + mesh->mName.C_Str() +
                                        "' has zero or invalid normals; computed them from its faces");
         }
-        if (!normals_ok) computeVertexNormals(part);
+        if (!normals_ok) computeSmoothNormals(part);
         const uint32_t base = static_cast<uint32_t>(out.mesh.vertices.size());
         out.mesh.vertices.insert(out.mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
         for (uint32_t idx : part.indices) out.mesh.indices.push_back(base + idx);

@@ -36,24 +36,24 @@ GpuMesh::GpuMesh(const MeshData& mesh)
     glBindVertexArray(0);
 }
 
-void GpuMesh::drawTriangles() const {
-    if (!triangles_) return;
+void GpuMesh::drawTriangles(int instances) const {
+    if (!triangles_ || instances < 1) return;
     glBindVertexArray(vao_.id());
-    glDrawElements(GL_TRIANGLES, GLsizei(triangles_), GL_UNSIGNED_INT, nullptr);
+    glDrawElementsInstanced(GL_TRIANGLES, GLsizei(triangles_), GL_UNSIGNED_INT, nullptr, instances);
 }
 
-void GpuMesh::drawLines() const {
-    if (!lines_) return;
+void GpuMesh::drawLines(int instances) const {
+    if (!lines_ || instances < 1) return;
     glBindVertexArray(vao_.id());
-    glDrawElements(GL_LINES, GLsizei(lines_), GL_UNSIGNED_INT,
-                   reinterpret_cast<void*>(triangles_ * sizeof(uint32_t)));
+    glDrawElementsInstanced(GL_LINES, GLsizei(lines_), GL_UNSIGNED_INT,
+                            reinterpret_cast<void*>(triangles_ * sizeof(uint32_t)), instances);
 }
 
-void GpuMesh::drawPoints() const {
-    if (!points_) return;
+void GpuMesh::drawPoints(int instances) const {
+    if (!points_ || instances < 1) return;
     glBindVertexArray(vao_.id());
-    glDrawElements(GL_POINTS, GLsizei(points_), GL_UNSIGNED_INT,
-                   reinterpret_cast<void*>((triangles_ + lines_) * sizeof(uint32_t)));
+    glDrawElementsInstanced(GL_POINTS, GLsizei(points_), GL_UNSIGNED_INT,
+                            reinterpret_cast<void*>((triangles_ + lines_) * sizeof(uint32_t)), instances);
 }
 
 }  // namespace sp

@@ -13,9 +13,10 @@ class GpuMesh {
 public:
     explicit GpuMesh(const MeshData& mesh);
 
-    void drawTriangles() const;
-    void drawLines() const;
-    void drawPoints() const;
+    // `instances` copies with one instanced draw call (gl_InstanceID 0..n-1).
+    void drawTriangles(int instances = 1) const;
+    void drawLines(int instances = 1) const;
+    void drawPoints(int instances = 1) const;
 
     size_t triangleCount() const { return triangles_ / 3; }
     size_t vertexCount() const { return vertices_; }

@@ -7,28 +7,38 @@
 #include <optional>
 
 #include "core/text_scan.h"
+#include "scene/schema.h"
 
 namespace sp {
 
 namespace fs = std::filesystem;
 
 std::vector<std::string> ProgramVariant::defines() const {
-    return {
+    const schema::Schema& S = schema::presetSchema();
+    std::vector<std::string> d = {
         "#define NUM_LIGHTS " + std::to_string(num_lights),
         "#define USE_VERTEX_COLOR " + std::to_string(vertex_color ? 1 : 0),
         "#define TOON_LEVELS " + std::to_string(toon_levels),
         "#define FOG_ENABLED " + std::to_string(fog ? 1 : 0),
-        "#define DEBUG_VIEW " + std::to_string(static_cast<int>(debug)),
         "#define HAS_DIFFUSE_MAP " + std::to_string(diffuse_map ? 1 : 0),
         "#define HAS_SPECULAR_MAP " + std::to_string(specular_map ? 1 : 0),
         "#define NORMAL_MAPPING " + std::to_string(normal_mapping ? 1 : 0),
-        "#define PARALLAX_MODE " + std::to_string(static_cast<int>(parallax)),
+        "#define ENVIRONMENT_NONE 0",
+        "#define ENVIRONMENT_BACKGROUND 1",
+        "#define ENVIRONMENT_SKYBOX 2",
         "#define ENVIRONMENT " + std::to_string(environment),
+        "#define INSTANCED " + std::to_string(instanced ? 1 : 0),
     };
+    for (const auto& list : {S.debug_views.defines(int(debug)), S.parallax_modes.defines(int(parallax))})
+        d.insert(d.end(), list.begin(), list.end());
+    // The wrap modes are a uniform (texture_wrap), compared with their names.
+    for (const auto& [name, value] : S.wrap_modes.values)
+        d.push_back("#define " + S.wrap_modes.defineOf(value) + " " + std::to_string(value));
+    return d;
 }
 
 std::string ProgramVariant::name() const {
-    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox"};
+    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox", "id"};
     std::string n = kinds[static_cast<int>(kind)];
     if (kind == ProgramKind::Skybox) return n;
     if (kind == ProgramKind::Custom)
@@ -39,7 +49,7 @@ std::string ProgramVariant::name() const {
            (diffuse_map ? ", diffuse map" : "") + (specular_map ? ", specular map" : "") +
            (normal_mapping ? ", normal map" : "") +
            (parallax != ParallaxMode::Off ? std::string(", parallax ") + toString(parallax) : "") +
-           (environment ? ", environment" : "") + ")";
+           (environment ? ", environment" : "") + (instanced ? ", instanced" : "") + ")";
 }
 
 std::string ProgramVariant::key() const {
@@ -48,9 +58,11 @@ std::string ProgramVariant::key() const {
     return k;
 }
 
-ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, const BoundTextures& bound) {
+ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const std::string& preset_dir,
+                          const BoundTextures& bound) {
     ProgramVariant v;
-    switch (scene.shading.model) {
+    const ShadingSettings shading = effectiveShading(scene, object);
+    switch (shading.model) {
         case ShadingModel::Flat: v.kind = ProgramKind::Flat; break;
         case ShadingModel::Gouraud: v.kind = ProgramKind::Gouraud; break;
         case ShadingModel::Phong: v.kind = ProgramKind::Phong; break;
@@ -67,15 +79,16 @@ ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, con
     }
     v.num_lights = 0;
     for (const Light& l : scene.lights) v.num_lights += l.enabled ? 1 : 0;
-    v.vertex_color = scene.material.use_vertex_color;
-    v.toon_levels = scene.shading.toon_levels;
+    v.vertex_color = object.material.use_vertex_color;
+    v.toon_levels = shading.toon_levels;
     v.fog = scene.fog.enabled;
     v.debug = scene.debug.view;
     v.diffuse_map = bound.diffuse;
     v.specular_map = bound.specular;
     const bool per_fragment = v.kind == ProgramKind::Phong || v.kind == ProgramKind::Custom;
-    v.normal_mapping = per_fragment && scene.normal_map.enabled && bound.normal;
-    if (per_fragment && bound.height) v.parallax = scene.parallax.mode;
+    v.normal_mapping = per_fragment && object.normal_map.enabled && bound.normal;
+    if (per_fragment && bound.height) v.parallax = object.parallax.mode;
+    v.instanced = object.instances.total() > 1;
     if (scene.environment.reflect > 0.0f) v.environment = bound.skybox ? 2 : 1;
     return v;
 }
@@ -87,7 +100,8 @@ bool isRendererUniform(const std::string& name) {
         "fog_color", "fog_distance", "time", "resolution", "light_position", "light_color",
         "light_attenuation_distance", "model_handedness", "uv_scale", "uv_offset", "diffuse_map", "normal_map",
         "height_map", "specular_map", "environment_map", "mip_level_map", "normal_strength", "parallax_height_scale", "parallax_steps",
-        "environment_color", "environment_reflect", "texture_wrap", "texture_border_color", "background_color"};
+        "environment_color", "environment_reflect", "texture_wrap", "texture_border_color", "background_color",
+        "instance_count", "instance_spacing", "pick_id"};
     return kNames.count(name) > 0;
 }
 
@@ -181,6 +195,8 @@ std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(const Progr
             return {{GL_VERTEX_SHADER, v.vertex_path}, {GL_FRAGMENT_SHADER, v.fragment_path}};
         case ProgramKind::Skybox:
             return {{GL_VERTEX_SHADER, in("skybox.vert")}, {GL_FRAGMENT_SHADER, in("skybox.frag")}};
+        case ProgramKind::Id:
+            return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_FRAGMENT_SHADER, in("id.frag")}};
     }
     return {};
 }

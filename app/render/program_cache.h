@@ -24,7 +24,7 @@
 
 namespace sp {
 
-enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom, Skybox };
+enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom, Skybox, Id };
 
 struct ProgramVariant {
     ProgramKind kind = ProgramKind::Phong;
@@ -38,10 +38,13 @@ struct ProgramVariant {
     bool normal_mapping = false;
     ParallaxMode parallax = ParallaxMode::Off;
     int environment = 0;      // 0 none, 1 background colour, 2 skybox
+    bool instanced = false;   // [objects.instances]: offsets from gl_InstanceID
     std::string vertex_path, fragment_path;  // Custom only, resolved
     std::string preset_dir;                  // Custom only: a folder its includes may come from
 
-    std::vector<std::string> defines() const;  // "#define NUM_LIGHTS 2", ...
+    // "#define NUM_LIGHTS 2", ...; enums by the schema's names:
+    // "#define DEBUG_VIEW_UV 3" ... "#define DEBUG_VIEW DEBUG_VIEW_UV".
+    std::vector<std::string> defines() const;
     // Whether the program reads vertex tangents (attribute 3): normal mapping,
     // parallax, the tangents view; a custom program may.
     bool readsTangents() const {
@@ -57,10 +60,12 @@ struct BoundTextures {
     bool diffuse = false, normal = false, height = false, specular = false, skybox = false;
 };
 
-// The variant that draws `scene`'s triangles; custom shader paths are taken
+// The variant that draws `object`'s triangles in `scene` (its shading: the
+// scene's with the object's overrides); custom shader paths are taken
 // relative to `preset_dir`. Normal mapping and parallax need per-fragment
 // lighting: they are on for the Phong and custom models only.
-ProgramVariant variantFor(const Scene& scene, const std::string& preset_dir, const BoundTextures& bound = {});
+ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const std::string& preset_dir,
+                          const BoundTextures& bound = {});
 
 // An active uniform of a custom program that the renderer does not set: the
 // UI shows a widget for it. Range and default come from an annotation on its

@@ -5,7 +5,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "geometry/builtin_meshes.h"
 #include "io/mesh_source.h"
+#include "scene/preset.h"
 #include "io/model_loader.h"
 #include "render/offscreen_target.h"
 #include "render/transforms.h"
@@ -25,15 +27,26 @@ std::string attributedWarning(const std::string& warning, const std::string& pre
 }
 
 Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
-    : paths_(std::move(paths)), model_limits_(model_limits), programs_(paths_.shader_dir) {}
+    : paths_(std::move(paths)), model_limits_(model_limits), programs_(paths_.shader_dir) {
+    max_anisotropy_ = TextureSet().maxAnisotropy();
+}
 
 void Renderer::enableProgramTrials(double seconds) {
     trial_seconds_ = seconds;
     programs_.setTrial([this](const CachedProgram& p) { return trialDraw(p); });
 }
 
+const TextureSet* Renderer::textures(size_t object) const {
+    return object < objects_.size() ? objects_[object].textures.get() : nullptr;
+}
+
 std::optional<std::string> Renderer::trialDraw(const CachedProgram& program) {
-    if (!mesh_ || !trial_scene_) return std::nullopt;  // nothing to draw with yet
+    if (!trial_scene_) return std::nullopt;
+    // The first object with a mesh stands in for the scene: nothing to draw with yet otherwise.
+    size_t index = 0;
+    while (index < objects_.size() && (!objects_[index].mesh || index >= trial_scene_->objects.size())) ++index;
+    if (index == objects_.size()) return std::nullopt;
+    const ObjectGpu& og = objects_[index];
     GLint previous_fbo = 0, viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
     glGetIntegerv(GL_VIEWPORT, viewport);
@@ -43,14 +56,14 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    textures_.bind(trial_scene_->texture);
+    og.textures->bind(trial_scene_->objects[index].texture);
     skybox_.bind();
     glUseProgram(program.id());
-    setUniforms(program, *trial_scene_, FrameInput{64, 64, 0.0, 0});
-    mesh_->drawTriangles();
+    setUniforms(program, *trial_scene_, trial_scene_->objects[index], FrameInput{64, 64, 0.0, 0});
+    og.mesh->drawTriangles();
     glUseProgram(0);
     glBindVertexArray(0);
-    textures_.unbind();
+    og.textures->unbind();
     skybox_.unbind();
     // The fence is passed when the GPU (llvmpipe's threads) has finished the draw.
     GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
@@ -73,55 +86,105 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program) {
     return std::nullopt;
 }
 
+ProgramVariant Renderer::unlitVariant(const Scene& scene) const {
+    // Light markers and the selection outline: C = C_o, no fog, no debug view.
+    SceneObject plain;
+    Scene bare;
+    bare.lights = scene.lights;
+    ProgramVariant v = variantFor(bare, plain, "");
+    v.kind = ProgramKind::Unlit;
+    return v;
+}
+
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
     PrepareReport report;
     if (trial_seconds_ > 0.0) trial_scene_ = scene;
-    textures_.prepare(scene, preset_dir, paths_.assets_dir, report.asset_errors, report.warnings);
     skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
-    BoundTextures bound{textures_.slot(TextureRole::Diffuse) != nullptr, textures_.slot(TextureRole::Normal) != nullptr,
-                        textures_.slot(TextureRole::Height) != nullptr, textures_.slot(TextureRole::Specular) != nullptr,
-                        skybox_.ready()};
-    const ProgramVariant variant = variantFor(scene, preset_dir, bound);
-    if (scene.normal_map.enabled && !bound.normal)
-        report.warnings.push_back("warning: normal_map.enabled = true, but texture.normal is empty: no normal map to apply");
-    if (scene.parallax.mode != ParallaxMode::Off && !bound.height)
-        report.warnings.push_back("warning: parallax.mode = \"" + std::string(toString(scene.parallax.mode)) +
-                                  "\", but texture.height is empty: parallax needs a height map");
-    // What the scene asks for and has the maps for, but the shading model's variant leaves out.
-    if ((scene.normal_map.enabled && bound.normal && !variant.normal_mapping) ||
-        (scene.parallax.mode != ParallaxMode::Off && bound.height && variant.parallax == ParallaxMode::Off))
-        report.warnings.push_back(std::string("warning: normal mapping and parallax work per fragment; shading.model = \"") +
-                                  toString(scene.shading.model) + "\" lights per " +
-                                  (scene.shading.model == ShadingModel::Flat ? "triangle" : "vertex") +
-                                  " and ignores them (use \"phong\")");
+    objects_.resize(scene.objects.size());
+    std::map<std::string, std::string> failed_meshes;  // this call's load errors, once per mesh
+    std::set<std::string> asked;                       // variants whose errors are reported already
+    auto program = [&](const ProgramVariant& v) {
+        const bool first = asked.insert(v.key()).second;
+        return programs_.get(v, first ? &report.shader_errors : nullptr);
+    };
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& obj = scene.objects[i];
+        ObjectGpu& og = objects_[i];
+        const std::string prefix = objectKeyPrefix(scene, i);
+        if (!og.textures) og.textures = std::make_unique<TextureSet>();
+        og.textures->prepare(obj.texture, scene.debug.view, preset_dir, paths_.assets_dir, prefix, texture_cache_,
+                             report.asset_errors, report.warnings);
+        const TextureSet& ts = *og.textures;
+        BoundTextures bound{ts.slot(TextureRole::Diffuse) != nullptr, ts.slot(TextureRole::Normal) != nullptr,
+                            ts.slot(TextureRole::Height) != nullptr, ts.slot(TextureRole::Specular) != nullptr,
+                            skybox_.ready()};
+        const ProgramVariant variant = variantFor(scene, obj, preset_dir, bound);
+        const ShadingSettings shading = effectiveShading(scene, obj);
+        if (obj.normal_map.enabled && !bound.normal)
+            report.warnings.push_back("warning: " + prefix + "normal_map.enabled = true, but " + prefix +
+                                      "texture.normal is empty: no normal map to apply");
+        if (obj.parallax.mode != ParallaxMode::Off && !bound.height)
+            report.warnings.push_back("warning: " + prefix + "parallax.mode = \"" + toString(obj.parallax.mode) +
+                                      "\", but " + prefix + "texture.height is empty: parallax needs a height map");
+        // What the object asks for and has the maps for, but the shading model's variant leaves out.
+        if ((obj.normal_map.enabled && bound.normal && !variant.normal_mapping) ||
+            (obj.parallax.mode != ParallaxMode::Off && bound.height && variant.parallax == ParallaxMode::Off))
+            report.warnings.push_back("warning: " + prefix + "normal mapping and parallax work per fragment; shading.model = \"" +
+                                      toString(shading.model) + "\" lights per " +
+                                      (shading.model == ShadingModel::Flat ? "triangle" : "vertex") +
+                                      " and ignores them (use \"phong\")");
 
-    MeshKey key{scene.mesh.source, resolveMeshPath(scene.mesh.source, preset_dir, paths_.assets_dir),
-                isBuiltinMesh(scene.mesh.source) ? scene.mesh.resolution : 0, effectiveFit(scene.mesh),
-                variant.readsTangents()};
-    if (!mesh_key_ || !mesh_key_->serves(key)) {
-        try {
-            MeshData data = loadSceneMesh(scene.mesh, preset_dir, paths_.assets_dir, report.warnings, key.tangents,
-                                          model_limits_);
-            mesh_ = std::make_unique<GpuMesh>(data);
-            mesh_key_ = key;
-            mesh_path_ = key.resolved_path;
-        } catch (const AssetError& e) {
-            report.asset_errors.push_back({"mesh.source", e.what()});
+        const MeshSettings& m = obj.mesh;
+        const std::string path = resolveMeshPath(m.source, preset_dir, paths_.assets_dir);
+        const std::string key = m.source + "|" + path + "|" + std::to_string(isBuiltinMesh(m.source) ? m.resolution : 0) +
+                                "|" + (effectiveFit(m) ? "fit" : "") + "|" + toString(m.normals) + "|" +
+                                (m.weld ? "weld" : "");
+        const bool tangents = variant.readsTangents();
+        auto found = meshes_.find(key);
+        if (found != meshes_.end() && (found->second.tangents || !tangents)) {
+            og.mesh = found->second.mesh;
+            og.mesh_path = found->second.path;
+        } else if (auto failed = failed_meshes.find(key); failed != failed_meshes.end()) {
+            report.asset_errors.push_back({prefix + "mesh.source", failed->second});
+        } else {
+            try {
+                // With tangents when any object of this mesh reads them: one upload serves all.
+                const bool with_tangents = tangents || (found != meshes_.end() && found->second.tangents);
+                MeshData data = loadSceneMesh(m, preset_dir, paths_.assets_dir, report.warnings, with_tangents,
+                                              model_limits_);
+                MeshEntry entry{std::make_shared<GpuMesh>(data), with_tangents, path};
+                og.mesh = entry.mesh;
+                og.mesh_path = path;
+                meshes_[key] = std::move(entry);
+            } catch (const AssetError& e) {
+                failed_meshes[key] = e.what();
+                report.asset_errors.push_back({prefix + "mesh.source", e.what()});
+            }
+        }
+        if (program(variant)) og.variant = variant;
+        if (og.mesh && og.mesh->hasLinesOrPoints()) {
+            ProgramVariant unlit = variant;
+            unlit.kind = ProgramKind::Unlit;
+            program(unlit);
         }
     }
-    if (programs_.get(variant, &report.shader_errors)) variant_ = variant;
-    if (skybox_.ready()) programs_.get(skyboxVariant(), &report.shader_errors);
-    if (mesh_ && mesh_->hasLinesOrPoints()) {
-        ProgramVariant unlit = variant;
-        unlit.kind = ProgramKind::Unlit;
-        programs_.get(unlit, &report.shader_errors);
+    // What no object uses any more is freed; what several use stays once.
+    for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.mesh.use_count() == 1 ? meshes_.erase(it) : std::next(it);
+    texture_cache_.prune();
+    if (skybox_.ready()) program(skyboxVariant());
+    if (scene.debug.show_lights) {
+        if (!marker_mesh_) {
+            if (auto sphere = makeBuiltinMesh("sphere", 12)) marker_mesh_ = std::make_unique<GpuMesh>(*sphere);
+        }
+        program(unlitVariant(scene));
     }
     return report;
 }
 
-void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const FrameInput& frame) const {
+void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const SceneObject& object,
+                           const FrameInput& frame) const {
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
-    const glm::mat4 model = modelMatrix(scene.transform);
+    const glm::mat4 model = modelMatrix(object.transform);
     const glm::mat4 view = viewMatrix(scene.camera);
     const glm::mat4 projection = projectionMatrix(scene.camera, aspect);
     const glm::mat3 normal_matrix = normalMatrix(model);
@@ -135,19 +198,23 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Fra
     vec3("camera_position", scene.camera.position);
     f1("camera_near", scene.camera.near);
     f1("camera_far", scene.camera.far);
-    vec3("material_color", scene.material.color);
-    f1("material_ambient", scene.material.ambient);
-    f1("material_diffuse", scene.material.diffuse);
-    f1("material_specular", scene.material.specular);
-    f1("material_shininess", scene.material.shininess);
+    const MaterialSettings& mat = object.material;
+    vec3("material_color", mat.color);
+    f1("material_ambient", mat.ambient);
+    f1("material_diffuse", mat.diffuse);
+    f1("material_specular", mat.specular);
+    f1("material_shininess", mat.shininess);
     vec3("fog_color", scene.fog.color);
     f1("fog_distance", scene.fog.distance);
     f1("time", float(frame.time_seconds));
     glUniform2f(p.location("resolution"), float(frame.width), float(frame.height));
     f1("model_handedness", glm::determinant(glm::mat3(model)) < 0.0f ? -1.0f : 1.0f);
+    glUniform3i(p.location("instance_count"), object.instances.count[0], object.instances.count[1],
+                object.instances.count[2]);
+    vec3("instance_spacing", object.instances.spacing);
 
     // Textures: units as in render/texture_set.h.
-    const TextureSettings& ts = scene.texture;
+    const TextureSettings& ts = object.texture;
     glUniform2fv(p.location("uv_scale"), 1, ts.uv_scale.data());
     glUniform2fv(p.location("uv_offset"), 1, ts.uv_offset.data());
     glUniform1i(p.location("diffuse_map"), kUnitDiffuse);
@@ -156,9 +223,9 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Fra
     glUniform1i(p.location("specular_map"), kUnitSpecular);
     glUniform1i(p.location("environment_map"), kUnitEnvironment);
     glUniform1i(p.location("mip_level_map"), kUnitMipLevels);
-    f1("normal_strength", scene.normal_map.strength);
-    f1("parallax_height_scale", scene.parallax.height_scale);
-    glUniform1i(p.location("parallax_steps"), scene.parallax.steps);
+    f1("normal_strength", object.normal_map.strength);
+    f1("parallax_height_scale", object.parallax.height_scale);
+    glUniform1i(p.location("parallax_steps"), object.parallax.steps);
     vec3("environment_color", scene.background.color);
     vec3("background_color", scene.background.color);
     f1("environment_reflect", scene.environment.reflect);
@@ -199,18 +266,80 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Fra
     }
 }
 
+namespace {
+GLenum glDepthFunction(DepthFunc f) {
+    switch (f) {
+        case DepthFunc::Less: return GL_LESS;
+        case DepthFunc::LEqual: return GL_LEQUAL;
+        case DepthFunc::Greater: return GL_GREATER;
+        case DepthFunc::GEqual: return GL_GEQUAL;
+        case DepthFunc::Equal: return GL_EQUAL;
+        case DepthFunc::NotEqual: return GL_NOTEQUAL;
+        case DepthFunc::Always: return GL_ALWAYS;
+        case DepthFunc::Never: return GL_NEVER;
+    }
+    return GL_LESS;
+}
+
+// The z-buffer and face culling as the object's (effective) settings say.
+void applyRasterState(const ShadingSettings& shading, const DepthSettings& depth) {
+    if (depth.test) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(glDepthFunction(depth.func));
+    } else {
+        glDisable(GL_DEPTH_TEST);  // (GL also stops depth writes then: the draw order decides)
+    }
+    glDepthMask(depth.write ? GL_TRUE : GL_FALSE);
+    if (shading.cull_backfaces) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+    glPolygonMode(GL_FRONT_AND_BACK, shading.wireframe ? GL_LINE : GL_FILL);
+}
+
+void restoreRasterState() {
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_DEPTH_TEST);
+    glUseProgram(0);
+    glBindVertexArray(0);
+}
+}  // namespace
+
+void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame, const CachedProgram& program) {
+    const SceneObject& obj = scene.objects[i];
+    ObjectGpu& og = objects_[i];
+    const int copies = obj.instances.total();
+    applyRasterState(effectiveShading(scene, obj), effectiveDepth(scene, obj));
+    og.textures->bind(obj.texture);
+    glUseProgram(program.id());
+    setUniforms(program, scene, obj, frame);
+    og.mesh->drawTriangles(copies);
+    if (og.mesh->hasLinesOrPoints()) {
+        ProgramVariant unlit = *og.variant;
+        unlit.kind = ProgramKind::Unlit;
+        if (const CachedProgram* u = programs_.get(unlit)) {
+            glUseProgram(u->id());
+            setUniforms(*u, scene, obj, frame);
+            glPointSize(4.0f);
+            og.mesh->drawLines(copies);
+            og.mesh->drawPoints(copies);
+        }
+    }
+}
+
 void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     glViewport(0, 0, frame.width, frame.height);
     const Vec3& bg = scene.background.color;
     glClearColor(bg[0], bg[1], bg[2], 1.0f);
     glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!mesh_ || !variant_) return;
 
-    // The last good variant: after a failed rebuild the scene may ask for a
-    // program that does not exist, and we keep drawing with the old one.
-    const CachedProgram* program = programs_.get(variant_.value());
-    if (!program) return;
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
     if (skybox_.ready()) {
         if (const CachedProgram* sky = programs_.get(skyboxVariant())) {
@@ -220,85 +349,193 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
             skybox_.draw(*sky, viewMatrix(scene.camera), projectionMatrix(cam, aspect));
         }
     }
-    textures_.bind(scene.texture);
     skybox_.bind();  // environment reflection reads it too
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    if (scene.shading.cull_backfaces) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-        glFrontFace(GL_CCW);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
-    glPolygonMode(GL_FRONT_AND_BACK, scene.shading.wireframe ? GL_LINE : GL_FILL);
-    glUseProgram(program->id());
-    setUniforms(*program, scene, frame);
-    mesh_->drawTriangles();
-
-    if (mesh_->hasLinesOrPoints()) {
-        ProgramVariant unlit = *variant_;
-        unlit.kind = ProgramKind::Unlit;
-        if (const CachedProgram* u = programs_.get(unlit)) {
-            glUseProgram(u->id());
-            setUniforms(*u, scene, frame);
-            glPointSize(4.0f);
-            mesh_->drawLines();
-            mesh_->drawPoints();
+    for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
+        const ObjectGpu& og = objects_[i];
+        if (!scene.objects[i].visible || !og.mesh || !og.variant) continue;
+        // The last good variant: after a failed rebuild the object may ask for a
+        // program that does not exist, and we keep drawing with the old one.
+        if (const CachedProgram* program = programs_.get(*og.variant)) {
+            drawObject(scene, i, frame, *program);
+            og.textures->unbind();
         }
     }
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glUseProgram(0);
-    glBindVertexArray(0);
-    textures_.unbind();
+    restoreRasterState();
     skybox_.unbind();
+    if (scene.debug.show_lights) drawLightMarkers(scene, frame, nullptr);
+    if (frame.selected_object >= 0 && size_t(frame.selected_object) < scene.objects.size())
+        drawOutline(scene, size_t(frame.selected_object), frame);
+    restoreRasterState();
+}
+
+void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program) {
+    const CachedProgram* unlit = id_program ? id_program : programs_.get(unlitVariant(scene));
+    if (!marker_mesh_ || !unlit) return;
+    applyRasterState(ShadingSettings{}, DepthSettings{});
+    glUseProgram(unlit->id());
+    for (size_t l = 0; l < scene.lights.size(); ++l) {
+        const Light& light = scene.lights[l];
+        // A sphere whose radius grows with its distance from the eye: about the same size on screen.
+        const Vec3& c = scene.camera.position;
+        const float d = std::sqrt((light.position[0] - c[0]) * (light.position[0] - c[0]) +
+                                  (light.position[1] - c[1]) * (light.position[1] - c[1]) +
+                                  (light.position[2] - c[2]) * (light.position[2] - c[2]));
+        SceneObject marker;
+        marker.transform.translate = light.position;
+        const float r = std::max(0.02f * d, 1e-4f);
+        marker.transform.scale = {r, r, r};
+        // Its colour, brought into [0, 1] by its largest channel; a disabled light is dark grey.
+        const float peak = std::max({light.color[0], light.color[1], light.color[2], 1.0f});
+        marker.material.color = light.enabled ? Vec3{light.color[0] / peak, light.color[1] / peak, light.color[2] / peak}
+                                              : Vec3{0.25f, 0.25f, 0.25f};
+        setUniforms(*unlit, scene, marker, frame);
+        if (id_program) glUniform1ui(unlit->location("pick_id"), GLuint(0x10000 + l + 1));
+        marker_mesh_->drawTriangles();
+    }
+}
+
+void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame) {
+    const ObjectGpu& og = objects_[i];
+    const CachedProgram* unlit = programs_.get(unlitVariant(scene));
+    if (!og.mesh || !unlit || !scene.objects[i].visible) {
+        if (!unlit) programs_.get(unlitVariant(scene));
+        return;
+    }
+    // The selection: the object's edges in orange over it, on top of what hides it.
+    SceneObject shown = scene.objects[i];
+    shown.material.color = {1.0f, 0.55f, 0.1f};
+    shown.material.use_vertex_color = false;
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glUseProgram(unlit->id());
+    setUniforms(*unlit, scene, shown, frame);
+    og.mesh->drawTriangles(shown.instances.total());
+}
+
+PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {
+    PickResult result;
+    if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return result;
+    // An R32UI colour buffer and a depth buffer the size of the frame; only the clicked pixel is drawn (scissor).
+    gl::Framebuffer fbo = gl::makeFramebuffer("pick");
+    gl::Renderbuffer ids = gl::makeRenderbuffer("pick ids"), depth = gl::makeRenderbuffer("pick depth");
+    glBindRenderbuffer(GL_RENDERBUFFER, ids.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_R32UI, frame.width, frame.height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, frame.width, frame.height);
+    GLint previous_fbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ids.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+    glViewport(0, 0, frame.width, frame.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, 1, 1);
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearBufferuiv(GL_COLOR, 0, zero);
+    glDepthMask(GL_TRUE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
+        const SceneObject& obj = scene.objects[i];
+        const ObjectGpu& og = objects_[i];
+        if (!obj.visible || !og.mesh) continue;
+        ProgramVariant v;
+        v.kind = ProgramKind::Id;
+        v.num_lights = 0;
+        v.instanced = obj.instances.total() > 1;
+        const CachedProgram* p = programs_.get(v);
+        if (!p) continue;
+        ShadingSettings shading = effectiveShading(scene, obj);
+        shading.wireframe = false;  // a click on a wireframe object's inside still picks it
+        applyRasterState(shading, effectiveDepth(scene, obj));
+        glUseProgram(p->id());
+        setUniforms(*p, scene, obj, frame);
+        glUniform1ui(p->location("pick_id"), GLuint(i + 1));
+        og.mesh->drawTriangles(obj.instances.total());
+    }
+    if (scene.debug.show_lights) {
+        ProgramVariant v;
+        v.kind = ProgramKind::Id;
+        v.num_lights = 0;
+        if (const CachedProgram* p = programs_.get(v)) drawLightMarkers(scene, frame, p);
+    }
+    restoreRasterState();
+    GLuint id = 0;
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(x, y, 1, 1, GL_RED_INTEGER, GL_UNSIGNED_INT, &id);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
+    if (id > 0x10000) result.light = int(id - 0x10001);
+    else if (id > 0) result.object = int(id - 1);
+    return result;
 }
 
 bool Renderer::reloadChanged(const std::set<std::string>& files) {
     bool any = programs_.rebuildUsing(files) > 0;
-    any |= textures_.reloadChanged(files);
+    for (const ObjectGpu& og : objects_)
+        if (og.textures)
+            for (const std::string& f : og.textures->files()) any |= files.count(f) > 0;
+    texture_cache_.forget(files);
     any |= skybox_.reloadChanged(files);
-    if (!mesh_path_.empty() && files.count(mesh_path_)) {
-        mesh_key_.reset();
-        any = true;
+    for (auto it = meshes_.begin(); it != meshes_.end();) {
+        if (!it->second.path.empty() && files.count(it->second.path)) {
+            it = meshes_.erase(it);
+            any = true;
+        } else {
+            ++it;
+        }
     }
     return any;
 }
 
 void Renderer::reloadAll() {
     programs_.rebuildAll();
-    textures_.reloadAll();
+    texture_cache_.forgetAll();
     skybox_.reloadAll();
-    mesh_key_.reset();
+    meshes_.clear();
 }
 
 std::set<std::string> Renderer::watchedFiles() const {
     std::set<std::string> files = programs_.files();
-    for (const std::string& f : textures_.files()) files.insert(f);
+    for (const ObjectGpu& og : objects_) {
+        if (og.textures)
+            for (const std::string& f : og.textures->files()) files.insert(f);
+        if (!og.mesh_path.empty()) files.insert(og.mesh_path);
+    }
     for (const std::string& f : skybox_.files()) files.insert(f);
-    if (!mesh_path_.empty()) files.insert(mesh_path_);
     return files;
 }
 
 bool Renderer::animated() {
-    if (!variant_) return false;
-    const CachedProgram* p = programs_.get(*variant_);
-    return p && p->location("time") >= 0;
+    for (const ObjectGpu& og : objects_) {
+        if (!og.variant) continue;
+        const CachedProgram* p = programs_.get(*og.variant);
+        if (p && p->location("time") >= 0) return true;
+    }
+    return false;
 }
 
 std::vector<CustomUniform> Renderer::customUniforms() {
-    if (!variant_ || variant_->kind != ProgramKind::Custom) return {};
-    const CachedProgram* p = programs_.get(*variant_);
-    return p ? p->custom_uniforms : std::vector<CustomUniform>{};
+    std::vector<CustomUniform> out;
+    std::set<std::string> seen;
+    for (const ObjectGpu& og : objects_) {
+        if (!og.variant || og.variant->kind != ProgramKind::Custom) continue;
+        if (const CachedProgram* p = programs_.get(*og.variant))
+            for (const CustomUniform& u : p->custom_uniforms)
+                if (seen.insert(u.name).second) out.push_back(u);
+    }
+    return out;
 }
 
-RenderStats Renderer::stats() const {
+RenderStats Renderer::stats(size_t object) const {
     RenderStats s;
-    if (mesh_) {
-        s.triangles = mesh_->triangleCount();
-        s.vertices = mesh_->vertexCount();
+    if (object >= objects_.size()) return s;
+    const ObjectGpu& og = objects_[object];
+    if (og.mesh) {
+        s.triangles = og.mesh->triangleCount();
+        s.vertices = og.mesh->vertexCount();
     }
-    if (variant_) s.program = variant_->name();
+    if (og.variant) s.program = og.variant->name();
     return s;
 }
 

@@ -6,6 +6,7 @@
 // size are inputs (FrameInput); nothing here reads a clock, GLFW or ImGui.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -34,6 +35,7 @@ struct FrameInput {
     int height = 1;
     double time_seconds = 0.0;
     uint64_t frame_index = 0;
+    int selected_object = -1;  // outlined (the window's selection); -1 none
 };
 
 // What prepare() found wrong or worth saying. On any error, the previous
@@ -52,35 +54,49 @@ struct PrepareReport {
 std::string attributedWarning(const std::string& warning, const std::string& preset_path);
 
 struct RenderStats {
-    size_t triangles = 0;
+    size_t triangles = 0;  // of one copy of the object's mesh
     size_t vertices = 0;
+    int instances = 1;
     std::string program;  // the variant in use
+};
+
+// What a click hit: an object or a light marker, or nothing (-1).
+struct PickResult {
+    int object = -1;
+    int light = -1;
 };
 
 class Renderer {
 public:
     explicit Renderer(ResourcePaths paths, ModelImportLimits model_limits = {});
 
-    // `preset_dir` anchors relative mesh paths.
+    // `preset_dir` anchors relative mesh paths. Every object's mesh and
+    // textures are loaded once per distinct file and options, and shared.
     PrepareReport prepare(const Scene& scene, const std::string& preset_dir);
 
-    // Draws with the last good mesh and program; clears to the background when
-    // there are none yet.
+    // Draws the visible objects in scene order with their last good mesh and
+    // program; clears to the background when there are none.
     void draw(const Scene& scene, const FrameInput& frame);
 
-    RenderStats stats() const;
+    // The object (or light marker) drawn at pixel (x, y), counted from the
+    // bottom-left: an ID buffer of the frame, read at that one pixel.
+    PickResult pick(const Scene& scene, const FrameInput& frame, int x, int y);
+
+    RenderStats stats(size_t object = 0) const;
+    size_t meshesLoaded() const { return meshes_.size(); }
+    size_t texturesLoaded() const { return texture_cache_.size(); }
 
     // Live reload: rebuild the programs that read any of `files`, and reload
-    // the mesh if it is one of them; the next prepare() reconciles. Returns
-    // whether anything was affected.
+    // the meshes and textures read from them (every object using one); the
+    // next prepare() reconciles. Returns whether anything was affected.
     bool reloadChanged(const std::set<std::string>& files);
     void reloadAll();
-    // Every file the current programs and mesh came from (or looked for).
+    // Every file the current programs, meshes and textures came from (or looked for).
     std::set<std::string> watchedFiles() const;
     // The custom program's own uniforms, for the UI; empty for built-in models.
     std::vector<CustomUniform> customUniforms();
     uint64_t programBuilds() const { return programs_.builds(); }
-    // Whether the picture changes with time alone: the program in use reads `time`.
+    // Whether the picture changes with time alone: a program in use reads `time`.
     bool animated();
     // The window's watchdog: from now on every newly built program first draws
     // the current mesh into a 64x64 target, and a fence is waited on for at
@@ -89,33 +105,43 @@ public:
     // says what this can and cannot stop on llvmpipe and on a GPU driver.
     void enableProgramTrials(double seconds);
 
-    // The loaded textures, for the UI's previews and the driver's limits.
-    const TextureSet& textures() const { return textures_; }
+    // An object's loaded textures, for the UI's previews; null when there is no such object.
+    const TextureSet* textures(size_t object) const;
+    // The driver's GL_MAX_TEXTURE_MAX_ANISOTROPY.
+    float maxAnisotropy() const { return max_anisotropy_; }
 
 private:
-    struct MeshKey {
-        std::string source, resolved_path;
-        int resolution;
-        bool fit;
-        bool tangents;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
-        // The same mesh, with tangents if `wanted` needs them (a mesh with tangents serves a scene without).
-        bool serves(const MeshKey& wanted) const {
-            return source == wanted.source && resolved_path == wanted.resolved_path &&
-                   resolution == wanted.resolution && fit == wanted.fit && (tangents || !wanted.tangents);
-        }
+    // A mesh as loaded for one combination of [mesh] keys, shared by the objects that ask for it.
+    struct MeshEntry {
+        std::shared_ptr<GpuMesh> mesh;
+        bool tangents = false;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
+        std::string path;       // the model file, "" for built-ins
     };
-    void setUniforms(const CachedProgram& program, const Scene& scene, const FrameInput& frame) const;
+    // The GPU side of one object.
+    struct ObjectGpu {
+        std::shared_ptr<GpuMesh> mesh;  // the last good one
+        std::string mesh_path;
+        std::unique_ptr<TextureSet> textures;
+        std::optional<ProgramVariant> variant;  // last good one
+    };
+    void setUniforms(const CachedProgram& program, const Scene& scene, const SceneObject& object,
+                     const FrameInput& frame) const;
+    // Draws one object's triangles (and its lines and points) with its state.
+    void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program);
+    void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
+    void drawOutline(const Scene& scene, size_t index, const FrameInput& frame);
     std::optional<std::string> trialDraw(const CachedProgram& program);
+    ProgramVariant unlitVariant(const Scene& scene) const;
 
     ResourcePaths paths_;
     ModelImportLimits model_limits_;
     ProgramCache programs_;
-    TextureSet textures_;
+    TextureCache texture_cache_;
     Skybox skybox_;
-    std::unique_ptr<GpuMesh> mesh_;
-    std::optional<MeshKey> mesh_key_;
-    std::optional<ProgramVariant> variant_;  // last good one
-    std::string mesh_path_;                  // the model file of the mesh, "" for built-ins
+    std::map<std::string, MeshEntry> meshes_;  // by source | path | resolution | fit | normals | weld
+    std::vector<ObjectGpu> objects_;           // one per scene object, in order
+    std::unique_ptr<GpuMesh> marker_mesh_;     // the light markers' sphere
+    float max_anisotropy_ = 1.0f;
     double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
     std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
     std::unique_ptr<OffscreenTarget> trial_target_;

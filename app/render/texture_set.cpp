@@ -88,55 +88,71 @@ TextureSet::TextureSet() : sampler_(gl::makeSampler("scene textures")) {
     max_anisotropy_ = std::max(max_anisotropy_, 1.0f);
 }
 
-void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, const std::string& assets_dir,
+void TextureCache::forget(const std::set<std::string>& files) {
+    for (auto it = entries_.begin(); it != entries_.end();)
+        it = !it->second->watch.empty() && files.count(it->second->watch) ? entries_.erase(it) : std::next(it);
+}
+
+void TextureCache::prune() {
+    for (auto it = entries_.begin(); it != entries_.end();) it = it->second.use_count() == 1 ? entries_.erase(it) : std::next(it);
+}
+
+void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir,
+                         const std::string& assets_dir, const std::string& key_prefix, TextureCache& cache,
                          std::vector<AssetProblem>& errors, std::vector<std::string>& warnings) {
-    const TextureSettings& ts = scene.texture;
     for (int i = 0; i < kSlots; ++i) {
         Slot& slot = slots_[size_t(i)];
         const std::string& source = slotSource(ts, i);
         const TextureRole role = TextureRole(i);
         std::string path = source.empty() || isBuiltinTexture(source) ? "" : resolveAssetPath(source, preset_dir, assets_dir);
-        std::string key = source.empty() ? "" : source + "|" + path + "|" + (ts.mipmaps ? "1" : "0");
-        if (key != slot.key) {
-            slot.key = key;
-            slot.gpu = GpuTexture{};
-            ++generation_;
-            if (!source.empty()) {
-                Image img;
-                std::string error;
-                try {
-                    if (auto builtin = makeProceduralTexture(source, role)) {
-                        img = std::move(*builtin);
-                    } else if (path.empty()) {
-                        error = source +
-                                " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
-                                (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
-                    } else {
-                        img = loadImageFile(path);
-                    }
-                } catch (const AssetError& e) {
-                    error = e.what();
-                }
-                if (!error.empty()) img = makeMissingTexture();
-                slot.gpu = uploadTexture2D(img, ts.mipmaps, slotKey(i));
-                // A missing file is watched where the preset's folder would hold it: creating it loads it.
-                if (path.empty() && !isBuiltinTexture(source)) {
-                    std::filesystem::path p(source);
-                    slot.gpu.watch = (p.is_absolute() ? p : std::filesystem::path(preset_dir) / p).lexically_normal().string();
-                } else {
-                    slot.gpu.watch = path;
-                }
-                slot.gpu.error = error;
-            }
+        // A built-in's image depends on the slot (bricks: colour, normal or height).
+        std::string key = source.empty() ? ""
+                                         : source + "|" + path + "|" + (ts.mipmaps ? "1" : "0") +
+                                               (isBuiltinTexture(source) ? "|" + std::to_string(i) : "");
+        if (key.empty()) {
+            if (slot.gpu) ++generation_;
+            slot = Slot{};
+            continue;
         }
-        if (!slot.gpu.error.empty()) errors.push_back({slotKey(i), slot.gpu.error});
+        auto gpu = cache.get(key, [&] {
+            Image img;
+            std::string error;
+            try {
+                if (auto builtin = makeProceduralTexture(source, role)) {
+                    img = std::move(*builtin);
+                } else if (path.empty()) {
+                    error = source +
+                            " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
+                            (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
+                } else {
+                    img = loadImageFile(path);
+                }
+            } catch (const AssetError& e) {
+                error = e.what();
+            }
+            if (!error.empty()) img = makeMissingTexture();
+            GpuTexture t = uploadTexture2D(img, ts.mipmaps, slotKey(i));
+            // A missing file is watched where the preset's folder would hold it: creating it loads it.
+            if (path.empty() && !isBuiltinTexture(source)) {
+                std::filesystem::path p(source);
+                t.watch = (p.is_absolute() ? p : std::filesystem::path(preset_dir) / p).lexically_normal().string();
+            } else {
+                t.watch = path;
+            }
+            t.error = error;
+            return t;
+        });
+        if (gpu != slot.gpu) ++generation_;
+        slot.key = key;
+        slot.gpu = gpu;
+        if (!gpu->error.empty()) errors.push_back({key_prefix + slotKey(i), gpu->error});
     }
 
     // The "mip_levels" view samples a texture of the diffuse texture's size whose every level is one colour.
     const GpuTexture* d = slot(TextureRole::Diffuse);
     const int w = d ? d->width : 256, h = d ? d->height : 256;
     std::string key = std::to_string(w) + "x" + std::to_string(h) + (ts.mipmaps ? "m" : "");
-    if (scene.debug.view == DebugView::MipLevels && key != mip_levels_key_) {
+    if (view == DebugView::MipLevels && key != mip_levels_key_) {
         mip_levels_key_ = key;
         mip_levels_ = GpuTexture{};
         mip_levels_.texture = gl::makeTexture2D("mip level colours");
@@ -151,12 +167,12 @@ void TextureSet::prepare(const Scene& scene, const std::string& preset_dir, cons
     }
 
     const bool any = std::any_of(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.key.empty(); });
-    if ((any || scene.debug.view == DebugView::MipLevels) && usesMipmaps(ts.min_filter) && !ts.mipmaps)
-        warnings.push_back(std::string("warning: texture.min_filter = \"") + toString(ts.min_filter) +
+    if ((any || view == DebugView::MipLevels) && usesMipmaps(ts.min_filter) && !ts.mipmaps)
+        warnings.push_back("warning: " + key_prefix + "texture.min_filter = \"" + toString(ts.min_filter) +
                            "\" reads mip levels, but texture.mipmaps = false builds none: only level 0 exists, "
                            "so it samples level 0 alone");
     if (ts.anisotropy > max_anisotropy_)
-        warnings.push_back("warning: texture.anisotropy = " + std::to_string(int(ts.anisotropy)) +
+        warnings.push_back("warning: " + key_prefix + "texture.anisotropy = " + std::to_string(int(ts.anisotropy)) +
                            " exceeds this driver's maximum; using " + std::to_string(int(max_anisotropy_)));
 }
 
@@ -175,7 +191,7 @@ void TextureSet::bind(const TextureSettings& t) const {
     for (int i = 0; i < kSlots; ++i) {
         if (slots_[size_t(i)].key.empty()) continue;
         glActiveTexture(GLenum(GL_TEXTURE0 + i));
-        glBindTexture(GL_TEXTURE_2D, slots_[size_t(i)].gpu.texture.id());
+        glBindTexture(GL_TEXTURE_2D, slots_[size_t(i)].gpu->texture.id());
         glBindSampler(GLuint(i), s);
     }
     if (mip_levels_.texture) {
@@ -198,28 +214,14 @@ void TextureSet::unbind() const {
 
 const GpuTexture* TextureSet::slot(TextureRole role) const {
     const Slot& s = slots_[size_t(role)];
-    return s.key.empty() ? nullptr : &s.gpu;
+    return s.key.empty() ? nullptr : s.gpu.get();
 }
 
 std::set<std::string> TextureSet::files() const {
     std::set<std::string> out;
     for (const Slot& s : slots_)
-        if (!s.gpu.watch.empty()) out.insert(s.gpu.watch);
+        if (s.gpu && !s.gpu->watch.empty()) out.insert(s.gpu->watch);
     return out;
-}
-
-bool TextureSet::reloadChanged(const std::set<std::string>& files) {
-    bool any = false;
-    for (Slot& s : slots_)
-        if (!s.gpu.watch.empty() && files.count(s.gpu.watch)) {
-            s.key.clear();
-            any = true;
-        }
-    return any;
-}
-
-void TextureSet::reloadAll() {
-    for (Slot& s : slots_) s.key.clear();
 }
 
 }  // namespace sp

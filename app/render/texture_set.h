@@ -10,6 +10,8 @@
 #pragma once
 
 #include <array>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,15 +41,44 @@ struct GpuTexture {
     std::string error;         // why the stand-in is shown
 };
 
+// The textures of every object, by what they were made from: objects naming
+// the same file (or built-in) with the same `mipmaps` share one GPU texture.
+class TextureCache {
+public:
+    // The texture for `key` (source | resolved path | mipmaps), made by `make` when absent.
+    template <class Make>
+    std::shared_ptr<const GpuTexture> get(const std::string& key, Make&& make) {
+        auto& slot = entries_[key];
+        if (!slot) {
+            slot = std::make_shared<GpuTexture>(make());
+            ++generation_;
+        }
+        return slot;
+    }
+    // Forgets the textures read from `files` (live reload); the next get() reloads them.
+    void forget(const std::set<std::string>& files);
+    void forgetAll() { entries_.clear(); }
+    // Drops textures no object uses any more.
+    void prune();
+    uint64_t generation() const { return generation_; }
+    size_t size() const { return entries_.size(); }
+
+private:
+    std::map<std::string, std::shared_ptr<GpuTexture>> entries_;
+    uint64_t generation_ = 0;
+};
+
+// One object's texture slots and its sampler state.
 class TextureSet {
 public:
     static constexpr int kSlots = 4;  // TextureRole order: diffuse, normal, height, specular
 
     TextureSet();
 
-    // Loads what changed; appends load errors (by texture.* key) and warnings.
-    void prepare(const Scene& scene, const std::string& preset_dir, const std::string& assets_dir,
-                 std::vector<AssetProblem>& errors, std::vector<std::string>& warnings);
+    // Loads what changed; appends load errors (by `key_prefix` + texture.* key) and warnings.
+    void prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir, const std::string& assets_dir,
+                 const std::string& key_prefix, TextureCache& cache, std::vector<AssetProblem>& errors,
+                 std::vector<std::string>& warnings);
 
     // Binds the slots in use and the "mip_levels" texture to their units,
     // with the sampler state of scene.texture; unbind() restores units 0..5.
@@ -56,21 +87,19 @@ public:
 
     // The texture of a slot; null when the slot is "" (none).
     const GpuTexture* slot(TextureRole role) const;
-    // Counts uploads of slot textures: a UI showing them compares it to know
-    // when to copy previews again (a new texture may reuse an old GL name).
+    // Counts slot changes: a UI showing them compares it to know when to
+    // copy previews again (a new texture may reuse an old GL name).
     uint64_t generation() const { return generation_; }
     // The driver's GL_MAX_TEXTURE_MAX_ANISOTROPY, 1 when unsupported.
     float maxAnisotropy() const { return max_anisotropy_; }
 
-    // Live reload: the files the slots read, and forgetting those that changed.
+    // Live reload: the files the slots read (TextureCache::forget reloads them).
     std::set<std::string> files() const;
-    bool reloadChanged(const std::set<std::string>& files);
-    void reloadAll();
 
 private:
     struct Slot {
         std::string key;  // source | resolved path | mipmaps; empty = not loaded
-        GpuTexture gpu;
+        std::shared_ptr<const GpuTexture> gpu;
     };
     std::array<Slot, kSlots> slots_;
     GpuTexture mip_levels_;  // one colour per level, the size of the diffuse texture

@@ -1,5 +1,6 @@
 #include "scene/preset.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
+#include "scene/schema.h"
 
 namespace sp {
 
@@ -90,23 +92,9 @@ std::string formatNumber(double v) {
     return ss.str();
 }
 
-// A closed or open interval that a number must lie in.
-struct Range {
-    double lo, hi;
-    bool lo_open = false, hi_open = false;
+using Range = schema::NumberRange;
 
-    bool contains(double v) const {
-        return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-    }
-    std::string text() const {
-        return std::string(lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
-               (hi_open ? ")" : "]");
-    }
-};
-
-constexpr double kHuge = 1e6;  // bound on coordinates: beyond it a scene is surely a typo
-const Range kUnit{0.0, 1.0};
-const Range kCoordinate{-kHuge, kHuge};
+constexpr double kHuge = 1e6;  // bound on uniform values, as on coordinates
 
 // Reads one TOML table into struct fields, remembering which keys it used so
 // that whatever is left over is reported as unknown.
@@ -199,21 +187,34 @@ public:
         }
     }
 
-    template <typename E, size_t N>
-    void readEnum(std::string_view key, E& out, const std::pair<const char*, E> (&names)[N]) {
+    template <size_t N>
+    void readInts(std::string_view key, std::array<int, N>& out, const Range& range) {
         auto n = get(key);
         if (!n) return;
-        auto s = n->as_string();
-        std::string choices;
-        for (size_t i = 0; i < N; ++i) choices += std::string(i ? ", \"" : "\"") + names[i].first + "\"";
-        if (!s) fail(n, key, "expected one of " + choices + ", got " + typeName(n->type()));
-        for (auto& [name, value] : names) {
-            if (s->get() == name) {
-                out = value;
-                return;
-            }
+        auto a = n->as_array();
+        if (!a || a->size() != N)
+            fail(n, key, "expected an array of " + std::to_string(N) + " integers, got " +
+                             (a ? "an array of " + std::to_string(a->size()) : typeName(n->type())));
+        for (size_t i = 0; i < N; ++i) {
+            const toml::node* e = a->get(i);
+            const toml::node* where = ctx_.override_of.count(n) ? n : e;
+            auto iv = e->as_integer();
+            if (!iv) fail(where, key, "element " + std::to_string(i) + ": expected an integer, got " + typeName(e->type()));
+            if (!range.contains(double(iv->get())))
+                fail(where, key, "element " + std::to_string(i) + " must be in " + range.text() + ", got " +
+                                     std::to_string(iv->get()));
+            out[i] = int(iv->get());
         }
-        fail(n, key, "expected one of " + choices + ", got \"" + s->get() + "\"");
+    }
+
+    // One of the enum's names; its value, or nothing when the key is absent.
+    std::optional<int> readEnum(std::string_view key, const schema::EnumSpec& e) {
+        auto n = get(key);
+        if (!n) return std::nullopt;
+        auto s = n->as_string();
+        if (!s) fail(n, key, "expected one of " + e.choices() + ", got " + typeName(n->type()));
+        if (auto v = e.valueOf(s->get())) return v;
+        fail(n, key, "expected one of " + e.choices() + ", got \"" + s->get() + "\"");
     }
 
     // A sub-table, or null when absent; a non-table is an error.
@@ -249,102 +250,75 @@ private:
     std::set<std::string> used_;
 };
 
-const std::pair<const char*, Projection> kProjections[] = {
-    {"perspective", Projection::Perspective}, {"orthographic", Projection::Orthographic}};
-const std::pair<const char*, ShadingModel> kShadingModels[] = {
-    {"flat", ShadingModel::Flat}, {"gouraud", ShadingModel::Gouraud}, {"phong", ShadingModel::Phong},
-    {"custom", ShadingModel::Custom}};
-const std::pair<const char*, DebugView> kDebugViews[] = {{"shaded", DebugView::Shaded},
-                                                         {"normals", DebugView::Normals},
-                                                         {"depth", DebugView::Depth},
-                                                         {"uv", DebugView::Uv},
-                                                         {"mip_levels", DebugView::MipLevels},
-                                                         {"tangents", DebugView::Tangents}};
-const std::pair<const char*, TextureFilter> kMagFilters[] = {{"nearest", TextureFilter::Nearest},
-                                                             {"linear", TextureFilter::Linear}};
-const std::pair<const char*, TextureFilter> kMinFilters[] = {
-    {"nearest", TextureFilter::Nearest},
-    {"linear", TextureFilter::Linear},
-    {"nearest_mipmap_nearest", TextureFilter::NearestMipmapNearest},
-    {"linear_mipmap_nearest", TextureFilter::LinearMipmapNearest},
-    {"nearest_mipmap_linear", TextureFilter::NearestMipmapLinear},
-    {"linear_mipmap_linear", TextureFilter::LinearMipmapLinear}};
-const std::pair<const char*, WrapMode> kWrapModes[] = {{"repeat", WrapMode::Repeat},
-                                                       {"mirrored_repeat", WrapMode::MirroredRepeat},
-                                                       {"clamp_to_edge", WrapMode::ClampToEdge},
-                                                       {"clamp_to_border", WrapMode::ClampToBorder}};
-const std::pair<const char*, ParallaxMode> kParallaxModes[] = {{"off", ParallaxMode::Off},
-                                                               {"offset", ParallaxMode::Offset},
-                                                               {"steep", ParallaxMode::Steep},
-                                                               {"occlusion", ParallaxMode::Occlusion}};
+using schema::KeySpec;
+using schema::KeyType;
+using schema::SectionSpec;
 
-float length3(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
-void readCamera(TableReader& r, CameraSettings& c) {
-    r.readEnum("projection", c.projection, kProjections);
-    r.read("position", c.position, kCoordinate);
-    r.read("target", c.target, kCoordinate);
-    r.read("up", c.up, kCoordinate);
-    r.read("fov_y", c.fov_y, Range{0.0, 180.0, true, true});
-    r.read("near", c.near, Range{0.0, kHuge, true, false});
-    r.read("far", c.far, Range{0.0, kHuge, true, false});
-    r.read("ortho_height", c.ortho_height, Range{0.0, kHuge, true, false});
-    r.finish();
-    if (c.far <= c.near)
-        r.fail(r.get("far"), "far", "must be greater than near (" + formatNumber(c.near) + ")");
-    Vec3 d{c.target[0] - c.position[0], c.target[1] - c.position[1], c.target[2] - c.position[2]};
-    if (length3(d) < 1e-6f) r.fail(r.get("target"), "target", "must differ from camera.position");
-    Vec3 cr{d[1] * c.up[2] - d[2] * c.up[1], d[2] * c.up[0] - d[0] * c.up[2],
-            d[0] * c.up[1] - d[1] * c.up[0]};
-    if (length3(cr) < 1e-6f * length3(d) * std::max(length3(c.up), 1e-30f) || length3(c.up) == 0.0f)
-        r.fail(r.get("up"), "up", "must not be zero or parallel to the view direction");
-}
-
-void readMesh(TableReader& r, MeshSettings& m) {
-    r.read("source", m.source);
-    if (m.source.empty()) r.fail(r.get("source"), "source", "must name a built-in or a model file");
-    r.read("resolution", m.resolution, Range{3, 1024});
-    if (r.get("fit")) {
-        r.read("fit", m.fit);
-        m.fit_given = true;
+// Reads one key of a section, declared by `k`, into the section struct at `out`.
+void readKey(TableReader& r, const KeySpec& k, void* out) {
+    switch (k.type) {
+        case KeyType::Bool: r.read(k.name, k.at<bool>(out)); break;
+        case KeyType::Int: r.read(k.name, k.at<int>(out), k.range); break;
+        case KeyType::Float: r.read(k.name, k.at<float>(out), k.range); break;
+        case KeyType::String: r.read(k.name, k.at<std::string>(out)); break;
+        case KeyType::Vec2: r.read(k.name, k.at<Vec2>(out), k.range); break;
+        case KeyType::Vec3: r.read(k.name, k.at<Vec3>(out), k.range); break;
+        case KeyType::Vec4:
+            // RGB or RGBA where the schema allows it; RGB is opaque.
+            if (auto n = r.get(k.name); k.rgb_or_rgba && n && n->as_array() && n->as_array()->size() == 3) {
+                Vec3 rgb{};
+                r.read(k.name, rgb, k.range);
+                k.at<Vec4>(out) = {rgb[0], rgb[1], rgb[2], 1.0f};
+            } else {
+                r.read(k.name, k.at<Vec4>(out), k.range);
+            }
+            break;
+        case KeyType::IVec3: r.readInts(k.name, k.at<IVec3>(out), k.range); break;
+        case KeyType::Enum:
+            if (auto v = r.readEnum(k.name, *k.enums)) k.setEnumValue(out, *v);
+            break;
     }
-    r.finish();
 }
 
-void readTransform(TableReader& r, TransformSettings& t) {
-    r.read("translate", t.translate, kCoordinate);
-    r.read("rotate", t.rotate, Range{-36000.0, 36000.0});
-    r.read("scale", t.scale, kCoordinate);
-    for (int i = 0; i < 3; ++i)
-        if (std::fabs(t.scale[i]) < 1e-6f)
-            r.fail(r.get("scale"), "scale", "element " + std::to_string(i) +
-                                                " must not be zero (the mesh would be flattened)");
-    r.finish();
+// Reads the keys of `spec` that the table holds; returns the names read.
+std::vector<std::string> readKeys(TableReader& r, const SectionSpec& spec, void* out, bool overridable_only = false) {
+    std::vector<std::string> given;
+    for (const KeySpec& k : spec.keys) {
+        if (overridable_only && !k.object_override) continue;
+        if (!r.get(k.name)) continue;
+        readKey(r, k, out);
+        k.setGiven(out);
+        given.push_back(k.name);
+    }
+    return given;
 }
 
-void readMaterial(TableReader& r, MaterialSettings& m) {
-    r.read("color", m.color, kUnit);
-    r.read("ambient", m.ambient, kUnit);
-    r.read("diffuse", m.diffuse, kUnit);
-    r.read("specular", m.specular, kUnit);
-    r.read("shininess", m.shininess, Range{0.0, 10000.0, true, false});
-    r.read("use_vertex_color", m.use_vertex_color);
+// A whole table of one section: its keys, nothing else, and its cross-key rules.
+void readSection(const Context& ctx, const toml::table& t, const std::string& prefix, const SectionSpec& spec, void* out) {
+    TableReader r(ctx, t, prefix);
+    readKeys(r, spec, out);
     r.finish();
+    if (auto p = spec.validate(out)) r.fail(r.get(p->key), p->key, p->message);
 }
 
-void readShading(TableReader& r, ShadingSettings& s) {
-    r.readEnum("model", s.model, kShadingModels);
-    r.read("toon_levels", s.toon_levels, Range{0, 256});
-    if (s.toon_levels == 1)
-        r.fail(r.get("toon_levels"), "toon_levels", "must be 0 (off) or at least 2, got 1");
-    r.read("cull_backfaces", s.cull_backfaces);
-    r.read("wireframe", s.wireframe);
-    r.read("vertex", s.vertex);
-    r.read("fragment", s.fragment);
-    if (s.model == ShadingModel::Custom && (s.vertex.empty() || s.fragment.empty()))
-        r.fail(r.get(s.vertex.empty() ? "vertex" : "fragment"), s.vertex.empty() ? "vertex" : "fragment",
-               "shading.model = \"custom\" needs shading.vertex and shading.fragment (shader files, relative to the preset)");
+// [objects.shading] and [objects.depth]: some keys of a scene-wide section.
+// The rules are checked on the object's effective settings (scene + override).
+template <class Settings>
+void readOverride(const Context& ctx, const toml::table& t, const std::string& prefix, const SectionSpec& spec,
+                  const Settings& scene_value, ObjectOverride<Settings>& out) {
+    TableReader r(ctx, t, prefix);
+    out.keys = readKeys(r, spec, &out.values, true);
+    std::sort(out.keys.begin(), out.keys.end());
+    std::string allowed;
+    for (const KeySpec& k : spec.keys)
+        if (k.object_override) allowed += (allowed.empty() ? "" : ", ") + k.name;
+    for (const KeySpec& k : spec.keys)
+        if (!k.object_override && r.get(k.name))
+            r.fail(r.get(k.name), k.name, "is scene-wide: set it in [" + spec.name + "] (per object: " + allowed + ")");
     r.finish();
+    Settings effective = scene_value;
+    for (const std::string& key : out.keys) spec.find(key)->copy(&out.values, &effective);
+    if (auto p = spec.validate(&effective)) r.fail(r.get(p->key), p->key, p->message);
 }
 
 // [uniforms]: name = number, bool, or an array of 2 to 4 numbers.
@@ -372,110 +346,36 @@ void readUniforms(TableReader& r, const toml::table& t, std::map<std::string, Un
     r.finish();
 }
 
-void readLight(TableReader& r, Light& l) {
-    r.read("position", l.position, kCoordinate);
-    r.read("color", l.color, Range{0.0, 16.0});
-    r.read("attenuation_distance", l.attenuation_distance, Range{0.0, kHuge});
-    r.read("enabled", l.enabled);
+bool isIndex(std::string_view s) {
+    return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+// One [[objects]] element.
+void readObject(const Context& ctx, const toml::table& t, const std::string& prefix, const Scene& scene,
+                SceneObject& o) {
+    const schema::Schema& S = schema::presetSchema();
+    TableReader r(ctx, t, prefix);
+    readKeys(r, S.object, &o);
+    if (isIndex(o.name)) r.fail(r.get("name"), "name", "must not be a number (objects.N addresses by index)");
+    if (o.name.find('.') != std::string::npos || o.name.find('=') != std::string::npos)
+        r.fail(r.get("name"), "name", "must not contain '.' or '=' (it is part of --set objects.NAME.key paths)");
+    for (const schema::ObjectTable& ot : S.object_tables)
+        if (auto sub = r.table(ot.spec->name)) readSection(ctx, *sub, r.path(ot.spec->name), *ot.spec, ot.in(o));
+    if (auto sub = r.table("instances")) readSection(ctx, *sub, r.path("instances"), S.instances, &o.instances);
+    if (auto sub = r.table("shading")) readOverride(ctx, *sub, r.path("shading"), S.shading, scene.shading, o.shading);
+    if (auto sub = r.table("depth")) readOverride(ctx, *sub, r.path("depth"), S.depth, scene.depth, o.depth);
     r.finish();
 }
 
-void readFog(TableReader& r, FogSettings& f) {
-    r.read("enabled", f.enabled);
-    r.read("color", f.color, kUnit);
-    r.read("distance", f.distance, Range{0.0, kHuge, true, false});
-    r.finish();
-}
-
-void readTexture(TableReader& r, TextureSettings& t) {
-    r.read("diffuse", t.diffuse);
-    r.read("normal", t.normal);
-    r.read("height", t.height);
-    r.read("specular", t.specular);
-    r.readEnum("mag_filter", t.mag_filter, kMagFilters);
-    r.readEnum("min_filter", t.min_filter, kMinFilters);
-    r.read("mipmaps", t.mipmaps);
-    r.read("lod_bias", t.lod_bias, Range{-16.0, 16.0});
-    r.read("min_lod", t.min_lod, Range{-1000.0, 1000.0});
-    r.read("max_lod", t.max_lod, Range{-1000.0, 1000.0});
-    if (t.max_lod < t.min_lod)
-        r.fail(r.get("max_lod"), "max_lod", "must not be below min_lod (" + formatNumber(t.min_lod) + ")");
-    // Drivers offer at most 16; the renderer clamps to this one's maximum and says so.
-    r.read("anisotropy", t.anisotropy, Range{1.0, 16.0});
-    r.readEnum("wrap_s", t.wrap_s, kWrapModes);
-    r.readEnum("wrap_t", t.wrap_t, kWrapModes);
-    // RGB or RGBA; RGB is opaque.
-    if (auto n = r.get("border_color"); n && n->as_array() && n->as_array()->size() == 3) {
-        Vec3 rgb{};
-        r.read("border_color", rgb, kUnit);
-        t.border_color = {rgb[0], rgb[1], rgb[2], 1.0f};
-    } else {
-        r.read("border_color", t.border_color, kUnit);
-    }
-    r.read("uv_scale", t.uv_scale, Range{-1e4, 1e4});
-    r.read("uv_offset", t.uv_offset, Range{-1e4, 1e4});
-    r.finish();
-}
-
-void readParallax(TableReader& r, ParallaxSettings& p) {
-    r.readEnum("mode", p.mode, kParallaxModes);
-    r.read("steps", p.steps, Range{1, 256});
-    r.read("height_scale", p.height_scale, Range{0.0, 1.0});
-    r.finish();
-}
-
-void readOutput(TableReader& r, OutputSettings& o) {
-    r.read("width", o.width, Range{1, 16384});
-    r.read("height", o.height, Range{1, 16384});
-    r.read("msaa", o.msaa, Range{0, 16});
-    if (o.msaa != 0 && o.msaa != 2 && o.msaa != 4 && o.msaa != 8 && o.msaa != 16)
-        r.fail(r.get("msaa"), "msaa",
-               "must be 0 (off), 2, 4, 8 or 16 samples, got " + std::to_string(o.msaa));
-    r.finish();
-}
+int lineOf(const toml::node* n) { return n ? int(n->source().begin.line) : 0; }
 
 Scene readScene(const Context& ctx, const toml::table& root) {
+    const schema::Schema& S = schema::presetSchema();
     Scene scene;
     TableReader r(ctx, root, "");
-    r.read("title", scene.title);
-    r.read("description", scene.description);
-
-    auto section = [&](std::string_view key, auto&& fn) {
-        if (auto t = r.table(key)) {
-            TableReader sub(ctx, *t, std::string(key));
-            fn(sub);
-        }
-    };
-    section("camera", [&](TableReader& s) { readCamera(s, scene.camera); });
-    section("mesh", [&](TableReader& s) { readMesh(s, scene.mesh); });
-    section("transform", [&](TableReader& s) { readTransform(s, scene.transform); });
-    section("material", [&](TableReader& s) { readMaterial(s, scene.material); });
-    section("shading", [&](TableReader& s) { readShading(s, scene.shading); });
-    section("fog", [&](TableReader& s) { readFog(s, scene.fog); });
-    section("background", [&](TableReader& s) {
-        s.read("color", scene.background.color, kUnit);
-        s.finish();
-    });
-    section("output", [&](TableReader& s) { readOutput(s, scene.output); });
-    section("debug", [&](TableReader& s) {
-        s.readEnum("view", scene.debug.view, kDebugViews);
-        s.finish();
-    });
-    section("texture", [&](TableReader& s) { readTexture(s, scene.texture); });
-    section("normal_map", [&](TableReader& s) {
-        s.read("enabled", scene.normal_map.enabled);
-        s.read("strength", scene.normal_map.strength, Range{0.0, 10.0});
-        s.finish();
-    });
-    section("parallax", [&](TableReader& s) { readParallax(s, scene.parallax); });
-    section("skybox", [&](TableReader& s) {
-        s.read("source", scene.skybox.source);
-        s.finish();
-    });
-    section("environment", [&](TableReader& s) {
-        s.read("reflect", scene.environment.reflect, kUnit);
-        s.finish();
-    });
+    readKeys(r, S.top, &scene);
+    for (const schema::SceneTable& st : S.scene_tables)
+        if (auto t = r.table(st.spec->name)) readSection(ctx, *t, st.spec->name, *st.spec, st.in(scene));
     if (auto t = r.table("uniforms")) {
         TableReader sub(ctx, *t, "uniforms");
         readUniforms(sub, *t, scene.uniforms);
@@ -494,10 +394,54 @@ Scene readScene(const Context& ctx, const toml::table& root) {
             auto t = e->as_table();
             if (!t) ctx.fail(e, key, "expected a table, got " + typeName(e->type()));
             Light light;
-            TableReader lr(ctx, *t, key);
-            readLight(lr, light);
+            readSection(ctx, *t, key, S.light, &light);
             scene.lights.push_back(light);
         }
+    }
+
+    // The object tables at the top level: one object, as before [[objects]] existed.
+    const toml::node* objects = r.get("objects");
+    for (const schema::ObjectTable& ot : S.object_tables) {
+        const toml::node* top = root.get(ot.spec->name);
+        if (top && objects && !ctx.override_of.count(top) && !ctx.override_of.count(objects))
+            r.fail(top, ot.spec->name,
+                   "a top-level [" + ot.spec->name + "] cannot be mixed with [[objects]] (line " +
+                       std::to_string(lineOf(objects->as_array() && !objects->as_array()->empty()
+                                                 ? objects->as_array()->get(0)
+                                                 : objects)) +
+                       "): move its keys into an object's [objects." + ot.spec->name + "]");
+        if (top && objects)
+            r.fail(top, ot.spec->name,
+                   "a top-level " + ot.spec->name + " cannot be mixed with [[objects]]: address an object's, e.g. objects.0." +
+                       ot.spec->name);
+    }
+    if (objects) {
+        auto arr = objects->as_array();
+        if (!arr) r.fail(objects, "objects", "expected an array of tables ([[objects]]), got " + typeName(objects->type()));
+        if (arr->size() > size_t(kMaxObjects))
+            r.fail(objects, "objects",
+                   "at most " + std::to_string(kMaxObjects) + " objects, got " + std::to_string(arr->size()));
+        scene.objects.clear();
+        std::map<std::string, size_t> names;
+        for (size_t i = 0; i < arr->size(); ++i) {
+            const toml::node* e = arr->get(i);
+            std::string key = "objects." + std::to_string(i);
+            auto t = e->as_table();
+            if (!t) ctx.fail(e, key, "expected a table, got " + typeName(e->type()));
+            SceneObject o;
+            readObject(ctx, *t, key, scene, o);
+            if (!o.name.empty()) {
+                auto [it, fresh] = names.emplace(o.name, i);
+                if (!fresh)
+                    ctx.fail(t->get("name"), key + ".name",
+                             "\"" + o.name + "\" is already the name of objects." + std::to_string(it->second));
+            }
+            scene.objects.push_back(std::move(o));
+        }
+    } else {
+        SceneObject& o = scene.objects.front();
+        for (const schema::ObjectTable& ot : S.object_tables)
+            if (auto t = r.table(ot.spec->name)) readSection(ctx, *t, ot.spec->name, *ot.spec, ot.in(o));
     }
     r.finish();
     return scene;
@@ -506,16 +450,50 @@ Scene readScene(const Context& ctx, const toml::table& root) {
 // ---------------------------------------------------------------------------
 // --set: a dotted path into the TOML tree, created where it is missing.
 
-bool isIndex(std::string_view s) {
-    return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
-}
-
 void remember(Context& ctx, const toml::node* n, const std::string& key) {
     ctx.override_of[n] = key;
     if (auto t = n->as_table())
         for (auto&& [k, v] : *t) remember(ctx, &v, key);
     if (auto a = n->as_array())
         for (auto& v : *a) remember(ctx, &v, key);
+}
+
+// `objects.NAME.x` becomes `objects.INDEX.x`; `mesh.x` on a preset with
+// [[objects]] becomes `objects.0.mesh.x` when there is one object, and is an
+// error that says how to address one when there are several.
+void resolveObjectAddress(const toml::table& root, const std::string& key, std::vector<std::string>& parts) {
+    auto failSet = [&](const std::string& msg) { throw PresetError("", 0, 0, key, msg, true); };
+    const toml::node* node = root.get("objects");
+    const toml::array* objects = node ? node->as_array() : nullptr;
+    auto nameOf = [&](size_t i) -> std::string {
+        const toml::table* t = objects->get(i) ? objects->get(i)->as_table() : nullptr;
+        const toml::node* n = t ? t->get("name") : nullptr;
+        return n && n->as_string() ? n->as_string()->get() : std::string();
+    };
+    if (parts[0] == "objects" && parts.size() > 1 && !isIndex(parts[1])) {
+        std::string known;
+        for (size_t i = 0; objects && i < objects->size(); ++i) {
+            std::string n = nameOf(i);
+            if (n == parts[1]) {
+                parts[1] = std::to_string(i);
+                return;
+            }
+            known += (known.empty() ? "" : ", ") + (n.empty() ? std::to_string(i) : "\"" + n + "\"");
+        }
+        failSet("no object is named \"" + parts[1] + "\"" +
+                (known.empty() ? std::string(" (the preset has no [[objects]])") : " (the objects: " + known + ")"));
+    }
+    bool object_table = false;
+    for (const schema::ObjectTable& ot : schema::presetSchema().object_tables) object_table |= ot.spec->name == parts[0];
+    if (!object_table || !objects) return;
+    if (objects->size() == 1) {
+        parts.insert(parts.begin(), {"objects", "0"});
+        return;
+    }
+    std::string rest = key;
+    std::string example = objects->size() > 0 && !nameOf(0).empty() ? nameOf(0) : "NAME";
+    failSet("the scene has " + std::to_string(objects->size()) + " objects: address one, e.g. objects.0." + rest +
+            " or objects." + example + "." + rest);
 }
 
 void applyOverride(Context& ctx, toml::table& root, const Override& ov) {
@@ -542,6 +520,7 @@ void applyOverride(Context& ctx, toml::table& root, const Override& ov) {
         failSet("expected a dotted key such as shading.model");
     for (auto& p : parts)
         if (p.empty()) failSet("empty part in the key path");
+    resolveObjectAddress(root, ov.key, parts);
 
     toml::node* cur = &root;
     for (size_t i = 0; i < parts.size(); ++i) {
@@ -599,6 +578,8 @@ Override parseOverride(const std::string& text) {
 std::string describeKeyProblem(const PresetLocations& where, const std::string& preset_path, const std::string& key,
                                const std::string& message) {
     auto it = where.find(key);
+    // A one-object preset written with [[objects]] says "objects.0.mesh.source" where messages say "mesh.source".
+    if (it == where.end()) it = where.find("objects.0." + key);
     if (it != where.end() && it->second.from_override) return "--set " + key + ": " + message;
     if (it != where.end() && it->second.line > 0)
         return preset_path + ":" + std::to_string(it->second.line) + ":" + std::to_string(it->second.column) + ": " +
@@ -663,76 +644,70 @@ toml::array toArray(const std::array<float, N>& v) {
 }
 }  // namespace
 
+namespace {
+toml::table writeKeys(const schema::SectionSpec& spec, const void* section, const std::vector<std::string>* only = nullptr) {
+    toml::table t;
+    for (const schema::KeySpec& k : spec.keys) {
+        if (only && std::find(only->begin(), only->end(), k.name) == only->end()) continue;
+        if (!k.given(section)) continue;
+        switch (k.type) {
+            case schema::KeyType::Bool: t.insert(k.name, k.at<bool>(section)); break;
+            case schema::KeyType::Int: t.insert(k.name, k.at<int>(section)); break;
+            case schema::KeyType::Float: t.insert(k.name, num(k.at<float>(section))); break;
+            case schema::KeyType::String:
+                if (!(k.omit_empty && k.at<std::string>(section).empty())) t.insert(k.name, k.at<std::string>(section));
+                break;
+            case schema::KeyType::Vec2: t.insert(k.name, toArray(k.at<Vec2>(section))); break;
+            case schema::KeyType::Vec3: t.insert(k.name, toArray(k.at<Vec3>(section))); break;
+            case schema::KeyType::Vec4: t.insert(k.name, toArray(k.at<Vec4>(section))); break;
+            case schema::KeyType::IVec3: {
+                toml::array a;
+                for (int x : k.at<IVec3>(section)) a.push_back(x);
+                t.insert(k.name, std::move(a));
+                break;
+            }
+            case schema::KeyType::Enum: t.insert(k.name, std::string(k.enums->nameOf(k.enumValue(section)))); break;
+        }
+    }
+    return t;
+}
+}  // namespace
+
+bool savesAsTopLevelObject(const Scene& scene) {
+    if (scene.objects.size() != 1) return false;
+    const SceneObject& o = scene.objects.front();
+    return o.name.empty() && o.visible && o.instances == InstanceSettings{} && o.shading.keys.empty() &&
+           o.depth.keys.empty();
+}
+
+std::string objectKeyPrefix(const Scene& scene, size_t index) {
+    return savesAsTopLevelObject(scene) ? std::string() : "objects." + std::to_string(index) + ".";
+}
+
 std::string savePresetToString(const Scene& s) {
-    toml::table root;
-    root.insert("title", s.title);
-    root.insert("description", s.description);
-    root.insert("camera", toml::table{{"projection", toString(s.camera.projection)},
-                                      {"position", toArray(s.camera.position)},
-                                      {"target", toArray(s.camera.target)},
-                                      {"up", toArray(s.camera.up)},
-                                      {"fov_y", num(s.camera.fov_y)},
-                                      {"near", num(s.camera.near)},
-                                      {"far", num(s.camera.far)},
-                                      {"ortho_height", num(s.camera.ortho_height)}});
-    toml::table mesh{{"source", s.mesh.source}, {"resolution", s.mesh.resolution}};
-    if (s.mesh.fit_given) mesh.insert("fit", s.mesh.fit);
-    root.insert("mesh", std::move(mesh));
-    root.insert("transform", toml::table{{"translate", toArray(s.transform.translate)},
-                                         {"rotate", toArray(s.transform.rotate)},
-                                         {"scale", toArray(s.transform.scale)}});
-    root.insert("material", toml::table{{"color", toArray(s.material.color)},
-                                        {"ambient", num(s.material.ambient)},
-                                        {"diffuse", num(s.material.diffuse)},
-                                        {"specular", num(s.material.specular)},
-                                        {"shininess", num(s.material.shininess)},
-                                        {"use_vertex_color", s.material.use_vertex_color}});
-    toml::table shading{{"model", toString(s.shading.model)},
-                        {"toon_levels", s.shading.toon_levels},
-                        {"cull_backfaces", s.shading.cull_backfaces},
-                        {"wireframe", s.shading.wireframe}};
-    if (!s.shading.vertex.empty()) shading.insert("vertex", s.shading.vertex);
-    if (!s.shading.fragment.empty()) shading.insert("fragment", s.shading.fragment);
-    root.insert("shading", std::move(shading));
+    const schema::Schema& S = schema::presetSchema();
+    toml::table root = writeKeys(S.top, &s);
+    for (const schema::SceneTable& st : S.scene_tables) root.insert(st.spec->name, writeKeys(*st.spec, st.in_const(s)));
     toml::array lights;
-    for (const Light& l : s.lights)
-        lights.push_back(toml::table{{"position", toArray(l.position)},
-                                     {"color", toArray(l.color)},
-                                     {"attenuation_distance", num(l.attenuation_distance)},
-                                     {"enabled", l.enabled}});
+    for (const Light& l : s.lights) lights.push_back(writeKeys(S.light, &l));
     root.insert("lights", std::move(lights));
-    root.insert("fog", toml::table{{"enabled", s.fog.enabled},
-                                   {"color", toArray(s.fog.color)},
-                                   {"distance", num(s.fog.distance)}});
-    root.insert("background", toml::table{{"color", toArray(s.background.color)}});
-    root.insert("output", toml::table{{"width", s.output.width},
-                                      {"height", s.output.height},
-                                      {"msaa", s.output.msaa}});
-    root.insert("debug", toml::table{{"view", toString(s.debug.view)}});
-    const TextureSettings& t = s.texture;
-    root.insert("texture", toml::table{{"diffuse", t.diffuse},
-                                       {"normal", t.normal},
-                                       {"height", t.height},
-                                       {"specular", t.specular},
-                                       {"mag_filter", toString(t.mag_filter)},
-                                       {"min_filter", toString(t.min_filter)},
-                                       {"mipmaps", t.mipmaps},
-                                       {"lod_bias", num(t.lod_bias)},
-                                       {"min_lod", num(t.min_lod)},
-                                       {"max_lod", num(t.max_lod)},
-                                       {"anisotropy", num(t.anisotropy)},
-                                       {"wrap_s", toString(t.wrap_s)},
-                                       {"wrap_t", toString(t.wrap_t)},
-                                       {"border_color", toArray(t.border_color)},
-                                       {"uv_scale", toArray(t.uv_scale)},
-                                       {"uv_offset", toArray(t.uv_offset)}});
-    root.insert("normal_map", toml::table{{"enabled", s.normal_map.enabled},
-                                          {"strength", num(s.normal_map.strength)}});
-    root.insert("parallax", toml::table{{"mode", toString(s.parallax.mode)},
-                                        {"steps", s.parallax.steps},
-                                        {"height_scale", num(s.parallax.height_scale)}});
-    root.insert("skybox", toml::table{{"source", s.skybox.source}});
-    root.insert("environment", toml::table{{"reflect", num(s.environment.reflect)}});
+    if (savesAsTopLevelObject(s)) {
+        // One object: today's form, the object's tables at the top level.
+        for (const schema::ObjectTable& ot : S.object_tables)
+            root.insert(ot.spec->name, writeKeys(*ot.spec, ot.in_const(s.objects.front())));
+    } else {
+        toml::array objects;
+        for (const SceneObject& o : s.objects) {
+            toml::table t = writeKeys(S.object, &o);
+            if (o.name.empty()) t.erase("name");
+            for (const schema::ObjectTable& ot : S.object_tables) t.insert(ot.spec->name, writeKeys(*ot.spec, ot.in_const(o)));
+            if (o.instances != InstanceSettings{}) t.insert("instances", writeKeys(S.instances, &o.instances));
+            if (!o.shading.keys.empty()) t.insert("shading", writeKeys(S.shading, &o.shading.values, &o.shading.keys));
+            if (!o.depth.keys.empty()) t.insert("depth", writeKeys(S.depth, &o.depth.values, &o.depth.keys));
+            objects.push_back(std::move(t));
+        }
+        root.insert("objects", std::move(objects));
+    }
     if (!s.uniforms.empty()) {
         toml::table uniforms;
         for (const auto& [name, u] : s.uniforms) {

@@ -61,6 +61,14 @@ Scene loadPresetFromString(const std::string& toml_text, const std::string& file
 Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides = {},
                      PresetLocations* locations = nullptr);
 
+// Whether the scene is one object that saves in the form of a preset without
+// [[objects]] (its tables at the top level): no name, visible, no instances,
+// no overrides.
+bool savesAsTopLevelObject(const Scene& scene);
+// The key path of object `index`'s keys in messages: "" for a scene saved
+// without [[objects]] ("mesh.source"), else "objects.INDEX." .
+std::string objectKeyPrefix(const Scene& scene, size_t index);
+
 // Writes every key of the scene as a preset that loads back to the same scene.
 std::string savePresetToString(const Scene& scene);
 

@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include "scene/schema.h"
+
 namespace sp {
 
 bool isBuiltinMesh(const std::string& source) {
@@ -14,32 +16,6 @@ bool effectiveFit(const MeshSettings& mesh) {
     return mesh.fit_given ? mesh.fit : !isBuiltinMesh(mesh.source);
 }
 
-const char* toString(Projection p) {
-    return p == Projection::Perspective ? "perspective" : "orthographic";
-}
-
-const char* toString(ShadingModel m) {
-    switch (m) {
-        case ShadingModel::Flat: return "flat";
-        case ShadingModel::Gouraud: return "gouraud";
-        case ShadingModel::Phong: return "phong";
-        case ShadingModel::Custom: return "custom";
-    }
-    return "phong";
-}
-
-const char* toString(DebugView v) {
-    switch (v) {
-        case DebugView::Shaded: return "shaded";
-        case DebugView::Normals: return "normals";
-        case DebugView::Depth: return "depth";
-        case DebugView::Uv: return "uv";
-        case DebugView::MipLevels: return "mip_levels";
-        case DebugView::Tangents: return "tangents";
-    }
-    return "shaded";
-}
-
 bool isBuiltinTexture(const std::string& source) {
     return source == "checker" || source == "uv_grid" || source == "bricks" || source == "noise";
 }
@@ -48,36 +24,38 @@ bool usesMipmaps(TextureFilter f) {
     return f != TextureFilter::Nearest && f != TextureFilter::Linear;
 }
 
-const char* toString(TextureFilter f) {
-    switch (f) {
-        case TextureFilter::Nearest: return "nearest";
-        case TextureFilter::Linear: return "linear";
-        case TextureFilter::NearestMipmapNearest: return "nearest_mipmap_nearest";
-        case TextureFilter::LinearMipmapNearest: return "linear_mipmap_nearest";
-        case TextureFilter::NearestMipmapLinear: return "nearest_mipmap_linear";
-        case TextureFilter::LinearMipmapLinear: return "linear_mipmap_linear";
-    }
-    return "linear";
+namespace {
+// The scene's value with the keys the object overrides, by the schema's declarations.
+template <class Settings>
+Settings withOverride(const Settings& scene_value, const ObjectOverride<Settings>& o, const schema::SectionSpec& spec) {
+    Settings out = scene_value;
+    for (const std::string& key : o.keys)
+        if (const schema::KeySpec* k = spec.find(key)) k->copy(&o.values, &out);
+    return out;
+}
+}  // namespace
+
+ShadingSettings effectiveShading(const Scene& scene, const SceneObject& object) {
+    return object.shading.keys.empty() ? scene.shading
+                                       : withOverride(scene.shading, object.shading, schema::presetSchema().shading);
 }
 
-const char* toString(WrapMode w) {
-    switch (w) {
-        case WrapMode::Repeat: return "repeat";
-        case WrapMode::MirroredRepeat: return "mirrored_repeat";
-        case WrapMode::ClampToEdge: return "clamp_to_edge";
-        case WrapMode::ClampToBorder: return "clamp_to_border";
-    }
-    return "repeat";
+DepthSettings effectiveDepth(const Scene& scene, const SceneObject& object) {
+    return object.depth.keys.empty() ? scene.depth : withOverride(scene.depth, object.depth, schema::presetSchema().depth);
 }
 
-const char* toString(ParallaxMode m) {
-    switch (m) {
-        case ParallaxMode::Off: return "off";
-        case ParallaxMode::Offset: return "offset";
-        case ParallaxMode::Steep: return "steep";
-        case ParallaxMode::Occlusion: return "occlusion";
-    }
-    return "off";
+std::string objectLabel(const SceneObject& object, size_t index) {
+    return object.name.empty() ? "objects." + std::to_string(index) : object.name;
 }
+
+// Names used in presets, the UI and messages: the schema's.
+const char* toString(Projection p) { return schema::presetSchema().projections.nameOf(int(p)); }
+const char* toString(ShadingModel m) { return schema::presetSchema().shading_models.nameOf(int(m)); }
+const char* toString(DebugView v) { return schema::presetSchema().debug_views.nameOf(int(v)); }
+const char* toString(TextureFilter f) { return schema::presetSchema().min_filters.nameOf(int(f)); }
+const char* toString(WrapMode w) { return schema::presetSchema().wrap_modes.nameOf(int(w)); }
+const char* toString(ParallaxMode m) { return schema::presetSchema().parallax_modes.nameOf(int(m)); }
+const char* toString(DepthFunc f) { return schema::presetSchema().depth_funcs.nameOf(int(f)); }
+const char* toString(MeshNormals n) { return schema::presetSchema().mesh_normals.nameOf(int(n)); }
 
 }  // namespace sp

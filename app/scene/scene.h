@@ -16,15 +16,25 @@ using Vec2 = std::array<float, 2>;
 using Vec3 = std::array<float, 3>;
 using Vec4 = std::array<float, 4>;
 
-enum class Projection { Perspective, Orthographic };
-enum class ShadingModel { Flat, Gouraud, Phong, Custom };
-enum class DebugView { Shaded, Normals, Depth, Uv, MipLevels, Tangents };
+// Every enum's preset names, UI labels and GLSL #defines come from its
+// declaration in scene/schema.cpp (one place); the underlying type is int so
+// that the schema can read and write any of them.
+enum class Projection : int { Perspective, Orthographic };
+enum class ShadingModel : int { Flat, Gouraud, Phong, Custom };
+enum class DebugView : int { Shaded, Normals, Depth, Uv, MipLevels, Tangents, DepthBuffer };
 // The GL filter and wrap names, in the order of the preset's strings.
-enum class TextureFilter {
+enum class TextureFilter : int {
     Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear
 };
-enum class WrapMode { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
-enum class ParallaxMode { Off, Offset, Steep, Occlusion };
+enum class WrapMode : int { Repeat, MirroredRepeat, ClampToEdge, ClampToBorder };
+enum class ParallaxMode : int { Off, Offset, Steep, Occlusion };
+// glDepthFunc: the fragment passes when `z_fragment FUNC z_buffer`.
+enum class DepthFunc : int { Less, LEqual, Greater, GEqual, Equal, NotEqual, Always, Never };
+// Where vertex normals come from: the file (a built-in's analytic normals; a
+// file without normals gets "smooth"), n_i = sum n_t / |sum n_t| over the
+// triangles using vertex index i, or one normal per triangle.
+enum class MeshNormals : int { File, Smooth, Flat };
+using IVec3 = std::array<int, 3>;
 
 struct CameraSettings {
     Projection projection = Projection::Perspective;
@@ -35,6 +45,8 @@ struct CameraSettings {
     float near = 0.1f;
     float far = 100.0f;
     float ortho_height = 4.0f;   // world height visible in orthographic mode
+
+    bool operator==(const CameraSettings&) const = default;
 };
 
 struct MeshSettings {
@@ -42,12 +54,17 @@ struct MeshSettings {
     int resolution = 64;            // grid size of the parametric built-ins
     bool fit = false;               // centre and scale into the unit sphere
     bool fit_given = false;         // whether the preset said `fit` (else: true for files, false for built-ins)
+    MeshNormals normals = MeshNormals::File;
+    bool weld = false;              // merge vertices of equal position before normals are computed
+
+    bool operator==(const MeshSettings&) const = default;
 };
 
 struct TransformSettings {
     Vec3 translate{0.0f, 0.0f, 0.0f};
     Vec3 rotate{0.0f, 0.0f, 0.0f};  // XYZ Euler angles, degrees
     Vec3 scale{1.0f, 1.0f, 1.0f};
+    bool operator==(const TransformSettings&) const = default;
 };
 
 struct MaterialSettings {
@@ -57,6 +74,7 @@ struct MaterialSettings {
     float specular = 0.5f;          // alpha_s
     float shininess = 64.0f;        // s_exp
     bool use_vertex_color = false;  // C_o from the mesh's vertex colours
+    bool operator==(const MaterialSettings&) const = default;
 };
 
 struct ShadingSettings {
@@ -66,6 +84,7 @@ struct ShadingSettings {
     int toon_levels = 0;            // 0 = off, else N >= 2: C = floor(C N) / N
     bool cull_backfaces = true;
     bool wireframe = false;
+    bool operator==(const ShadingSettings&) const = default;
 };
 
 struct Light {
@@ -73,6 +92,7 @@ struct Light {
     Vec3 color{1.0f, 1.0f, 1.0f};     // C_l
     float attenuation_distance = 0.0f; // d_att; 0 = no attenuation
     bool enabled = true;
+    bool operator==(const Light&) const = default;
 };
 
 inline constexpr int kMaxLights = 8;
@@ -81,16 +101,19 @@ struct FogSettings {
     bool enabled = false;
     Vec3 color{0.6f, 0.6f, 0.65f};  // C_fog
     float distance = 10.0f;         // d_fog
+    bool operator==(const FogSettings&) const = default;
 };
 
 struct BackgroundSettings {
     Vec3 color{0.1f, 0.1f, 0.12f};
+    bool operator==(const BackgroundSettings&) const = default;
 };
 
 struct OutputSettings {
     int width = 1280;
     int height = 720;
     int msaa = 0;  // samples; 0 = off
+    bool operator==(const OutputSettings&) const = default;
 };
 
 // [texture]: the images and how they are sampled. A slot holds a built-in
@@ -113,29 +136,36 @@ struct TextureSettings {
     Vec4 border_color{0.0f, 0.0f, 0.0f, 1.0f};
     Vec2 uv_scale{1.0f, 1.0f};   // uv' = uv * uv_scale + uv_offset
     Vec2 uv_offset{0.0f, 0.0f};
+    bool operator==(const TextureSettings&) const = default;
 };
 
 struct NormalMapSettings {
     bool enabled = false;
     float strength = 1.0f;  // scales the tangent-space x and y of the map's normal
+    bool operator==(const NormalMapSettings&) const = default;
 };
 
 struct ParallaxSettings {
     ParallaxMode mode = ParallaxMode::Off;
     int steps = 16;              // layers of steep and occlusion parallax
     float height_scale = 0.05f;  // h * height_scale is the depth in UV units
+    bool operator==(const ParallaxSettings&) const = default;
 };
 
 struct SkyboxSettings {
     std::string source;  // "" none, "gradient", or a folder with px/nx/py/ny/pz/nz images
+    bool operator==(const SkyboxSettings&) const = default;
 };
 
 struct EnvironmentSettings {
     float reflect = 0.0f;  // C = (1 - k) C + k sky(reflect(-V, N))
+    bool operator==(const EnvironmentSettings&) const = default;
 };
 
 struct DebugSettings {
     DebugView view = DebugView::Shaded;
+    bool show_lights = false;  // a small marker in each light's colour at its position
+    bool operator==(const DebugSettings&) const = default;
 };
 
 // The value of one custom-shader uniform, as the preset's [uniforms] gives it:
@@ -147,26 +177,91 @@ struct UniformValue {
     bool operator==(const UniformValue&) const = default;
 };
 
+// [depth]: the z-buffer test. A fragment is kept when `z FUNC z_buffer`
+// holds (with test = false every fragment is kept, and the draw order decides),
+// and its z is stored when `write` is on.
+struct DepthSettings {
+    bool test = true;
+    bool write = true;
+    DepthFunc func = DepthFunc::Less;
+
+    bool operator==(const DepthSettings&) const = default;
+};
+
+// [objects.instances]: copies of the object on a grid, offset by i * spacing
+// and centred on the object, drawn with one instanced draw call.
+struct InstanceSettings {
+    IVec3 count{1, 1, 1};
+    Vec3 spacing{1.0f, 1.0f, 1.0f};
+
+    int total() const { return count[0] * count[1] * count[2]; }
+    bool operator==(const InstanceSettings&) const = default;
+};
+
+inline constexpr int kMaxInstances = 1 << 20;
+
+// Scene-wide settings that one object may override key by key
+// ([objects.shading], [objects.depth]): `keys` lists those it sets; the
+// others of `values` keep their defaults and mean "as the scene says".
+template <class Settings>
+struct ObjectOverride {
+    Settings values;
+    std::vector<std::string> keys;  // sorted
+
+    bool has(const std::string& key) const {
+        for (const auto& k : keys)
+            if (k == key) return true;
+        return false;
+    }
+    bool operator==(const ObjectOverride&) const = default;
+};
+
+// One [[objects]] entry: a mesh with its own transform, material and textures.
+struct SceneObject {
+    std::string name;      // unique in the scene when given; addresses it in --set
+    bool visible = true;
+    MeshSettings mesh;
+    TransformSettings transform;
+    MaterialSettings material;
+    TextureSettings texture;
+    NormalMapSettings normal_map;
+    ParallaxSettings parallax;
+    InstanceSettings instances;
+    ObjectOverride<ShadingSettings> shading;  // model, toon_levels, wireframe, cull_backfaces
+    ObjectOverride<DepthSettings> depth;
+
+    bool operator==(const SceneObject&) const = default;
+};
+
+inline constexpr int kMaxObjects = 256;
+
 struct Scene {
     std::string title;
     std::string description;
     CameraSettings camera;
-    MeshSettings mesh;
-    TransformSettings transform;
-    MaterialSettings material;
-    ShadingSettings shading;
+    ShadingSettings shading;             // the default of every object
     std::vector<Light> lights{Light{}};  // a preset that lists lights replaces this
     FogSettings fog;
     BackgroundSettings background;
     OutputSettings output;
     DebugSettings debug;
-    TextureSettings texture;
-    NormalMapSettings normal_map;
-    ParallaxSettings parallax;
     SkyboxSettings skybox;
     EnvironmentSettings environment;
+    DepthSettings depth;
+    // Drawn in this order. A preset without [[objects]] is one object made of
+    // the top-level [mesh], [transform], [material], [texture], [normal_map]
+    // and [parallax].
+    std::vector<SceneObject> objects{SceneObject{}};
     std::map<std::string, UniformValue> uniforms;  // custom shaders' own uniforms, by name
+
+    bool operator==(const Scene&) const = default;
 };
+
+// An object's shading and depth: the scene's, with the keys it overrides.
+ShadingSettings effectiveShading(const Scene& scene, const SceneObject& object);
+DepthSettings effectiveDepth(const Scene& scene, const SceneObject& object);
+// "floor", or "objects.3" for an object without a name.
+std::string objectLabel(const SceneObject& object, size_t index);
 
 // Whether a mesh source names a built-in rather than a file.
 bool isBuiltinMesh(const std::string& source);
@@ -184,5 +279,7 @@ const char* toString(DebugView v);
 const char* toString(TextureFilter f);
 const char* toString(WrapMode w);
 const char* toString(ParallaxMode m);
+const char* toString(DepthFunc f);
+const char* toString(MeshNormals n);
 
 }  // namespace sp

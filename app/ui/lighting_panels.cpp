@@ -2,49 +2,54 @@
 #include <string>
 
 #include "ui/panels.h"
+#include "ui/schema_widgets.h"
 #include "ui/widgets.h"
 
 namespace sp {
 
+// Widgets come from the preset schema (ranges, enum names, docs); the labels and the
+// extra tooltip lines say where each value enters C = sum_i (ambient + diffuse + specular).
 bool drawMaterialPanel(MaterialSettings& m) {
+    const auto& S = schema::presetSchema().material;
     bool c = false;
-    c |= ui::colour("colour C_o", m.color, "C_o: the surface colour; it scales the ambient and diffuse terms,\n"
-                                           "not the specular one.");
-    c |= ui::slider("ambient alpha_a", m.ambient, 0.0f, 1.0f, "alpha_a C_l C_o: light that arrives from everywhere.");
-    c |= ui::slider("diffuse alpha_d", m.diffuse, 0.0f, 1.0f,
-                    "alpha_d (n . u_l)+ C_l C_o: Lambert's cosine law,\nbrightest where the surface faces the light.");
-    c |= ui::slider("specular alpha_s", m.specular, 0.0f, 1.0f,
-                    "alpha_s (u_r . u_v)+^s_exp C_l: the highlight,\nu_r = reflect(-u_l, n), u_v towards the camera.");
-    c |= ui::slider("shininess s_exp", m.shininess, 1.0f, 1024.0f,
-                    "s_exp in (u_r . u_v)+^s_exp: larger is a smaller, sharper highlight.", "%.1f",
-                    ImGuiSliderFlags_Logarithmic);
-    c |= ImGui::Checkbox("use vertex colours", &m.use_vertex_color);
-    ui::tip("C_o from the mesh's vertex colours instead of the colour above.");
+    c |= ui::keyWidget(S, "color", &m, "colour C_o",
+                       "C_o: the surface colour; it scales the ambient and diffuse terms,\nnot the specular one.");
+    c |= ui::keyWidget(S, "ambient", &m, "ambient alpha_a", "alpha_a C_l C_o: light that arrives from everywhere.");
+    c |= ui::keyWidget(S, "diffuse", &m, "diffuse alpha_d",
+                       "alpha_d (n . u_l)+ C_l C_o: Lambert's cosine law,\nbrightest where the surface faces the light.");
+    c |= ui::keyWidget(S, "specular", &m, "specular alpha_s",
+                       "alpha_s (u_r . u_v)+^s_exp C_l: the highlight,\nu_r = reflect(-u_l, n), u_v towards the camera.");
+    c |= ui::keyWidget(S, "shininess", &m, "shininess s_exp",
+                       "s_exp in (u_r . u_v)+^s_exp: larger is a smaller, sharper highlight.");
+    c |= ui::keyWidget(S, "use_vertex_color", &m, "use vertex colours", "C_o from the mesh's vertex colours instead.");
     return c;
 }
 
-bool drawLightsPanel(std::vector<Light>& lights) {
+bool drawLightsPanel(std::vector<Light>& lights, int& selected) {
+    const auto& S = schema::presetSchema().light;
     bool c = false;
     for (size_t i = 0; i < lights.size(); ++i) {
         Light& l = lights[i];
         ImGui::PushID(int(i));
-        bool open = ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen, "light %zu%s", i,
-                                      l.enabled ? "" : " (off)");
+        // A click on the light's marker in the view selects it: its node opens, highlighted.
+        const bool is_selected = selected == int(i);
+        if (is_selected) ImGui::SetNextItemOpen(true);
+        bool open = ImGui::TreeNodeEx("light", ImGuiTreeNodeFlags_DefaultOpen | (is_selected ? ImGuiTreeNodeFlags_Selected : 0),
+                                      "light %zu%s", i, l.enabled ? "" : " (off)");
+        if (ImGui::IsItemClicked()) selected = int(i);
         ImGui::SameLine(ImGui::GetContentRegionAvail().x - 40.0f);
         bool remove = ImGui::SmallButton("remove");
         if (open) {
-            c |= ImGui::Checkbox("enabled", &l.enabled);
-            ui::tip("A disabled light leaves the sum over lights.");
-            c |= ui::drag3("position p_l", l.position, 0.05f, "p_l, world space: u_l = normalize(p_l - p).");
-            c |= ImGui::ColorEdit3("colour C_l", l.color.data(), ImGuiColorEditFlags_HDR | ImGuiColorEditFlags_Float);
-            ui::tip("C_l: multiplies all three terms of this light.");
-            c |= ui::slider("attenuation d_att", l.attenuation_distance, 0.0f, 50.0f,
-                            "C_l (1 - min(|p - p_l| / d_att, 1)): linear fall-off to black at d_att.\n0 = no attenuation.");
+            c |= ui::keyWidget(S, "enabled", &l, "enabled", "A disabled light leaves the sum over lights.");
+            c |= ui::keyWidget(S, "position", &l, "position p_l", "u_l = normalize(p_l - p).");
+            c |= ui::keyWidget(S, "color", &l, "colour C_l", "C_l: multiplies all three terms of this light.");
+            c |= ui::keyWidget(S, "attenuation_distance", &l, "attenuation d_att", "Linear fall-off to black at d_att.");
             ImGui::TreePop();
         }
         ImGui::PopID();
         if (remove) {
             lights.erase(lights.begin() + std::ptrdiff_t(i));
+            if (selected >= int(lights.size())) selected = -1;
             c = true;
             break;
         }
@@ -60,12 +65,11 @@ bool drawLightsPanel(std::vector<Light>& lights) {
 }
 
 bool drawFogPanel(FogSettings& f) {
+    const auto& S = schema::presetSchema().fog;
     bool c = false;
-    c |= ImGui::Checkbox("fog", &f.enabled);
-    ui::tip("C_final = (1 - g) C + g C_fog, g = min(|p - p_eye| / d_fog, 1).  Key: F");
-    c |= ui::colour("fog colour C_fog", f.color, "C_fog: what distant surfaces fade to.");
-    c |= ui::slider("distance d_fog", f.distance, 0.1f, 200.0f, "d_fog: the distance at which g reaches 1.", "%.2f",
-                    ImGuiSliderFlags_Logarithmic);
+    c |= ui::keyWidget(S, "enabled", &f, "fog", "Key: F");
+    c |= ui::keyWidget(S, "color", &f, "fog colour C_fog", "What distant surfaces fade to.");
+    c |= ui::keyWidget(S, "distance", &f, "distance d_fog", "The distance at which g reaches 1.");
     return c;
 }
 

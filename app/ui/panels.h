@@ -15,13 +15,23 @@ namespace sp {
 
 // Lighting: what C = sum_i (ambient + diffuse + specular) is made of.
 bool drawMaterialPanel(MaterialSettings& material);
-bool drawLightsPanel(std::vector<Light>& lights);
+// `selected`: the light to show open and highlighted (-1 none); a click on one selects it.
+bool drawLightsPanel(std::vector<Light>& lights, int& selected);
 bool drawFogPanel(FogSettings& fog);
+
+// The Objects panel: the scene's objects in draw order; select, add a
+// built-in or a file, duplicate, delete, rename, show/hide. `selected` is
+// the object the Mesh, Transform, Material and Textures panels edit.
+bool drawObjectsPanel(std::vector<SceneObject>& objects, int& selected, const std::vector<std::string>& mesh_files);
+// The selected object's own keys: name, instances, and its overrides of
+// [shading] and [depth] (a checkbox per key: set here, or as the scene says).
+bool drawObjectPanel(Scene& scene, SceneObject& object, size_t index);
 
 // Geometry and view.
 bool drawScenePanel(MeshSettings& mesh, TransformSettings& transform, const std::vector<std::string>& mesh_files);
-bool drawCameraPanel(CameraSettings& camera);
-bool drawShadingPanel(ShadingSettings& shading, DebugSettings& debug);
+// `selected_distance`: the selected object's eye distance, for the depth-step readout (0: none).
+bool drawCameraPanel(CameraSettings& camera, float selected_distance = 0.0f);
+bool drawShadingPanel(ShadingSettings& shading, DebugSettings& debug, DepthSettings& depth);
 bool drawBackgroundPanel(BackgroundSettings& background, OutputSettings& output);
 
 // Textures, normal mapping, sky and environment: the [texture], [normal_map],
@@ -44,14 +54,14 @@ struct TexturesView {
     std::vector<std::string> image_files;   // under assets/
     std::vector<std::string> skybox_dirs;   // folders under assets/ with cube faces
 };
-bool drawTexturesPanel(Scene& scene, TexturesView& view);
+bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& view);
 bool drawParallaxPanel(ParallaxSettings& parallax);
 bool drawSkyPanel(SkyboxSettings& skybox, EnvironmentSettings& environment, const TexturesView& view);
 
 // Camera shortcuts of the Textures panel: a plane receding to the horizon
 // (minification) and a quad seen up close (magnification).
-void setupRecedingPlane(Scene& scene);
-void setupMagnifiedQuad(Scene& scene);
+void setupRecedingPlane(Scene& scene, SceneObject& object);
+void setupMagnifiedQuad(Scene& scene, SceneObject& object);
 
 // The preset's title and description for the learner.
 void drawInfoPanel(const Scene& scene);
@@ -59,7 +69,10 @@ void drawInfoPanel(const Scene& scene);
 // What the Stats panel shows; filled by the front end.
 struct StatsView {
     std::deque<float> frame_ms;  // the last few seconds of frame times
-    size_t triangles = 0, vertices = 0;
+    std::string object;          // the selected object's label
+    size_t triangles = 0, vertices = 0;  // of its mesh (one copy)
+    int instances = 1;
+    size_t objects = 0;          // in the scene
     std::string renderer;        // GL_RENDERER and version
     std::string program;         // the shader variant in use
 };

@@ -6,11 +6,13 @@
 
 #include "ui/orbit_camera.h"
 #include "ui/panels.h"
+#include "ui/schema_widgets.h"
 #include "ui/widgets.h"
 
 namespace sp {
 
 bool drawScenePanel(MeshSettings& mesh, TransformSettings& t, const std::vector<std::string>& mesh_files) {
+    const auto& S = schema::presetSchema();
     bool c = false;
     if (ImGui::BeginCombo("mesh", mesh.source.c_str())) {
         for (const char* b : {"sphere", "cube", "plane", "quad", "triangle", "torus", "cylinder"})
@@ -27,61 +29,66 @@ bool drawScenePanel(MeshSettings& mesh, TransformSettings& t, const std::vector<
         ImGui::EndCombo();
     }
     ui::tip("A built-in, or a model file from assets/ (loaded with assimp).");
-    if (isBuiltinMesh(mesh.source)) {
-        c |= ImGui::SliderInt("resolution", &mesh.resolution, 3, 512, "%d", ImGuiSliderFlags_AlwaysClamp);
-        ui::tip("Grid size of the parametric shapes: (res+1)^2 vertices, 2 res^2 triangles.");
-    }
+    if (isBuiltinMesh(mesh.source)) c |= ui::keyWidget(S.mesh, "resolution", &mesh);
     bool fit = effectiveFit(mesh);
     if (ImGui::Checkbox("fit into the unit sphere", &fit)) {
         mesh.fit = fit;
         mesh.fit_given = true;
         c = true;
     }
+    ui::tip(ui::keyTooltip(*S.mesh.find("fit")).c_str());
+    c |= ui::keyWidget(S.mesh, "normals", &mesh, "normals", "The vertex-duplication lesson: cube_8_vertices vs cube_24_vertices.");
+    c |= ui::keyWidget(S.mesh, "weld", &mesh, "weld vertices");
     ImGui::Separator();
     ImGui::TextDisabled("transform: Model = T R S");
-    c |= ui::drag3("translate T", t.translate, 0.02f, "T: moves the mesh.");
-    c |= ui::drag3("rotate R (deg)", t.rotate, 0.5f, "R = Rz Ry Rx: degrees about X first, then Y, then Z.", -36000.0f,
-                   36000.0f);
-    Vec3 before = t.scale;
-    if (ui::drag3("scale S", t.scale, 0.01f, "S: normals follow the inverse transpose of Model.")) {
-        for (int i = 0; i < 3; ++i)
-            if (std::abs(t.scale[i]) < 1e-3f) t.scale[i] = before[i];
-        c = true;
-    }
+    c |= ui::keyWidget(S.transform, "translate", &t, "translate T");
+    c |= ui::keyWidget(S.transform, "rotate", &t, "rotate R (deg)");
+    c |= ui::keyWidget(S.transform, "scale", &t, "scale S", "Normals follow the inverse transpose of Model.");
     return c;
 }
 
-bool drawCameraPanel(CameraSettings& cam) {
+namespace {
+// The depth buffer's value at eye distance z for a perspective camera: z_ndc, then d = (z_ndc + 1) / 2.
+float zNdc(float z, float n, float f) { return (f + n) / (f - n) - 2.0f * f * n / ((f - n) * z); }
+}  // namespace
+
+bool drawCameraPanel(CameraSettings& cam, float selected_distance) {
+    const auto& S = schema::presetSchema().camera;
     bool c = false;
-    int ortho = cam.projection == Projection::Orthographic ? 1 : 0;
-    c |= ImGui::RadioButton("perspective", &ortho, 0);
-    ui::tip("The OpenGL perspective matrix: fov_y, aspect = width / height, near, far.");
-    ImGui::SameLine();
-    c |= ImGui::RadioButton("orthographic", &ortho, 1);
-    ui::tip("Parallel projection showing ortho_height world units vertically.");
-    cam.projection = ortho ? Projection::Orthographic : Projection::Perspective;
-    c |= ui::drag3("position", cam.position, 0.02f, "p_eye: View = look-at(position, target, up).");
-    c |= ui::drag3("target", cam.target, 0.02f, "The point the camera looks at and orbits around.");
-    if (ortho) c |= ui::slider("ortho height", cam.ortho_height, 0.01f, 100.0f, "World units visible vertically.", "%.2f", ImGuiSliderFlags_Logarithmic);
-    else c |= ui::slider("fov_y (deg)", cam.fov_y, 1.0f, 170.0f, "Vertical field of view of the perspective matrix.", "%.1f");
-    float near = cam.near, far = cam.far;
-    if (ui::slider("near", near, 1e-5f, 10.0f, "Near plane: depth precision is proportional to near.", "%.5f",
-                   ImGuiSliderFlags_Logarithmic) && near < cam.far) {
-        cam.near = near;
-        c = true;
-    }
-    if (ui::slider("far", far, 0.1f, 1e5f, "Far plane: nothing beyond it is drawn.", "%.1f", ImGuiSliderFlags_Logarithmic) &&
-        far > cam.near) {
-        cam.far = far;
-        c = true;
-    }
+    c |= ui::keyWidget(S, "projection", &cam);
+    c |= ui::keyWidget(S, "position", &cam, "position", "View = look-at(position, target, up).");
+    c |= ui::keyWidget(S, "target", &cam, "target", "The point the camera looks at and orbits around.");
+    if (cam.projection == Projection::Orthographic) c |= ui::keyWidget(S, "ortho_height", &cam, "ortho height");
+    else c |= ui::keyWidget(S, "fov_y", &cam, "fov_y (deg)");
+    c |= ui::keyWidget(S, "near", &cam, "near", "Depth precision is proportional to near.");
+    c |= ui::keyWidget(S, "far", &cam, "far", "Nothing beyond it is drawn.");
     std::string warning = depthPrecisionWarning(cam);
     if (!warning.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.2f, 1.0f), "%s", warning.c_str());
-    ImGui::TextDisabled("left drag: orbit, right/middle drag: pan, scroll: zoom, R: reset");
+
+    if (cam.projection == Projection::Perspective) {
+        // The course's plot: z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) z) against the eye distance z.
+        const float n = cam.near, f = cam.far;
+        float curve[96];
+        for (int i = 0; i < 96; ++i) curve[i] = zNdc(n + (f - n) * float(i) / 95.0f, n, f);
+        ImGui::PlotLines("z_ndc(z)", curve, 96, 0, "z_ndc from near (left) to far (right)", -1.0f, 1.0f, ImVec2(0, 70));
+        ui::tip("z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) z): most of [-1, 1] is used up close to near.\n"
+                "The depth buffer stores d = (z_ndc + 1) / 2 (debug view depth_buffer shows 1 - d).");
+        if (selected_distance > 0.0f) {
+            const float z = selected_distance;
+            // A 24-bit buffer has 2^24 steps over d in [0, 1]: dz = 1 / (2^24 dd/dz), dd/dz = f n / ((f - n) z^2).
+            const double step = double(z) * z * (f - n) / (double(n) * f * 16777216.0);
+            ImGui::Text("selected object at z = %.3g: d = %.6f", z, 0.5f * (zNdc(z, n, f) + 1.0f));
+            ImGui::Text("depth step there: %.3g world units", step);
+            ui::tip("dz ~ z^2 (far - near) / (near far 2^24) for a 24-bit depth buffer: two surfaces closer than this\n"
+                    "get the same depth value and z-fight.");
+        }
+    }
+    ImGui::TextDisabled("left drag: orbit, right/middle drag: pan, scroll: zoom, R: reset, click: select");
     return c;
 }
 
-bool drawShadingPanel(ShadingSettings& s, DebugSettings& d) {
+bool drawShadingPanel(ShadingSettings& s, DebugSettings& d, DepthSettings& depth) {
+    const auto& S = schema::presetSchema();
     bool c = false;
     int model = int(s.model);
     c |= ImGui::RadioButton("flat", &model, int(ShadingModel::Flat));
@@ -98,29 +105,23 @@ bool drawShadingPanel(ShadingSettings& s, DebugSettings& d) {
         ui::tip("The preset's own shaders: shading.vertex and shading.fragment.");
     }
     s.model = ShadingModel(model);
-    c |= ImGui::SliderInt("toon levels N", &s.toon_levels, 0, 16, s.toon_levels == 1 ? "1 (use 0 or >= 2)" : "%d");
-    if (s.toon_levels == 1) s.toon_levels = 2;
-    ui::tip("C = floor(C N) / N, before fog; 0 = off.  Key: T");
-    c |= ImGui::Checkbox("cull back faces", &s.cull_backfaces);
-    ui::tip("Triangles wound clockwise on screen face away and are skipped.");
+    c |= ui::keyWidget(S.shading, "toon_levels", &s, "toon levels N", "Key: T");
+    c |= ui::keyWidget(S.shading, "cull_backfaces", &s, "cull back faces");
     ImGui::SameLine();
-    c |= ImGui::Checkbox("wireframe", &s.wireframe);
-    ui::tip("Draw only the triangle edges.  Key: W");
-    int view = int(d.view);
-    const char* views[] = {"shaded", "normals", "depth", "uv", "mip_levels", "tangents"};
-    if (ImGui::Combo("debug view", &view, views, 6)) {
-        d.view = DebugView(view);
-        c = true;
-    }
-    ui::tip("normals: 0.5 n + 0.5;  depth: 1 - (z - near) / (far - near), near = white;\n"
-            "uv: (u, v, 0) after uv scale/offset and the wrap mode;\n"
-            "mip_levels: the mip level the sampler reads (0 red, 1 yellow, 2 green, 3 cyan, 4 blue, 5 magenta, ...);\n"
-            "tangents: 0.5 T + 0.5.");
+    c |= ui::keyWidget(S.shading, "wireframe", &s, "wireframe", "Key: W");
+    c |= ui::keyWidget(S.debug, "view", &d, "debug view");
+    c |= ui::keyWidget(S.debug, "show_lights", &d, "show lights", "Click a marker to select its light.");
+    ImGui::Separator();
+    ImGui::TextDisabled("depth buffer (scene-wide)");
+    c |= ui::keyWidget(S.depth, "test", &depth, "depth test");
+    ImGui::SameLine();
+    c |= ui::keyWidget(S.depth, "write", &depth, "depth write");
+    c |= ui::keyWidget(S.depth, "func", &depth, "depth func");
     return c;
 }
 
 bool drawBackgroundPanel(BackgroundSettings& b, OutputSettings& o) {
-    bool c = ui::colour("background", b.color, "The clear colour; fog does not touch it.");
+    bool c = ui::keyWidget(schema::presetSchema().background, "color", &b, "background", "Fog does not touch it.");
     int samples[] = {0, 2, 4, 8};
     int index = 0;
     for (int i = 0; i < 4; ++i)
@@ -129,7 +130,7 @@ bool drawBackgroundPanel(BackgroundSettings& b, OutputSettings& o) {
         o.msaa = samples[index];
         c = true;
     }
-    ui::tip("Samples per pixel: edges are averaged over coverage.");
+    ui::tip(ui::keyTooltip(*schema::presetSchema().output.find("msaa")).c_str());
     return c;
 }
 

@@ -8,6 +8,7 @@
 #include <imgui_stdlib.h>
 
 #include "ui/panels.h"
+#include "ui/schema_widgets.h"
 #include "ui/widgets.h"
 
 namespace sp {
@@ -56,25 +57,14 @@ bool drawSlot(int i, std::string& source, const TextureSlotView& slot, const std
     return c;
 }
 
-template <typename E, size_t N>
-bool combo(const char* label, E& value, const E (&values)[N], const char* tip) {
-    bool c = false;
-    if (ImGui::BeginCombo(label, toString(value))) {
-        for (E v : values)
-            if (ImGui::Selectable(toString(v), v == value)) value = v, c = true;
-        ImGui::EndCombo();
-    }
-    ui::tip(tip);
-    return c;
-}
 
 }  // namespace
 
-void setupRecedingPlane(Scene& s) {
-    s.mesh.source = "plane";
-    s.mesh.resolution = 4;
-    s.mesh.fit_given = false;
-    s.transform = TransformSettings{{0.0f, 0.0f, -8.0f}, {0.0f, 0.0f, 0.0f}, {10.0f, 1.0f, 10.0f}};
+void setupRecedingPlane(Scene& s, SceneObject& o) {
+    o.mesh.source = "plane";
+    o.mesh.resolution = 4;
+    o.mesh.fit_given = false;
+    o.transform = TransformSettings{{0.0f, 0.0f, -8.0f}, {0.0f, 0.0f, 0.0f}, {10.0f, 1.0f, 10.0f}};
     s.camera.projection = Projection::Perspective;
     s.camera.position = {0.0f, 0.6f, 2.0f};
     s.camera.target = {0.0f, 0.0f, -6.0f};
@@ -82,10 +72,10 @@ void setupRecedingPlane(Scene& s) {
     s.camera.far = std::max(s.camera.far, 50.0f);
 }
 
-void setupMagnifiedQuad(Scene& s) {
-    s.mesh.source = "quad";
-    s.mesh.fit_given = false;
-    s.transform = TransformSettings{};
+void setupMagnifiedQuad(Scene& s, SceneObject& o) {
+    o.mesh.source = "quad";
+    o.mesh.fit_given = false;
+    o.transform = TransformSettings{};
     s.camera.projection = Projection::Perspective;
     s.camera.position = {0.0f, 0.0f, 0.35f};
     s.camera.target = {0.0f, 0.0f, 0.0f};
@@ -93,68 +83,55 @@ void setupMagnifiedQuad(Scene& s) {
     s.camera.near = std::min(s.camera.near, 0.05f);
 }
 
-bool drawTexturesPanel(Scene& scene, TexturesView& v) {
-    TextureSettings& t = scene.texture;
+bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
+    TextureSettings& t = object.texture;
     bool c = false;
     std::string* sources[4] = {&t.diffuse, &t.normal, &t.height, &t.specular};
     for (int i = 0; i < 4; ++i) c |= drawSlot(i, *sources[i], v.slots[i], v.image_files);
 
     ImGui::Separator();
     ImGui::TextDisabled("sampler");
-    const TextureFilter mags[] = {TextureFilter::Nearest, TextureFilter::Linear};
-    const TextureFilter mins[] = {TextureFilter::Nearest, TextureFilter::Linear, TextureFilter::NearestMipmapNearest,
-                                  TextureFilter::LinearMipmapNearest, TextureFilter::NearestMipmapLinear,
-                                  TextureFilter::LinearMipmapLinear};
-    c |= combo("mag filter", t.mag_filter, mags,
-               "Magnification (a texel covers several pixels): nearest = the closest texel, blocky; "
-               "linear = bilinear blend of 4 texels.");
-    c |= combo("min filter", t.min_filter, mins,
-               "Minification (a pixel covers several texels). X_mipmap_Y: X filters within a level, Y picks "
-               "the nearest level or blends the two nearest (trilinear = linear_mipmap_linear).");
-    c |= ImGui::Checkbox("mipmaps", &t.mipmaps);
-    ui::tip("Build the chain with glGenerateMipmap: each level halves the size, averaging 2x2 texels.");
+    const auto& S = schema::presetSchema();
+    c |= ui::keyWidget(S.texture, "mag_filter", &t, "mag filter",
+                       "Magnification (a texel covers several pixels): nearest = the closest texel, blocky; "
+                       "linear = bilinear blend of 4 texels.");
+    c |= ui::keyWidget(S.texture, "min_filter", &t, "min filter",
+                       "Minification (a pixel covers several texels). X_mipmap_Y: X filters within a level, Y picks "
+                       "the nearest level or blends the two nearest (trilinear = linear_mipmap_linear).");
+    c |= ui::keyWidget(S.texture, "mipmaps", &t, "mipmaps", "Each level halves the size, averaging 2x2 texels.");
     if (usesMipmaps(t.min_filter) && !t.mipmaps)
         ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.2f, 1.0f), "%s reads mip levels, but there are none:\nonly level 0 is sampled.",
                            toString(t.min_filter));
-    c |= ui::slider("lod bias", t.lod_bias, -4.0f, 4.0f, "Added to the computed level of detail: + blurs, - sharpens.", "%.2f");
-    float lod[2] = {t.min_lod, t.max_lod};
-    ImGui::SetNextItemWidth(200);
-    if (ImGui::DragFloat2("min / max lod", lod, 0.05f, -1000.0f, 1000.0f, "%.2f")) {
-        t.min_lod = std::min(lod[0], lod[1]);
-        t.max_lod = std::max(lod[0], lod[1]);
-        c = true;
-    }
-    ui::tip("Clamp the level of detail: min = max = k forces level k (see debug view mip_levels).");
+    c |= ui::keyWidget(S.texture, "lod_bias", &t, "lod bias", "+ blurs, - sharpens.");
+    c |= ui::keyWidget(S.texture, "min_lod", &t, "min lod", "min = max = k forces level k (see debug view mip_levels).");
+    c |= ui::keyWidget(S.texture, "max_lod", &t, "max lod");
     ImGui::SameLine();
     if (ImGui::SmallButton("no clamp")) t.min_lod = -1000.0f, t.max_lod = 1000.0f, c = true;
-    c |= ui::slider("anisotropy", t.anisotropy, 1.0f, std::max(1.0f, v.max_anisotropy),
-                    "Samples along the pixel footprint's long axis; 1 = off.", "%.0f");
+    c |= ui::keyWidget(S.texture, "anisotropy", &t, "anisotropy", "Samples along the pixel footprint's long axis.");
     ImGui::SameLine();
     ImGui::TextDisabled("max %.0f", v.max_anisotropy);
-    const WrapMode wraps[] = {WrapMode::Repeat, WrapMode::MirroredRepeat, WrapMode::ClampToEdge, WrapMode::ClampToBorder};
-    c |= combo("wrap s", t.wrap_s, wraps, "What u outside [0,1] reads: repeat = fract(u), mirrored = every other tile flipped, "
-                                          "clamp_to_edge = the edge texel, clamp_to_border = border colour.");
-    c |= combo("wrap t", t.wrap_t, wraps, "The same for v.");
-    c |= ImGui::ColorEdit4("border colour", t.border_color.data());
-    ui::tip("What clamp_to_border returns outside [0,1].");
-    c |= ImGui::DragFloat2("uv scale", t.uv_scale.data(), 0.01f, -1e4f, 1e4f, "%.3f");
-    ui::tip("uv' = uv * scale + offset: scale 3 shows coordinates 0..3, so the wrap mode shows.");
-    c |= ImGui::DragFloat2("uv offset", t.uv_offset.data(), 0.01f, -1e4f, 1e4f, "%.3f");
+    c |= ui::keyWidget(S.texture, "wrap_s", &t, "wrap s",
+                       "What u outside [0,1] reads: repeat = fract(u), mirrored = every other tile flipped, "
+                       "clamp_to_edge = the edge texel, clamp_to_border = border colour.");
+    c |= ui::keyWidget(S.texture, "wrap_t", &t, "wrap t", "The same for v.");
+    c |= ui::keyWidget(S.texture, "border_color", &t, "border colour");
+    c |= ui::keyWidget(S.texture, "uv_scale", &t, "uv scale", "Scale 3 shows coordinates 0..3, so the wrap mode shows.");
+    c |= ui::keyWidget(S.texture, "uv_offset", &t, "uv offset");
 
     ImGui::Separator();
     ImGui::TextDisabled("normal mapping");
-    c |= ImGui::Checkbox("enabled", &scene.normal_map.enabled);
-    ui::tip("Phong shading only: the fragment's normal is the map's, taken to world space by TBN = (T, B, N).");
+    c |= ui::keyWidget(S.normal_map, "enabled", &object.normal_map, "enabled",
+                       "Phong shading only: the map's normal, taken to world space by TBN = (T, B, N).");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(150);
-    c |= ui::slider("strength", scene.normal_map.strength, 0.0f, 4.0f, "Scales the map normal's tangent-space x and y.", "%.2f");
+    c |= ui::keyWidget(S.normal_map, "strength", &object.normal_map, "strength");
 
     ImGui::Separator();
     ImGui::TextDisabled("camera shortcuts");
-    if (ImGui::Button("receding plane")) setupRecedingPlane(scene), c = true;
+    if (ImGui::Button("receding plane")) setupRecedingPlane(scene, object), c = true;
     ui::tip("A plane to the horizon: far texels shrink below a pixel (minification, mipmaps, anisotropy).");
     ImGui::SameLine();
-    if (ImGui::Button("magnified quad")) setupMagnifiedQuad(scene), c = true;
+    if (ImGui::Button("magnified quad")) setupMagnifiedQuad(scene, object), c = true;
     ui::tip("A quad seen up close: each texel covers many pixels (magnification).");
 
     ImGui::Separator();
@@ -198,21 +175,15 @@ bool drawTexturesPanel(Scene& scene, TexturesView& v) {
 }
 
 bool drawParallaxPanel(ParallaxSettings& p) {
+    const auto& S = schema::presetSchema().parallax;
     bool c = false;
-    int mode = int(p.mode);
-    const char* modes[] = {"off", "offset", "steep", "occlusion"};
-    for (int i = 0; i < 4; ++i) {
-        if (i) ImGui::SameLine();
-        c |= ImGui::RadioButton(modes[i], &mode, i);
-    }
-    p.mode = ParallaxMode(mode);
-    ui::tip("offset: uv' = uv + h s V.xy / V.z (V to the eye in tangent space).\n"
-            "steep: march `steps` layers from height 1 down until the ray is below the height field.\n"
-            "occlusion: steep, then interpolate between the last two layers.\n"
-            "Needs a height texture and Phong shading.");
-    c |= ImGui::SliderInt("steps", &p.steps, 1, 256, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
-    ui::tip("Layers of steep and occlusion parallax: the march stops at the first layer below the surface.");
-    c |= ui::slider("height scale s", p.height_scale, 0.0f, 0.2f, "Depth of the relief in texture coordinates.", "%.3f");
+    c |= ui::keyWidget(S, "mode", &p, "mode",
+                       "offset: uv' = uv + h s V.xy / V.z (V to the eye in tangent space).\n"
+                       "steep: march `steps` layers from height 1 down until the ray is below the height field.\n"
+                       "occlusion: steep, then interpolate between the last two layers.\n"
+                       "Needs a height texture and Phong shading.");
+    c |= ui::keyWidget(S, "steps", &p, "steps", "The march stops at the first layer below the surface.");
+    c |= ui::keyWidget(S, "height_scale", &p, "height scale s");
     return c;
 }
 
@@ -227,9 +198,7 @@ bool drawSkyPanel(SkyboxSettings& sky, EnvironmentSettings& env, const TexturesV
         ImGui::EndCombo();
     }
     ui::tip("A cube map drawn first with depth writes off: \"gradient\", or a folder of px/nx/py/ny/pz/nz images.");
-    c |= ui::slider("reflect k", env.reflect, 0.0f, 1.0f,
-                    "C = (1 - k) C + k sky(R), R = reflect(-V, N). Without a skybox the sky is the background colour.",
-                    "%.2f");
+    c |= ui::keyWidget(schema::presetSchema().environment, "reflect", &env, "reflect k");
     return c;
 }
 

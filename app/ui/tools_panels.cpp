@@ -55,7 +55,9 @@ void drawStatsPanel(const StatsView& s) {
         ImGui::PlotLines("##frametimes", ms.data(), int(ms.size()), 0, "frame time (ms)", 0.0f, std::max(2.0f * mean, 1.0f),
                          ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
     }
-    ImGui::Text("%zu triangles, %zu vertices", s.triangles, s.vertices);
+    ImGui::Text("%s: %zu triangles, %zu vertices%s", s.object.c_str(), s.triangles, s.vertices,
+                s.instances > 1 ? (" x " + std::to_string(s.instances) + " instances").c_str() : "");
+    ImGui::TextDisabled("%zu object%s in the scene", s.objects, s.objects == 1 ? "" : "s");
     ImGui::TextWrapped("program: %s", s.program.c_str());
     ImGui::TextWrapped("%s", s.renderer.c_str());
 }

@@ -1,6 +1,7 @@
 #include "window/window_app.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cfloat>
 #include <chrono>
 #include <ctime>
@@ -79,7 +80,22 @@ struct WindowState {
     unsigned mip_copies_of = 0;                // the GL texture they were copied from
     uint64_t textures_generation = ~0ull;      // TextureSet::generation() the view was filled from
     int last_fb_w = 0, last_fb_h = 0;          // a resize keeps the loop drawing
+    int selected = 0;                          // the object the panels edit and the view outlines
+    int selected_light = -1;                   // the light a marker click chose
+    bool outline = false;                      // the selection is outlined: after a pick or a choice in Objects
+    size_t textures_of = ~size_t(0);           // the object the Textures view was filled from
+    struct {
+        bool down = false, moved = false;      // left button, and whether it dragged since the press
+        double x = 0, y = 0;                   // where it was pressed (window coordinates)
+    } click;
 };
+
+// The selected object, or null when the scene has none.
+SceneObject* selectedObject(WindowState& s) {
+    if (s.scene.objects.empty()) return nullptr;
+    s.selected = std::clamp(s.selected, 0, int(s.scene.objects.size()) - 1);
+    return &s.scene.objects[size_t(s.selected)];
+}
 
 std::string presetDir(const WindowState& s) {
     return s.preset_path.empty() ? std::string() : fs::path(s.preset_path).parent_path().string();
@@ -169,10 +185,13 @@ std::vector<std::string> skyboxFolders(const std::string& assets) {
 
 // Fills the Textures panel's view when the renderer's textures changed; returns whether they did.
 bool fillTexturesView(WindowState& s, const Renderer& renderer) {
-    const TextureSet& ts = renderer.textures();
-    if (ts.generation() == s.textures_generation) return false;
+    const TextureSet* set = renderer.textures(size_t(std::max(s.selected, 0)));
+    if (!set) return false;
+    const TextureSet& ts = *set;
+    if (ts.generation() == s.textures_generation && s.textures_of == size_t(s.selected)) return false;
     s.textures_generation = ts.generation();
-    s.textures.max_anisotropy = ts.maxAnisotropy();
+    s.textures_of = size_t(s.selected);
+    s.textures.max_anisotropy = renderer.maxAnisotropy();
     for (int i = 0; i < 4; ++i) {
         TextureSlotView& v = s.textures.slots[i];
         v = TextureSlotView{};
@@ -192,7 +211,8 @@ bool fillTexturesView(WindowState& s, const Renderer& renderer) {
 // Returns whether it did (the UI layer must then re-render: new textures may reuse old names).
 bool refreshMipChain(WindowState& s, const Renderer& renderer) {
     const int slot = std::clamp(s.textures.preview_slot, 0, 3);
-    const GpuTexture* t = renderer.textures().slot(TextureRole(slot));
+    const TextureSet* set = renderer.textures(size_t(std::max(s.selected, 0)));
+    const GpuTexture* t = set ? set->slot(TextureRole(slot)) : nullptr;
     const unsigned id = t ? t->texture.id() : 0;
     if (id == s.mip_copies_of && (id == 0 || !s.mip_copies.empty())) return false;
     s.mip_copies = t ? copyMipLevels(*t) : std::vector<MipLevelCopy>{};
@@ -211,20 +231,39 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, max_height));
     bool changed = false;
     if (ImGui::Begin("Scene controls", nullptr, panel)) {
-        if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawScenePanel(s.scene.mesh, s.scene.transform, s.mesh_files);
-        if (ImGui::CollapsingHeader("Camera")) changed |= drawCameraPanel(s.scene.camera);
+        if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) {
+            const int before = s.selected;
+            changed |= drawObjectsPanel(s.scene.objects, s.selected, s.mesh_files);
+            if (s.selected != before) s.outline = true, changed = true;
+        }
+        SceneObject* obj = selectedObject(s);
+        const std::string which = obj ? " (" + objectLabel(*obj, size_t(s.selected)) + ")###" : "###";
+        if (obj && ImGui::CollapsingHeader(("Mesh and transform" + which + "mesh").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawScenePanel(obj->mesh, obj->transform, s.mesh_files);
+        if (obj && ImGui::CollapsingHeader(("Object" + which + "object").c_str()))
+            changed |= drawObjectPanel(s.scene, *obj, size_t(s.selected));
+        if (ImGui::CollapsingHeader("Camera")) {
+            float distance = 0.0f;
+            if (obj) {
+                const Vec3 &p = obj->transform.translate, &e = s.scene.camera.position;
+                distance = std::sqrt((p[0] - e[0]) * (p[0] - e[0]) + (p[1] - e[1]) * (p[1] - e[1]) + (p[2] - e[2]) * (p[2] - e[2]));
+            }
+            changed |= drawCameraPanel(s.scene.camera, distance);
+        }
         if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawShadingPanel(s.scene.shading, s.scene.debug);
+            changed |= drawShadingPanel(s.scene.shading, s.scene.debug, s.scene.depth);
         if (s.scene.shading.model == ShadingModel::Custom &&
             ImGui::CollapsingHeader("Custom uniforms", ImGuiTreeNodeFlags_DefaultOpen))
             changed |= drawCustomUniformsPanel(s.uniform_widgets, s.scene.uniforms);
-        if (ImGui::CollapsingHeader("Lighting: material", ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawMaterialPanel(s.scene.material);
-        if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights);
+        if (obj && ImGui::CollapsingHeader(("Lighting: material" + which + "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawMaterialPanel(obj->material);
+        if (s.selected_light >= 0) ImGui::SetNextItemOpen(true);
+        if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights, s.selected_light);
         if (ImGui::CollapsingHeader("Fog")) changed |= drawFogPanel(s.scene.fog);
-        if (ImGui::CollapsingHeader("Textures")) changed |= drawTexturesPanel(s.scene, s.textures);
-        if (ImGui::CollapsingHeader("Parallax")) changed |= drawParallaxPanel(s.scene.parallax);
+        if (obj && ImGui::CollapsingHeader(("Textures" + which + "textures").c_str()))
+            changed |= drawTexturesPanel(s.scene, *obj, s.textures);
+        if (obj && ImGui::CollapsingHeader(("Parallax" + which + "parallax").c_str()))
+            changed |= drawParallaxPanel(obj->parallax);
         if (ImGui::CollapsingHeader("Sky and environment"))
             changed |= drawSkyPanel(s.scene.skybox, s.scene.environment, s.textures);
         if (ImGui::CollapsingHeader("Background")) changed |= drawBackgroundPanel(s.scene.background, s.scene.output);
@@ -388,9 +427,18 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             last_cursor_y = cy;
             int fb_w = 0, fb_h = 0;
             window->framebufferSize(fb_w, fb_h);
+            // A left click (press and release without a drag) in the view selects what is under it.
+            bool clicked = false;
+            const bool left = window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT);
+            if (left && !s.click.down && !io.WantCaptureMouse) s.click = {true, false, cx, cy};
+            if (left && s.click.down && (std::fabs(cx - s.click.x) > 3.0 || std::fabs(cy - s.click.y) > 3.0)) s.click.moved = true;
+            if (!left && s.click.down) {
+                clicked = !s.click.moved && !io.WantCaptureMouse;
+                s.click.down = false;
+            }
             if (!io.WantCaptureMouse) {
                 const float scale = window->framebufferScale();
-                if (window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) && (dx || dy)) {
+                if (left && s.click.moved && (dx || dy)) {
                     orbitCamera(s.scene.camera, dx, dy);
                     s.dirty = true;
                 } else if ((window->mouseButtonDown(GLFW_MOUSE_BUTTON_RIGHT) ||
@@ -402,6 +450,25 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     zoomCamera(s.scene.camera, float(input.scroll));
                     s.dirty = true;
                 }
+            }
+            if (clicked && fb_w > 0 && fb_h > 0) {
+                // The ID buffer at the click: framebuffer pixels, counted from the bottom.
+                const float scale = window->framebufferScale();
+                const int px = int(s.click.x * scale), py = fb_h - 1 - int(s.click.y * scale);
+                if (s.dirty) renderer.prepare(s.scene, presetDir(s));
+                PickResult hit = renderer.pick(s.scene, FrameInput{fb_w, fb_h, window->time(), frame}, px, py);
+                if (hit.light >= 0) {
+                    s.selected_light = hit.light;
+                } else if (hit.object >= 0) {
+                    s.selected = hit.object;
+                    s.selected_light = -1;
+                    s.outline = true;
+                } else {
+                    s.outline = false;  // a click on the background hides the outline; the panels keep their object
+                }
+                s.textures_generation = ~0ull;
+                ui_layer->invalidate();
+                active_until = window->time() + 1.0;
             }
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
             // Input keeps the loop drawing for a second: ImGui's hover, tooltips and text cursor need frames.
@@ -463,7 +530,12 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 }
                 // Only when a texture was (re)loaded: a camera drag re-prepares every frame.
                 if (fillTexturesView(s, renderer)) ui_layer->invalidate();  // a new texture may reuse a GL name
-                RenderStats rs = renderer.stats();
+                RenderStats rs = renderer.stats(size_t(std::max(s.selected, 0)));
+                s.live.object = s.scene.objects.empty() ? "no object"
+                                                        : objectLabel(s.scene.objects[size_t(std::clamp(s.selected, 0, int(s.scene.objects.size()) - 1))],
+                                                                      size_t(std::max(s.selected, 0)));
+                s.live.instances = s.scene.objects.empty() ? 0 : s.scene.objects[size_t(std::clamp(s.selected, 0, int(s.scene.objects.size()) - 1))].instances.total();
+                s.live.objects = s.scene.objects.size();
                 s.live.triangles = rs.triangles;
                 s.live.vertices = rs.vertices;
                 s.live.program = rs.program;
@@ -484,7 +556,10 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 const double now = window->time();
                 if (target) target->bind();
                 else glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                renderer.draw(s.scene, FrameInput{fb_w, fb_h, now, frame});
+                FrameInput input_frame{fb_w, fb_h, now, frame};
+                // The selection is outlined only while the UI is shown: a screenshot is the scene alone.
+                input_frame.selected_object = s.show_ui && s.outline && opt.screenshot.empty() ? s.selected : -1;
+                renderer.draw(s.scene, input_frame);
                 if (target) target->present(0);
                 // The 3D frame without the UI, for screenshots.
                 auto pixels = [&] {
