@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "headless/headless_runner.h"
+#include "scene/schema.h"
 #include "window/window_app.h"
 
 int main(int argc, char** argv) {
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     app.add_option("--model-time-limit", opt.model_limits.seconds,
                    "most seconds one model import may take (default 30); past it the file is refused")
         ->check(CLI::Range(0.1, 86400.0));
+    bool reference = false;
+    app.add_flag("--print-preset-reference", reference,
+                 "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
     bool gl_info = false;
     app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
     try {
@@ -78,6 +82,10 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::cerr << "playground: --model-memory-limit " << model_memory << ": " << e.what() << "\n";
         return sp::kExitBadInput;
+    }
+    if (reference) {
+        std::cout << sp::schema::presetReferenceMarkdown();
+        return std::cout.good() ? sp::kExitOk : sp::kExitEnvironment;
     }
     if (gl_info) return sp::printGlInfo();
     sp::ResourceDirs dirs;

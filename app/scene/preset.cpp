@@ -336,10 +336,11 @@ void readUniforms(TableReader& r, const toml::table& t, std::map<std::string, Un
             for (size_t i = 0; i < a->size(); ++i) {
                 const toml::node* e = a->get(i);
                 if (!e->is_number()) r.fail(n, name, "element " + std::to_string(i) + ": expected a number");
-                u.values.push_back(r.number(e, name, Range{-kHuge, kHuge}));
+                u.values.push_back(double(float(r.number(e, name, Range{-kHuge, kHuge}))));
             }
         } else {
-            u.values = {r.number(n, name, Range{-kHuge, kHuge})};
+            // GL uniforms are floats: the value kept is the float the shader gets (and the writer writes).
+            u.values = {double(float(r.number(n, name, Range{-kHuge, kHuge})))};
         }
         out[name] = u;
     }
@@ -626,51 +627,77 @@ Scene loadPresetFile(const std::string& path, const std::vector<Override>& overr
 }
 
 // ---------------------------------------------------------------------------
-// Saving: every key, so that a saved preset documents the whole state.
+// Saving: every key, so that a saved preset documents the whole state, in the
+// schema's order. The text is written here rather than by toml++'s formatter,
+// which prints a float with 17 digits (0.80000000000000004) or with 6
+// (0.532821, which reads back as another float): a float is written as the
+// shortest decimal that reads back as the same float.
 
 namespace {
-// The shortest decimal that reads back as the same float: 0.8, not 0.800000011920929.
-double num(float f) {
-    char buf[32];
-    auto res = std::to_chars(buf, buf + sizeof buf, f);
-    return std::strtod(std::string(buf, res.ptr).c_str(), nullptr);
+
+std::string floatText(float f) {
+    std::string t = schema::formatFloat(f);
+    if (t.find_first_of(".eE") == std::string::npos) t += ".0";  // TOML: a float needs a point or an exponent
+    return t;
 }
 
-template <size_t N>
-toml::array toArray(const std::array<float, N>& v) {
-    toml::array a;
-    for (float x : v) a.push_back(num(x));
-    return a;
+// A TOML string: toml++ quotes and escapes it.
+std::string stringText(const std::string& v) {
+    std::ostringstream o;
+    o << toml::toml_formatter(toml::value<std::string>(v));
+    return o.str();
 }
-}  // namespace
 
-namespace {
-toml::table writeKeys(const schema::SectionSpec& spec, const void* section, const std::vector<std::string>* only = nullptr) {
-    toml::table t;
+// A key as TOML writes it: bare when it can be, else quoted.
+std::string keyText(const std::string& k) {
+    const bool bare = !k.empty() && k.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-") ==
+                                        std::string::npos;
+    return bare ? k : stringText(k);
+}
+
+template <class T, size_t N>
+std::string arrayText(const std::array<T, N>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < N; ++i) {
+        if (i) s += ", ";
+        if constexpr (std::is_same_v<T, int>) s += std::to_string(v[i]);
+        else s += floatText(v[i]);
+    }
+    return s + "]";
+}
+
+std::string valueText(const schema::KeySpec& k, const void* section) {
+    switch (k.type) {
+        case schema::KeyType::Bool: return k.at<bool>(section) ? "true" : "false";
+        case schema::KeyType::Int: return std::to_string(k.at<int>(section));
+        case schema::KeyType::Float: return floatText(k.at<float>(section));
+        case schema::KeyType::String: return stringText(k.at<std::string>(section));
+        case schema::KeyType::Vec2: return arrayText(k.at<Vec2>(section));
+        case schema::KeyType::Vec3: return arrayText(k.at<Vec3>(section));
+        case schema::KeyType::Vec4: return arrayText(k.at<Vec4>(section));
+        case schema::KeyType::IVec3: return arrayText(k.at<IVec3>(section));
+        case schema::KeyType::Enum: return stringText(k.enums->nameOf(k.enumValue(section)));
+    }
+    return "";
+}
+
+// The keys of a section as `key = value` lines; `only` limits them to an override's.
+void writeKeys(std::ostringstream& out, const schema::SectionSpec& spec, const void* section,
+               const std::vector<std::string>* only = nullptr) {
     for (const schema::KeySpec& k : spec.keys) {
         if (only && std::find(only->begin(), only->end(), k.name) == only->end()) continue;
         if (!k.given(section)) continue;
-        switch (k.type) {
-            case schema::KeyType::Bool: t.insert(k.name, k.at<bool>(section)); break;
-            case schema::KeyType::Int: t.insert(k.name, k.at<int>(section)); break;
-            case schema::KeyType::Float: t.insert(k.name, num(k.at<float>(section))); break;
-            case schema::KeyType::String:
-                if (!(k.omit_empty && k.at<std::string>(section).empty())) t.insert(k.name, k.at<std::string>(section));
-                break;
-            case schema::KeyType::Vec2: t.insert(k.name, toArray(k.at<Vec2>(section))); break;
-            case schema::KeyType::Vec3: t.insert(k.name, toArray(k.at<Vec3>(section))); break;
-            case schema::KeyType::Vec4: t.insert(k.name, toArray(k.at<Vec4>(section))); break;
-            case schema::KeyType::IVec3: {
-                toml::array a;
-                for (int x : k.at<IVec3>(section)) a.push_back(x);
-                t.insert(k.name, std::move(a));
-                break;
-            }
-            case schema::KeyType::Enum: t.insert(k.name, std::string(k.enums->nameOf(k.enumValue(section)))); break;
-        }
+        if (k.omit_empty && k.type == schema::KeyType::String && k.at<std::string>(section).empty()) continue;
+        out << keyText(k.name) << " = " << valueText(k, section) << "\n";
     }
-    return t;
 }
+
+void writeTable(std::ostringstream& out, const std::string& header, const schema::SectionSpec& spec, const void* section,
+                const std::vector<std::string>* only = nullptr) {
+    out << "\n[" << header << "]\n";
+    writeKeys(out, spec, section, only);
+}
+
 }  // namespace
 
 bool savesAsTopLevelObject(const Scene& scene) {
@@ -686,47 +713,48 @@ std::string objectKeyPrefix(const Scene& scene, size_t index) {
 
 std::string savePresetToString(const Scene& s) {
     const schema::Schema& S = schema::presetSchema();
-    toml::table root = writeKeys(S.top, &s);
-    for (const schema::SceneTable& st : S.scene_tables) root.insert(st.spec->name, writeKeys(*st.spec, st.in_const(s)));
-    toml::array lights;
-    for (const Light& l : s.lights) lights.push_back(writeKeys(S.light, &l));
-    root.insert("lights", std::move(lights));
+    std::ostringstream out;
+    writeKeys(out, S.top, &s);
+    // Top-level keys come before the first table header.
+    if (s.lights.empty()) out << "lights = []\n";
+    if (s.objects.empty()) out << "objects = []\n";
+    for (const schema::SceneTable& st : S.scene_tables) writeTable(out, st.spec->name, *st.spec, st.in_const(s));
+    for (const Light& l : s.lights) {
+        out << "\n[[lights]]\n";
+        writeKeys(out, S.light, &l);
+    }
     if (savesAsTopLevelObject(s)) {
-        // One object: today's form, the object's tables at the top level.
+        // One object: the form without [[objects]], its tables at the top level.
         for (const schema::ObjectTable& ot : S.object_tables)
-            root.insert(ot.spec->name, writeKeys(*ot.spec, ot.in_const(s.objects.front())));
+            writeTable(out, ot.spec->name, *ot.spec, ot.in_const(s.objects.front()));
     } else {
-        toml::array objects;
         for (const SceneObject& o : s.objects) {
-            toml::table t = writeKeys(S.object, &o);
-            if (o.name.empty()) t.erase("name");
-            for (const schema::ObjectTable& ot : S.object_tables) t.insert(ot.spec->name, writeKeys(*ot.spec, ot.in_const(o)));
-            if (o.instances != InstanceSettings{}) t.insert("instances", writeKeys(S.instances, &o.instances));
-            if (!o.shading.keys.empty()) t.insert("shading", writeKeys(S.shading, &o.shading.values, &o.shading.keys));
-            if (!o.depth.keys.empty()) t.insert("depth", writeKeys(S.depth, &o.depth.values, &o.depth.keys));
-            objects.push_back(std::move(t));
+            out << "\n[[objects]]\n";
+            if (!o.name.empty()) out << "name = " << stringText(o.name) << "\n";
+            out << "visible = " << (o.visible ? "true" : "false") << "\n";
+            for (const schema::ObjectTable& ot : S.object_tables)
+                writeTable(out, "objects." + ot.spec->name, *ot.spec, ot.in_const(o));
+            if (o.instances != InstanceSettings{}) writeTable(out, "objects.instances", S.instances, &o.instances);
+            if (!o.shading.keys.empty()) writeTable(out, "objects.shading", S.shading, &o.shading.values, &o.shading.keys);
+            if (!o.depth.keys.empty()) writeTable(out, "objects.depth", S.depth, &o.depth.values, &o.depth.keys);
         }
-        root.insert("objects", std::move(objects));
     }
     if (!s.uniforms.empty()) {
-        toml::table uniforms;
+        out << "\n[uniforms]\n";
         for (const auto& [name, u] : s.uniforms) {
+            out << keyText(name) << " = ";
             if (u.is_bool) {
-                uniforms.insert(name, !u.values.empty() && u.values[0] != 0.0);
+                out << (!u.values.empty() && u.values[0] != 0.0 ? "true" : "false");
             } else if (u.values.size() == 1) {
-                uniforms.insert(name, num(float(u.values[0])));
+                out << floatText(float(u.values[0]));
             } else {
-                toml::array a;
-                for (double x : u.values) a.push_back(num(float(x)));
-                uniforms.insert(name, std::move(a));
+                out << "[";
+                for (size_t i = 0; i < u.values.size(); ++i) out << (i ? ", " : "") << floatText(float(u.values[i]));
+                out << "]";
             }
+            out << "\n";
         }
-        root.insert("uniforms", std::move(uniforms));
     }
-    std::ostringstream out;
-    // Floats were rounded to their shortest float form above; print them so.
-    out << toml::toml_formatter(root, toml::toml_formatter::default_flags | toml::format_flags::relaxed_float_precision)
-        << "\n";
     return out.str();
 }
 
