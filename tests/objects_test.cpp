@@ -241,7 +241,7 @@ TEST(Objects, EveryShippedPresetRendersTheSameAsOneObjectUnderObjects) {
         if (entry.path().extension() != ".toml") continue;
         SCOPED_TRACE(entry.path().string());
         Scene s = loadPresetFile(entry.path().string());
-        ASSERT_EQ(s.objects.size(), 1u);
+        if (!savesAsTopLevelObject(s)) continue;  // already written with [[objects]]
         s.objects[0].name = "the_object";
         // Beside the original: relative asset and shader paths resolve the same.
         const std::string as_objects = (entry.path().parent_path() / ("." + entry.path().stem().string() + ".objects-test.toml")).string();
