@@ -80,7 +80,7 @@ target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_textu
 add_library(sp_leak_check STATIC app/platform/leak_check.cpp)
 target_include_directories(sp_leak_check PUBLIC app)
 
-add_library(sp_platform STATIC app/platform/egl_context.cpp)
+add_library(sp_platform STATIC app/platform/egl_context.cpp app/platform/allocator_tuning.cpp)
 target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY PRIVATE sp_leak_check)
 
 add_library(sp_platform_window STATIC app/platform/glfw_window.cpp)
@@ -100,7 +100,7 @@ target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp
   PkgConfig::IMGUI PkgConfig::GLFW)
 
 add_executable(playground app/main.cpp)
-target_link_libraries(playground PRIVATE sp_headless sp_window CLI11::CLI11)
+target_link_libraries(playground PRIVATE sp_headless sp_window sp_platform CLI11::CLI11)
 
 install(TARGETS playground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)

@@ -4,10 +4,13 @@
 #include <CLI/CLI.hpp>
 
 #include "headless/headless_runner.h"
+#include "platform/allocator_tuning.h"
 #include "scene/schema.h"
 #include "window/window_app.h"
 
 int main(int argc, char** argv) {
+    // Before any allocation of the driver's: see platform/allocator_tuning.h.
+    sp::tuneAllocatorForSoftwareGl();
     CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};
     app.name("playground");
     sp::HeadlessOptions opt;

@@ -14,3 +14,7 @@ target_link_libraries(texture_bench PRIVATE sp_render sp_platform sp_scene sp_io
 add_executable(model_import_bench model_import_bench.cpp)
 target_link_libraries(model_import_bench PRIVATE sp_io benchmark::benchmark)
 target_compile_definitions(model_import_bench PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Scenes of several objects (issue #10): objects vs one merged mesh, instancing, submit cost, picking.
+add_executable(objects_bench objects_bench.cpp)
+target_link_libraries(objects_bench PRIVATE sp_render sp_platform sp_scene sp_io sp_geometry benchmark::benchmark)

@@ -174,6 +174,7 @@ TEST(Objects, ASavedSceneRendersTheSamePixels) {
                   quad("back", "[0, 1, 0]", -1.0f, 0.4f, 1.0f, "[objects.instances]\ncount = [2, 2, 1]\nspacing = [1, 1, 1]\n"),
               "[depth]\nfunc = \"lequal\"\n");
     const std::string preset = writeFile(dir, "orig.toml", text);
+    fs::remove(dir + "/orig.png");
     RunResult saved = runPlayground({"--headless", "--preset", preset, "--save-preset", dir + "/saved.toml"});
     ASSERT_EQ(saved.exit_code, 0) << saved.err;
     EXPECT_FALSE(fs::exists(dir + "/orig.png"));  // without --out nothing is rendered

@@ -44,6 +44,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetKeyCallback(window_, onKey);
     glfwSetScrollCallback(window_, onScroll);
+    glfwSetMouseButtonCallback(window_, onMouseButton);
 }
 
 void GlfwWindow::onKey(GLFWwindow* w, int key, int, int action, int mods) {
@@ -53,6 +54,13 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int, int action, int mods) {
 
 void GlfwWindow::onScroll(GLFWwindow* w, double, double dy) {
     static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.scroll += dy;
+}
+
+void GlfwWindow::onMouseButton(GLFWwindow* w, int button, int action, int) {
+    if (action != GLFW_PRESS && action != GLFW_RELEASE) return;
+    double x = 0, y = 0;
+    glfwGetCursorPos(w, &x, &y);
+    static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.mouse_buttons.push_back({button, action == GLFW_PRESS, x, y});
 }
 
 InputEvents GlfwWindow::takeInput() { return std::exchange(input_, InputEvents{}); }

@@ -29,8 +29,16 @@ struct KeyPress {
     int mods;  // GLFW_MOD_* bits
 };
 
+// A mouse button pressed or released, where the cursor was (screen units, from the top left).
+struct MouseButtonEvent {
+    int button;  // GLFW_MOUSE_BUTTON_*
+    bool pressed;
+    double x, y;
+};
+
 struct InputEvents {
     std::vector<KeyPress> keys_pressed;  // in order
+    std::vector<MouseButtonEvent> mouse_buttons;  // in order: a click between two frames is a press and a release
     double scroll = 0.0;            // vertical scroll steps
 };
 
@@ -67,6 +75,7 @@ public:
 private:
     static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
     static void onScroll(GLFWwindow* w, double dx, double dy);
+    static void onMouseButton(GLFWwindow* w, int button, int action, int mods);
 
     GLFWwindow* window_ = nullptr;
     InputEvents input_;

@@ -274,7 +274,7 @@ void ProgramCache::build(Entry& entry) {
     if (entry.variant.kind == ProgramKind::Custom)
         program->custom_uniforms = introspect(program->id(), parseUniformAnnotations(all_text));
     if (trial_) {
-        if (std::optional<std::string> rejected = trial_(*program)) {
+        if (std::optional<std::string> rejected = trial_(*program, entry.variant)) {
             const std::string main = stages.empty() || stages.back().source.files.empty()
                                          ? entry.variant.name()
                                          : stages.back().source.files.front();

@@ -121,7 +121,7 @@ public:
 
     // A check a newly built program must pass before it replaces the last good
     // one (the window's watchdog draw, renderer.h): an error message rejects it.
-    using Trial = std::function<std::optional<std::string>(const CachedProgram&)>;
+    using Trial = std::function<std::optional<std::string>(const CachedProgram&, const ProgramVariant&)>;
     void setTrial(Trial trial) { trial_ = std::move(trial); }
 
     const std::string& shaderDir() const { return shader_dir_; }

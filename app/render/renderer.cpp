@@ -33,22 +33,25 @@ Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
 
 void Renderer::enableProgramTrials(double seconds) {
     trial_seconds_ = seconds;
-    programs_.setTrial([this](const CachedProgram& p) { return trialDraw(p); });
+    programs_.setTrial([this](const CachedProgram& p, const ProgramVariant& v) { return trialDraw(p, v); });
 }
 
 const TextureSet* Renderer::textures(size_t object) const {
     return object < objects_.size() ? objects_[object].textures.get() : nullptr;
 }
 
-std::optional<std::string> Renderer::trialDraw(const CachedProgram& program) {
-    if (!trial_scene_) return std::nullopt;
+std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, const ProgramVariant& variant) {
+    // The ID program writes integers: it cannot draw into the RGBA8 test target, and only pick() uses it.
+    if (!trial_scene_ || variant.kind == ProgramKind::Id) return std::nullopt;
     // The first object with a mesh stands in for the scene: nothing to draw with yet otherwise.
     size_t index = 0;
     while (index < objects_.size() && (!objects_[index].mesh || index >= trial_scene_->objects.size())) ++index;
     if (index == objects_.size()) return std::nullopt;
     const ObjectGpu& og = objects_[index];
-    GLint previous_fbo = 0, viewport[4] = {0, 0, 0, 0};
+    // Both bindings: the caller may be reading from one framebuffer while drawing into another (pick()).
+    GLint previous_fbo = 0, previous_read_fbo = 0, viewport[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous_read_fbo);
     glGetIntegerv(GL_VIEWPORT, viewport);
     if (!trial_target_) trial_target_ = std::make_unique<OffscreenTarget>(64, 64, 0);
     trial_target_->bind();
@@ -71,6 +74,7 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program) {
     const GLenum waited = glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, timeout_ns);
     glDeleteSync(fence);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous_fbo));
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous_read_fbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     // A driver with robustness (GL 4.5 or KHR_robustness) says when its watchdog reset the GPU.
     if ((epoxy_gl_version() >= 45 || epoxy_has_gl_extension("GL_KHR_robustness")) &&
@@ -172,11 +176,11 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
     for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.mesh.use_count() == 1 ? meshes_.erase(it) : std::next(it);
     texture_cache_.prune();
     if (skybox_.ready()) program(skyboxVariant());
+    // The light markers' program (the selection outline's is built at its first draw: the window's alone).
     if (scene.debug.show_lights) {
-        if (!marker_mesh_) {
-            if (auto sphere = makeBuiltinMesh("sphere", 12)) marker_mesh_ = std::make_unique<GpuMesh>(*sphere);
-        }
         program(unlitVariant(scene));
+        if (!marker_mesh_)
+            if (auto sphere = makeBuiltinMesh("sphere", 12)) marker_mesh_ = std::make_unique<GpuMesh>(*sphere);
     }
     return report;
 }
@@ -416,6 +420,9 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
 PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {
     PickResult result;
     if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return result;
+    // First: making GL objects binds them to create them (gl_objects.cpp), which unbinds the caller's.
+    GLint previous_fbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
     // An R32UI colour buffer and a depth buffer the size of the frame; only the clicked pixel is drawn (scissor).
     gl::Framebuffer fbo = gl::makeFramebuffer("pick");
     gl::Renderbuffer ids = gl::makeRenderbuffer("pick ids"), depth = gl::makeRenderbuffer("pick depth");
@@ -423,12 +430,13 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
     glRenderbufferStorage(GL_RENDERBUFFER, GL_R32UI, frame.width, frame.height);
     glBindRenderbuffer(GL_RENDERBUFFER, depth.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, frame.width, frame.height);
-    GLint previous_fbo = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ids.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.id());
     glViewport(0, 0, frame.width, frame.height);
+    // Whatever the caller left (the UI's blending, say), IDs are written as they are.
+    glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_SCISSOR_TEST);
     glScissor(x, y, 1, 1);
     const GLuint zero[4] = {0, 0, 0, 0};

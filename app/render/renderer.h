@@ -130,7 +130,7 @@ private:
     void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program);
     void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
     void drawOutline(const Scene& scene, size_t index, const FrameInput& frame);
-    std::optional<std::string> trialDraw(const CachedProgram& program);
+    std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
     ProgramVariant unlitVariant(const Scene& scene) const;
 
     ResourcePaths paths_;

@@ -85,7 +85,7 @@ struct WindowState {
     bool outline = false;                      // the selection is outlined: after a pick or a choice in Objects
     size_t textures_of = ~size_t(0);           // the object the Textures view was filled from
     struct {
-        bool down = false, moved = false;      // left button, and whether it dragged since the press
+        bool down = false;                     // the left button was pressed over the view, not a panel
         double x = 0, y = 0;                   // where it was pressed (window coordinates)
     } click;
 };
@@ -420,6 +420,23 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             ImGuiIO& io = ImGui::GetIO();
 
             // Camera: drags and scroll that ImGui does not want.
+            // A left click (press and release within 3 pixels, not over a panel) selects what is under it.
+            // From the button events: a quick click starts and ends between two frames.
+            bool clicked = false;
+            for (const MouseButtonEvent& b : input.mouse_buttons) {
+                if (b.pressed) {
+                    // A drag moves the camera by the motion since the press, not by where the cursor was before.
+                    last_cursor_x = b.x;
+                    last_cursor_y = b.y;
+                }
+                if (b.button != GLFW_MOUSE_BUTTON_LEFT) continue;
+                if (b.pressed) {
+                    s.click = {!io.WantCaptureMouse, b.x, b.y};
+                } else if (s.click.down) {
+                    s.click.down = false;
+                    if (std::fabs(b.x - s.click.x) <= 3.0 && std::fabs(b.y - s.click.y) <= 3.0) clicked = true;
+                }
+            }
             double cx, cy;
             window->cursorPosition(cx, cy);
             float dx = float(cx - last_cursor_x), dy = float(cy - last_cursor_y);
@@ -427,18 +444,9 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             last_cursor_y = cy;
             int fb_w = 0, fb_h = 0;
             window->framebufferSize(fb_w, fb_h);
-            // A left click (press and release without a drag) in the view selects what is under it.
-            bool clicked = false;
-            const bool left = window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT);
-            if (left && !s.click.down && !io.WantCaptureMouse) s.click = {true, false, cx, cy};
-            if (left && s.click.down && (std::fabs(cx - s.click.x) > 3.0 || std::fabs(cy - s.click.y) > 3.0)) s.click.moved = true;
-            if (!left && s.click.down) {
-                clicked = !s.click.moved && !io.WantCaptureMouse;
-                s.click.down = false;
-            }
             if (!io.WantCaptureMouse) {
                 const float scale = window->framebufferScale();
-                if (left && s.click.moved && (dx || dy)) {
+                if (window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) && (dx || dy)) {
                     orbitCamera(s.scene.camera, dx, dy);
                     s.dirty = true;
                 } else if ((window->mouseButtonDown(GLFW_MOUSE_BUTTON_RIGHT) ||
@@ -454,7 +462,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             if (clicked && fb_w > 0 && fb_h > 0) {
                 // The ID buffer at the click: framebuffer pixels, counted from the bottom.
                 const float scale = window->framebufferScale();
-                const int px = int(s.click.x * scale), py = fb_h - 1 - int(s.click.y * scale);
+                const int px = int(s.click.x * scale), py = fb_h - 1 - int(s.click.y * scale);  // where it was pressed
                 if (s.dirty) renderer.prepare(s.scene, presetDir(s));
                 PickResult hit = renderer.pick(s.scene, FrameInput{fb_w, fb_h, window->time(), frame}, px, py);
                 if (hit.light >= 0) {

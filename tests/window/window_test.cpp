@@ -222,5 +222,67 @@ TEST(Window, SaveAsWritesANewPresetThatReloads) {
     expectSame(frame, headless(copy, frame.width, frame.height), "Save as");
 }
 
+// Two quads in the middle of the view, away from the panels: a click on one
+// outlines it (orange edges), a click on the background hides the outline.
+TEST(Window, AClickSelectsTheObjectUnderTheCursorAndOutlinesIt) {
+    const std::string preset = presetFile("pick.toml", R"(
+[camera]
+projection = "orthographic"
+ortho_height = 6
+[background]
+color = [0, 0, 0]
+[[objects]]
+name = "left"
+[objects.mesh]
+source = "quad"
+[objects.transform]
+translate = [-1.3, 0, 0]
+scale = [0.8, 0.8, 1]
+[objects.material]
+color = [0.1, 0.1, 0.9]
+specular = 0
+[[objects]]
+name = "right"
+[objects.mesh]
+source = "quad"
+[objects.transform]
+translate = [1.3, 0, 0]
+scale = [0.8, 0.8, 1]
+[objects.material]
+color = [0.1, 0.1, 0.9]
+specular = 0
+)");
+    PlaygroundWindow w({"--preset", preset});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    settle();
+    // Orange: the outline colour (1, 0.55, 0.1); the quads are blue, the background black.
+    auto orangeIn = [](const Image& img, int x0, int x1) {
+        int n = 0;
+        for (int y = 200; y < 520; ++y)
+            for (int x = x0; x < x1; ++x) {
+                glm::vec3 c = img.at(x, y);
+                n += c.r > 0.8f && c.g > 0.35f && c.g < 0.75f && c.b < 0.3f;
+            }
+        return n;
+    };
+    Image before = w.photograph();
+    EXPECT_EQ(orangeIn(before, 400, 880), 0);
+    // The right quad: x = 1.3 of 6 * 16/9 world units across 1280 pixels, at 640 + 1.3 * 120 = 796.
+    w.click(796, 360);
+    settle();
+    Image picked = w.photograph();
+    EXPECT_GT(orangeIn(picked, 640, 880), 200) << "the right quad is outlined";
+    EXPECT_EQ(orangeIn(picked, 400, 640), 0) << "the left one is not";
+    w.click(484, 360);  // the left quad
+    settle();
+    Image other = w.photograph();
+    EXPECT_GT(orangeIn(other, 400, 640), 200);
+    EXPECT_EQ(orangeIn(other, 640, 880), 0);
+    w.click(640, 600);  // the background
+    settle();
+    EXPECT_EQ(orangeIn(w.photograph(), 400, 880), 0);
+    EXPECT_EQ(w.close(), 0) << w.readLog();
+}
+
 }  // namespace
 }  // namespace sp::test
