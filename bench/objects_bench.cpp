@@ -206,6 +206,7 @@ void BM_SubmitInstances(benchmark::State& state) {
         state.ResumeTiming();
     }
     state.counters["instances"] = n;
+    state.counters["draw_calls"] = f.renderer.drawCalls();
 }
 
 void BM_PickSixtyFour(benchmark::State& state) {

@@ -323,6 +323,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
     glUseProgram(program.id());
     setUniforms(program, scene, obj, frame);
     og.mesh->drawTriangles(copies);
+    ++draw_calls_;
     if (og.mesh->hasLinesOrPoints()) {
         ProgramVariant unlit = *og.variant;
         unlit.kind = ProgramKind::Unlit;
@@ -332,6 +333,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
             glPointSize(4.0f);
             og.mesh->drawLines(copies);
             og.mesh->drawPoints(copies);
+            draw_calls_ += 2;
         }
     }
 }
@@ -343,6 +345,7 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    draw_calls_ = 0;
 
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
     if (skybox_.ready()) {

@@ -83,6 +83,8 @@ public:
     PickResult pick(const Scene& scene, const FrameInput& frame, int x, int y);
 
     RenderStats stats(size_t object = 0) const;
+    // Draw calls of the last draw(): one per visible object (and its lines and points), however many instances.
+    int drawCalls() const { return draw_calls_; }
     size_t meshesLoaded() const { return meshes_.size(); }
     size_t texturesLoaded() const { return texture_cache_.size(); }
 
@@ -142,6 +144,7 @@ private:
     std::vector<ObjectGpu> objects_;           // one per scene object, in order
     std::unique_ptr<GpuMesh> marker_mesh_;     // the light markers' sphere
     float max_anisotropy_ = 1.0f;
+    int draw_calls_ = 0;
     double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
     std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
     std::unique_ptr<OffscreenTarget> trial_target_;

@@ -73,6 +73,7 @@ struct StatsView {
     size_t triangles = 0, vertices = 0;  // of its mesh (one copy)
     int instances = 1;
     size_t objects = 0;          // in the scene
+    int draw_calls = 0;          // of the last frame
     std::string renderer;        // GL_RENDERER and version
     std::string program;         // the shader variant in use
 };

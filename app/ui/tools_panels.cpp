@@ -57,7 +57,8 @@ void drawStatsPanel(const StatsView& s) {
     }
     ImGui::Text("%s: %zu triangles, %zu vertices%s", s.object.c_str(), s.triangles, s.vertices,
                 s.instances > 1 ? (" x " + std::to_string(s.instances) + " instances").c_str() : "");
-    ImGui::TextDisabled("%zu object%s in the scene", s.objects, s.objects == 1 ? "" : "s");
+    ImGui::TextDisabled("%zu object%s in the scene, %d draw call%s a frame", s.objects, s.objects == 1 ? "" : "s",
+                        s.draw_calls, s.draw_calls == 1 ? "" : "s");
     ImGui::TextWrapped("program: %s", s.program.c_str());
     ImGui::TextWrapped("%s", s.renderer.c_str());
 }

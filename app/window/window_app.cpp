@@ -568,6 +568,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 // The selection is outlined only while the UI is shown: a screenshot is the scene alone.
                 input_frame.selected_object = s.show_ui && s.outline && opt.screenshot.empty() ? s.selected : -1;
                 renderer.draw(s.scene, input_frame);
+                s.live.draw_calls = renderer.drawCalls();
                 if (target) target->present(0);
                 // The 3D frame without the UI, for screenshots.
                 auto pixels = [&] {

@@ -27,9 +27,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
         sp::PresetLocations where;
         sp::Scene scene = sp::loadPresetFromString(text, "fuzz.toml", overrides, &where);
-        // What loads must save and load back: the writer only emits what the reader accepts.
+        // What loads must save and load back equal: the writer only emits what the reader accepts.
         const std::string saved = sp::savePresetToString(scene);
-        sp::loadPresetFromString(saved, "saved.toml");
+        if (!(sp::loadPresetFromString(saved, "saved.toml") == scene)) __builtin_trap();
     } catch (const sp::PresetError&) {
     }
     return 0;
