@@ -31,6 +31,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     // Without MSAA the scene is drawn straight into the window (it needs a
     // depth buffer); with MSAA into an offscreen target that is resolved here.
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 8);  // the selection outline masks with it
     glfwWindowHint(GLFW_SAMPLES, 0);
     window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
     if (!window_) {

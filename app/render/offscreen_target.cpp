@@ -42,9 +42,10 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
         glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.id());
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_.id());
     }
-    draw_depth_ = gl::makeRenderbuffer("depth");
-    storage(draw_depth_, GL_DEPTH_COMPONENT24, samples_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, draw_depth_.id());
+    // 24-bit depth (the course's 2^24 steps) and 8 bits of stencil (the window's selection outline).
+    draw_depth_ = gl::makeRenderbuffer("depth and stencil");
+    storage(draw_depth_, GL_DEPTH24_STENCIL8, samples_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, draw_depth_.id());
     check(samples_ ? "multisampled" : "output");
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

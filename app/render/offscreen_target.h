@@ -1,5 +1,6 @@
 // An offscreen framebuffer to render into and read back: RGBA8 colour and a
-// 24-bit depth buffer, optionally multisampled and resolved by a blit.
+// 24-bit depth buffer with 8 stencil bits, optionally multisampled and
+// resolved by a blit.
 #pragma once
 
 #include <cstdint>

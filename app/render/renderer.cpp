@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "geometry/builtin_meshes.h"
@@ -401,23 +402,66 @@ void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, con
     }
 }
 
+namespace {
+// The stencil bits of the bound draw framebuffer (the window's or an offscreen target's).
+int stencilBits() {
+    GLint fbo = 0, bits = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    GLint type = GL_NONE;
+    const GLenum attachment = fbo ? GL_STENCIL_ATTACHMENT : GL_STENCIL;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_NONE) return 0;
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &bits);
+    return bits;
+}
+}  // namespace
+
 void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame) {
     const ObjectGpu& og = objects_[i];
     const CachedProgram* unlit = programs_.get(unlitVariant(scene));
-    if (!og.mesh || !unlit || !scene.objects[i].visible) {
-        if (!unlit) programs_.get(unlitVariant(scene));
-        return;
-    }
-    // The selection: the object's edges in orange over it, on top of what hides it.
+    if (!og.mesh || !unlit || !scene.objects[i].visible) return;
+    // The selection's silhouette in orange, 2 pixels wide, over what hides it: the object marks the
+    // stencil buffer, then is drawn shifted by 2 pixels in 8 directions where it left no mark.
     SceneObject shown = scene.objects[i];
     shown.material.color = {1.0f, 0.55f, 0.1f};
     shown.material.use_vertex_color = false;
+    const int copies = shown.instances.total();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glUseProgram(unlit->id());
     setUniforms(*unlit, scene, shown, frame);
-    og.mesh->drawTriangles(shown.instances.total());
+    if (stencilBits() == 0) {
+        // No stencil buffer to mask with: the object's edges instead.
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        og.mesh->drawTriangles(copies);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        return;
+    }
+    glEnable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    og.mesh->drawTriangles(copies);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
+    const glm::mat4 projection = projectionMatrix(scene.camera, aspect);
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            if (!dx && !dy) continue;
+            // A shift of 2 pixels in normalized device coordinates: x' = x + t w in clip space.
+            const glm::vec3 t(4.0f * float(dx) / float(frame.width), 4.0f * float(dy) / float(frame.height), 0.0f);
+            const glm::mat4 shifted = glm::translate(glm::mat4(1.0f), t) * projection;
+            glUniformMatrix4fv(unlit->location("projection"), 1, GL_FALSE, glm::value_ptr(shifted));
+            og.mesh->drawTriangles(copies);
+        }
+    glDisable(GL_STENCIL_TEST);
+    glDepthMask(GL_TRUE);
 }
 
 PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {

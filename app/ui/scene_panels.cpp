@@ -70,7 +70,8 @@ bool drawCameraPanel(CameraSettings& cam, float selected_distance) {
         const float n = cam.near, f = cam.far;
         float curve[96];
         for (int i = 0; i < 96; ++i) curve[i] = zNdc(n + (f - n) * float(i) / 95.0f, n, f);
-        ImGui::PlotLines("z_ndc(z)", curve, 96, 0, "z_ndc from near (left) to far (right)", -1.0f, 1.0f, ImVec2(0, 70));
+        ImGui::TextDisabled("z_ndc (-1..1) against eye distance z, near to far:");
+        ImGui::PlotLines("z_ndc(z)", curve, 96, 0, nullptr, -1.0f, 1.0f, ImVec2(0, 70));
         ui::tip("z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) z): most of [-1, 1] is used up close to near.\n"
                 "The depth buffer stores d = (z_ndc + 1) / 2 (debug view depth_buffer shows 1 - d).");
         if (selected_distance > 0.0f) {
