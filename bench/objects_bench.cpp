@@ -21,6 +21,7 @@
 
 #include <epoxy/gl.h>
 
+#include "frame_timing.h"
 #include "geometry/builtin_meshes.h"
 #include "io/mesh_source.h"
 #include "io/resource_paths.h"
@@ -118,20 +119,7 @@ std::vector<glm::vec3> forestOffsets() {
 
 void drawFrames(benchmark::State& state, const Scene& scene) {
     Fixture& f = fixture();
-    PrepareReport report = f.renderer.prepare(scene, "");
-    if (!report.ok()) {
-        state.SkipWithError("prepare failed");
-        return;
-    }
-    FrameInput frame{kWidth, kHeight, 0.0, 0};
-    f.target.bind();
-    f.renderer.draw(scene, frame);  // warm-up: the first draw of a program generates its code
-    glFinish();
-    for (auto _ : state) {
-        f.target.bind();
-        f.renderer.draw(scene, frame);
-        glFinish();
-    }
+    if (!timeFrames(state, f.renderer, f.target, scene)) return;
     size_t triangles = 0;
     for (size_t i = 0; i < scene.objects.size(); ++i)
         triangles += f.renderer.stats(i).triangles * size_t(scene.objects[i].instances.total());

@@ -11,6 +11,7 @@
 
 #include <epoxy/gl.h>
 
+#include "frame_timing.h"
 #include "io/resource_paths.h"
 #include "platform/egl_context.h"
 #include "render/offscreen_target.h"
@@ -63,22 +64,7 @@ Fixture& fixture() {
 
 void drawFrames(benchmark::State& state, const Scene& scene) {
     Fixture& f = fixture();
-    PrepareReport report = f.renderer.prepare(scene, "");
-    if (!report.ok()) {
-        state.SkipWithError("prepare failed");
-        return;
-    }
-    FrameInput frame{kWidth, kHeight, 0.0, 0};
-    // Warm-up: the first draw of a program includes Mesa's code generation.
-    f.target.bind();
-    f.renderer.draw(scene, frame);
-    glFinish();
-    for (auto _ : state) {
-        f.target.bind();
-        f.renderer.draw(scene, frame);
-        glFinish();
-    }
-    state.SetLabel(f.renderer.stats().program);
+    if (timeFrames(state, f.renderer, f.target, scene)) state.SetLabel(f.renderer.stats().program);
 }
 
 void BM_Parallax(benchmark::State& state) {

@@ -1,0 +1,34 @@
+// Shared by the per-frame benchmarks: prepare a scene, draw it once untimed
+// (a program's first draw includes Mesa's code generation), then time one
+// frame per iteration, each waited for with glFinish (on llvmpipe the work is
+// the rasterizer threads' CPU time; benchmarks use real time).
+#pragma once
+
+#include <benchmark/benchmark.h>
+
+#include <epoxy/gl.h>
+
+#include "render/offscreen_target.h"
+#include "render/renderer.h"
+
+namespace sp {
+
+// Returns false (and marks the benchmark skipped) when the scene does not prepare.
+inline bool timeFrames(benchmark::State& state, Renderer& renderer, const OffscreenTarget& target, const Scene& scene) {
+    if (!renderer.prepare(scene, "").ok()) {
+        state.SkipWithError("prepare failed");
+        return false;
+    }
+    const FrameInput frame{target.width(), target.height(), 0.0, 0};
+    target.bind();
+    renderer.draw(scene, frame);
+    glFinish();
+    for (auto _ : state) {
+        target.bind();
+        renderer.draw(scene, frame);
+        glFinish();
+    }
+    return true;
+}
+
+}  // namespace sp
