@@ -10,7 +10,7 @@
 namespace sp {
 
 namespace {
-// The unit normal of triangle t (counter-clockwise), or nullopt when degenerate.
+// The unit normal of triangle t (counter-clockwise) into `n`; false when the triangle is degenerate.
 bool triangleNormal(const MeshData& mesh, size_t t, glm::vec3& n) {
     const glm::vec3& a = mesh.vertices[mesh.indices[t]].position;
     const glm::vec3& b = mesh.vertices[mesh.indices[t + 1]].position;

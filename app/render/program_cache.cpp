@@ -296,6 +296,11 @@ const CachedProgram* ProgramCache::get(const ProgramVariant& variant, std::vecto
     return it->second.program.get();
 }
 
+const CachedProgram* ProgramCache::find(const std::string& key) const {
+    auto it = entries_.find(key);
+    return it == entries_.end() ? nullptr : it->second.program.get();
+}
+
 int ProgramCache::rebuildUsing(const std::set<std::string>& changed) {
     int n = 0;
     for (auto& [key, entry] : entries_) {

@@ -107,6 +107,9 @@ public:
     // did. `errors` gets the diagnostics of the latest build if it failed,
     // even when an older program is returned.
     const CachedProgram* get(const ProgramVariant& variant, std::vector<gl::Diagnostic>* errors = nullptr);
+    // The last good program of a variant already asked for by get(), by its key(); null otherwise.
+    // Builds nothing: for drawing, where the variant was reconciled earlier.
+    const CachedProgram* find(const std::string& key) const;
 
     // Rebuilds every program that read one of `files` (or failed to find
     // one); returns how many. Built lazily otherwise.

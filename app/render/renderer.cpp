@@ -166,11 +166,15 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
                 report.asset_errors.push_back({prefix + "mesh.source", e.what()});
             }
         }
-        if (program(variant)) og.variant = variant;
-        if (og.mesh && og.mesh->hasLinesOrPoints()) {
-            ProgramVariant unlit = variant;
+        if (program(variant)) {
+            og.variant = variant;
+            og.program_key = variant.key();
+        }
+        if (og.mesh && og.mesh->hasLinesOrPoints() && og.variant) {
+            ProgramVariant unlit = *og.variant;
             unlit.kind = ProgramKind::Unlit;
             program(unlit);
+            og.unlit_key = unlit.key();
         }
     }
     // What no object uses any more is freed; what several use stays once.
@@ -326,9 +330,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
     og.mesh->drawTriangles(copies);
     ++draw_calls_;
     if (og.mesh->hasLinesOrPoints()) {
-        ProgramVariant unlit = *og.variant;
-        unlit.kind = ProgramKind::Unlit;
-        if (const CachedProgram* u = programs_.get(unlit)) {
+        if (const CachedProgram* u = programs_.find(og.unlit_key)) {
             glUseProgram(u->id());
             setUniforms(*u, scene, obj, frame);
             glPointSize(4.0f);
@@ -363,7 +365,7 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
         if (!scene.objects[i].visible || !og.mesh || !og.variant) continue;
         // The last good variant: after a failed rebuild the object may ask for a
         // program that does not exist, and we keep drawing with the old one.
-        if (const CachedProgram* program = programs_.get(*og.variant)) {
+        if (const CachedProgram* program = programs_.find(og.program_key)) {
             drawObject(scene, i, frame, *program);
             og.textures->unbind();
         }
@@ -384,10 +386,7 @@ void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, con
     for (size_t l = 0; l < scene.lights.size(); ++l) {
         const Light& light = scene.lights[l];
         // A sphere whose radius grows with its distance from the eye: about the same size on screen.
-        const Vec3& c = scene.camera.position;
-        const float d = std::sqrt((light.position[0] - c[0]) * (light.position[0] - c[0]) +
-                                  (light.position[1] - c[1]) * (light.position[1] - c[1]) +
-                                  (light.position[2] - c[2]) * (light.position[2] - c[2]));
+        const float d = glm::distance(toGlm(light.position), toGlm(scene.camera.position));
         SceneObject marker;
         marker.transform.translate = light.position;
         const float r = std::max(0.02f * d, 1e-4f);
@@ -464,6 +463,17 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
     glDepthMask(GL_TRUE);
 }
 
+namespace {
+// The ID buffer's program: mesh.vert (instanced or not) and id.frag.
+ProgramVariant idVariant(bool instanced) {
+    ProgramVariant v;
+    v.kind = ProgramKind::Id;
+    v.num_lights = 0;
+    v.instanced = instanced;
+    return v;
+}
+}  // namespace
+
 PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {
     PickResult result;
     if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return result;
@@ -494,11 +504,7 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
         const SceneObject& obj = scene.objects[i];
         const ObjectGpu& og = objects_[i];
         if (!obj.visible || !og.mesh) continue;
-        ProgramVariant v;
-        v.kind = ProgramKind::Id;
-        v.num_lights = 0;
-        v.instanced = obj.instances.total() > 1;
-        const CachedProgram* p = programs_.get(v);
+        const CachedProgram* p = programs_.get(idVariant(obj.instances.total() > 1));
         if (!p) continue;
         ShadingSettings shading = effectiveShading(scene, obj);
         shading.wireframe = false;  // a click on a wireframe object's inside still picks it
@@ -508,12 +514,8 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
         glUniform1ui(p->location("pick_id"), GLuint(i + 1));
         og.mesh->drawTriangles(obj.instances.total());
     }
-    if (scene.debug.show_lights) {
-        ProgramVariant v;
-        v.kind = ProgramKind::Id;
-        v.num_lights = 0;
-        if (const CachedProgram* p = programs_.get(v)) drawLightMarkers(scene, frame, p);
-    }
+    if (scene.debug.show_lights)
+        if (const CachedProgram* p = programs_.get(idVariant(false))) drawLightMarkers(scene, frame, p);
     restoreRasterState();
     GLuint id = 0;
     glReadBuffer(GL_COLOR_ATTACHMENT0);
@@ -527,10 +529,7 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
 
 bool Renderer::reloadChanged(const std::set<std::string>& files) {
     bool any = programs_.rebuildUsing(files) > 0;
-    for (const ObjectGpu& og : objects_)
-        if (og.textures)
-            for (const std::string& f : og.textures->files()) any |= files.count(f) > 0;
-    texture_cache_.forget(files);
+    any |= texture_cache_.forget(files);
     any |= skybox_.reloadChanged(files);
     for (auto it = meshes_.begin(); it != meshes_.end();) {
         if (!it->second.path.empty() && files.count(it->second.path)) {
@@ -564,7 +563,7 @@ std::set<std::string> Renderer::watchedFiles() const {
 bool Renderer::animated() {
     for (const ObjectGpu& og : objects_) {
         if (!og.variant) continue;
-        const CachedProgram* p = programs_.get(*og.variant);
+        const CachedProgram* p = programs_.find(og.program_key);
         if (p && p->location("time") >= 0) return true;
     }
     return false;
@@ -575,7 +574,7 @@ std::vector<CustomUniform> Renderer::customUniforms() {
     std::set<std::string> seen;
     for (const ObjectGpu& og : objects_) {
         if (!og.variant || og.variant->kind != ProgramKind::Custom) continue;
-        if (const CachedProgram* p = programs_.get(*og.variant))
+        if (const CachedProgram* p = programs_.find(og.program_key))
             for (const CustomUniform& u : p->custom_uniforms)
                 if (seen.insert(u.name).second) out.push_back(u);
     }

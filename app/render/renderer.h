@@ -56,7 +56,6 @@ std::string attributedWarning(const std::string& warning, const std::string& pre
 struct RenderStats {
     size_t triangles = 0;  // of one copy of the object's mesh
     size_t vertices = 0;
-    int instances = 1;
     std::string program;  // the variant in use
 };
 
@@ -125,6 +124,9 @@ private:
         std::string mesh_path;
         std::unique_ptr<TextureSet> textures;
         std::optional<ProgramVariant> variant;  // last good one
+        // ProgramCache keys of `variant` and of its unlit twin (lines and points), made in prepare():
+        // a key formats every #define, too much to redo per object per frame.
+        std::string program_key, unlit_key;
     };
     void setUniforms(const CachedProgram& program, const Scene& scene, const SceneObject& object,
                      const FrameInput& frame) const;

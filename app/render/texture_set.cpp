@@ -88,9 +88,11 @@ TextureSet::TextureSet() : sampler_(gl::makeSampler("scene textures")) {
     max_anisotropy_ = std::max(max_anisotropy_, 1.0f);
 }
 
-void TextureCache::forget(const std::set<std::string>& files) {
+bool TextureCache::forget(const std::set<std::string>& files) {
+    const size_t before = entries_.size();
     for (auto it = entries_.begin(); it != entries_.end();)
         it = !it->second->watch.empty() && files.count(it->second->watch) ? entries_.erase(it) : std::next(it);
+    return entries_.size() != before;
 }
 
 void TextureCache::prune() {

@@ -56,7 +56,8 @@ public:
         return slot;
     }
     // Forgets the textures read from `files` (live reload); the next get() reloads them.
-    void forget(const std::set<std::string>& files);
+    // Returns whether any was.
+    bool forget(const std::set<std::string>& files);
     void forgetAll() { entries_.clear(); }
     // Drops textures no object uses any more.
     void prune();

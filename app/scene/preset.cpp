@@ -404,17 +404,18 @@ Scene readScene(const Context& ctx, const toml::table& root) {
     const toml::node* objects = r.get("objects");
     for (const schema::ObjectTable& ot : S.object_tables) {
         const toml::node* top = root.get(ot.spec->name);
-        if (top && objects && !ctx.override_of.count(top) && !ctx.override_of.count(objects))
+        if (!top || !objects) continue;
+        // Both in the file: name both lines. One of them from --set: say how to address an object's.
+        if (!ctx.override_of.count(top) && !ctx.override_of.count(objects))
             r.fail(top, ot.spec->name,
                    "a top-level [" + ot.spec->name + "] cannot be mixed with [[objects]] (line " +
                        std::to_string(lineOf(objects->as_array() && !objects->as_array()->empty()
                                                  ? objects->as_array()->get(0)
                                                  : objects)) +
                        "): move its keys into an object's [objects." + ot.spec->name + "]");
-        if (top && objects)
-            r.fail(top, ot.spec->name,
-                   "a top-level " + ot.spec->name + " cannot be mixed with [[objects]]: address an object's, e.g. objects.0." +
-                       ot.spec->name);
+        r.fail(top, ot.spec->name,
+               "a top-level " + ot.spec->name + " cannot be mixed with [[objects]]: address an object's, e.g. objects.0." +
+                   ot.spec->name);
     }
     if (objects) {
         auto arr = objects->as_array();

@@ -48,15 +48,6 @@ std::vector<std::string> EnumSpec::defines(int value) const {
     return out;
 }
 
-int KeySpec::components() const {
-    switch (type) {
-        case KeyType::Vec2: return 2;
-        case KeyType::Vec3: case KeyType::IVec3: return 3;
-        case KeyType::Vec4: return 4;
-        default: return 1;
-    }
-}
-
 std::string KeySpec::typeText() const {
     switch (type) {
         case KeyType::Bool: return "bool";
@@ -117,21 +108,6 @@ void KeySpec::copy(const void* from, void* to) const {
         case KeyType::Enum: setEnumValue(to, enumValue(from)); break;
     }
     if (given_offset && given(from)) setGiven(to);
-}
-
-bool KeySpec::equal(const void* a, const void* b) const {
-    switch (type) {
-        case KeyType::Bool: return at<bool>(a) == at<bool>(b);
-        case KeyType::Int: return at<int>(a) == at<int>(b);
-        case KeyType::Float: return at<float>(a) == at<float>(b);
-        case KeyType::String: return at<std::string>(a) == at<std::string>(b);
-        case KeyType::Vec2: return at<Vec2>(a) == at<Vec2>(b);
-        case KeyType::Vec3: return at<Vec3>(a) == at<Vec3>(b);
-        case KeyType::Vec4: return at<Vec4>(a) == at<Vec4>(b);
-        case KeyType::IVec3: return at<IVec3>(a) == at<IVec3>(b);
-        case KeyType::Enum: return enumValue(a) == enumValue(b);
-    }
-    return false;
 }
 
 const KeySpec* SectionSpec::find(std::string_view key) const {

@@ -90,12 +90,10 @@ struct KeySpec {
         if (given_offset) *reinterpret_cast<bool*>(static_cast<char*>(section) + *given_offset) = true;
     }
 
-    int components() const;            // 1, or the vector's size
     std::string typeText() const;      // "float", "vec3", "\"a\" | \"b\""
     std::string valueText(const void* section) const;  // as a preset writes it: 0.5, [1, 2, 3], "phong"
     // Copies this key's value from one section struct to another of its type.
     void copy(const void* from, void* to) const;
-    bool equal(const void* a, const void* b) const;
 };
 
 // A rule across keys (far > near) or on a value beyond its range (toon

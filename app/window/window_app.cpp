@@ -28,6 +28,7 @@
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
 #include "render/texture_previews.h"
+#include "render/transforms.h"
 #include "ui/orbit_camera.h"
 #include "ui/panels.h"
 #include "window/ui_layer.h"
@@ -244,10 +245,7 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
             changed |= drawObjectPanel(s.scene, *obj, size_t(s.selected));
         if (ImGui::CollapsingHeader("Camera")) {
             float distance = 0.0f;
-            if (obj) {
-                const Vec3 &p = obj->transform.translate, &e = s.scene.camera.position;
-                distance = std::sqrt((p[0] - e[0]) * (p[0] - e[0]) + (p[1] - e[1]) * (p[1] - e[1]) + (p[2] - e[2]) * (p[2] - e[2]));
-            }
+            if (obj) distance = glm::distance(toGlm(obj->transform.translate), toGlm(s.scene.camera.position));
             changed |= drawCameraPanel(s.scene.camera, distance);
         }
         if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen))
@@ -538,11 +536,10 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 }
                 // Only when a texture was (re)loaded: a camera drag re-prepares every frame.
                 if (fillTexturesView(s, renderer)) ui_layer->invalidate();  // a new texture may reuse a GL name
+                const SceneObject* selected = selectedObject(s);
                 RenderStats rs = renderer.stats(size_t(std::max(s.selected, 0)));
-                s.live.object = s.scene.objects.empty() ? "no object"
-                                                        : objectLabel(s.scene.objects[size_t(std::clamp(s.selected, 0, int(s.scene.objects.size()) - 1))],
-                                                                      size_t(std::max(s.selected, 0)));
-                s.live.instances = s.scene.objects.empty() ? 0 : s.scene.objects[size_t(std::clamp(s.selected, 0, int(s.scene.objects.size()) - 1))].instances.total();
+                s.live.object = selected ? objectLabel(*selected, size_t(s.selected)) : "no object";
+                s.live.instances = selected ? selected->instances.total() : 0;
                 s.live.objects = s.scene.objects.size();
                 s.live.triangles = rs.triangles;
                 s.live.vertices = rs.vertices;
