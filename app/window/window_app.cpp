@@ -469,6 +469,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     s.selected = hit.object;
                     s.selected_light = -1;
                     s.outline = true;
+                    s.dirty = true;  // the Stats panel shows the selected object's counts, filled after prepare()
                 } else {
                     s.outline = false;  // a click on the background hides the outline; the panels keep their object
                 }
