@@ -47,11 +47,11 @@ add_library(sp_core STATIC app/core/atomic_file.cpp app/core/bounded_read.cpp ap
 target_link_libraries(sp_core PUBLIC Threads::Threads)
 target_include_directories(sp_core PUBLIC app)
 
-add_library(sp_scene STATIC app/scene/scene.cpp app/scene/schema.cpp app/scene/preset.cpp)
+add_library(sp_scene STATIC app/scene/scene.cpp app/scene/file_material.cpp app/scene/schema.cpp app/scene/preset.cpp)
 target_link_libraries(sp_scene PUBLIC sp_core PRIVATE PkgConfig::TOMLPP)
 
 add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp
-  app/geometry/tangent_space.cpp)
+  app/geometry/tangent_space.cpp app/geometry/mesh_analysis.cpp)
 target_link_libraries(sp_geometry PUBLIC sp_core glm::glm)
 
 # Images made in code (checker, uv_grid, bricks, noise, the gradient sky).

@@ -148,7 +148,7 @@ MeshData treeMesh() {
     m.source = fixture().dirs.assets + "/models/tree.obj";
     m.fit = false;
     m.fit_given = true;
-    return loadSceneMesh(m, "", fixture().dirs.assets, warnings, false);
+    return loadSceneMesh(m, "", fixture().dirs.assets, warnings, false).mesh;
 }
 
 void BM_ThousandInstances(benchmark::State& state) {

@@ -40,7 +40,19 @@ public:
             fill(S.object, &o);
             // Names: unique when given, never a number, no '.' or '='.
             o.name = coin() ? "" : "obj " + std::to_string(i) + (coin() ? " \"q\"" : "");
-            for (const schema::ObjectTable& t : S.object_tables) fill(*t.spec, t.in(o));
+            for (const schema::ObjectTable& t : S.object_tables) {
+                if (!t.from_file_materials) {
+                    fill(*t.spec, t.in(o));
+                    continue;
+                }
+                // Keys a model's materials may give: some set by the preset (recorded), some left to the file.
+                for (const KeySpec& k : t.spec->keys) {
+                    const bool set = coin();
+                    if (set) value(k, t.in(o));
+                    if (set || pick(0, 3) == 0) o.markPresetKey(t.spec->name + "." + k.name);
+                }
+                if (t.spec->validate(t.in(o))) t.spec->assign(t.in(o), t.spec->defaults.get());
+            }
             o.instances.count = {pick(1, 4), pick(1, 4), pick(1, 4)};
             if (coin()) o.instances = InstanceSettings{};
             overrides(S.shading, o.shading, s.shading);

@@ -20,11 +20,20 @@ struct Vertex {
     bool operator==(const Vertex&) const = default;
 };
 
+// The triangles of one material of a model file: indices[first, first + count).
+struct MeshPart {
+    uint32_t first = 0, count = 0;  // in indices, a multiple of 3
+    uint32_t material = 0;          // into the model's materials (io/model_loader.h)
+    bool operator==(const MeshPart&) const = default;
+};
+
 struct MeshData {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;        // triangles, counter-clockwise seen from the front
     std::vector<uint32_t> line_indices;   // pairs: line faces of a model file
     std::vector<uint32_t> point_indices;  // point faces of a model file
+    // A model file's triangles by material, in index order and covering them all; empty for one material (built-ins).
+    std::vector<MeshPart> parts;
 
     size_t triangleCount() const { return indices.size() / 3; }
     bool operator==(const MeshData&) const = default;

@@ -68,6 +68,8 @@ std::string pngChunkProblem(FILE* f, long long file_size) {
     return {};
 }
 
+Image decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows rows);
+
 }  // namespace
 
 bool headerImageSize(const std::string& s, long long& w, long long& h) {
@@ -116,6 +118,24 @@ Image loadImageFile(const std::string& path, ImageRows rows) {
     }
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) throw AssetError(path, "cannot be opened for reading");
+    return decodeImage(file.get(), file_size, path, rows);
+}
+
+Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows) {
+    if (bytes.empty()) throw AssetError(name, "image has no bytes");
+    if (bytes.size() > kMaxImageFileBytes) throw AssetError(name, "image is larger than the 256 MiB limit");
+    // The same checks and decoder as a file's, through a FILE over the bytes.
+    std::unique_ptr<FILE, int (*)(FILE*)> file(fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb"), &std::fclose);
+    if (!file) throw AssetError(name, "cannot be read");
+    return decodeImage(file.get(), bytes.size(), name, rows);
+}
+
+namespace {
+Image decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows rows) {
+    struct Handle {
+        FILE* p;
+        FILE* get() const { return p; }
+    } file{f};
 
     // The size the header claims first: stb refuses headers of huge images without saying so
     // ("unknown image type"), and a cut file still says how big it wanted to be.
@@ -159,5 +179,6 @@ Image loadImageFile(const std::string& path, ImageRows rows) {
     if (got_w != w || got_h != h) throw AssetError(path, "corrupt image: its size changed while decoding");
     return img;
 }
+}  // namespace
 
 }  // namespace sp

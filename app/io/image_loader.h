@@ -39,5 +39,7 @@ const std::set<std::string>& imageFileExtensions();
 
 // Throws AssetError naming the file: missing, unreadable, corrupt, too large.
 Image loadImageFile(const std::string& path, ImageRows rows = ImageRows::BottomUp);
+// The same for an image file's bytes in memory (a model's embedded texture); `name` names it in errors.
+Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows = ImageRows::BottomUp);
 
 }  // namespace sp

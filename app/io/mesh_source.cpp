@@ -1,5 +1,7 @@
 #include "io/mesh_source.h"
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "geometry/builtin_meshes.h"
@@ -17,12 +19,15 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
     return resolveAssetPath(source, preset_dir, assets_dir);
 }
 
-MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
-                       const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents,
-                       const ModelImportLimits& limits) {
-    MeshData mesh;
+LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
+                          const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents,
+                          const ModelImportLimits& limits) {
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+    auto t0 = Clock::now();
+    LoadedModel model;
     if (auto builtin = makeBuiltinMesh(settings.source, settings.resolution)) {
-        mesh = std::move(*builtin);
+        model.mesh = std::move(*builtin);
     } else {
         std::string path = resolveMeshPath(settings.source, preset_dir, assets_dir);
         if (path.empty())
@@ -30,18 +35,34 @@ MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_d
                              "is neither a built-in (sphere, cube, plane, quad, triangle, torus, "
                              "cylinder) nor a file found relative to " +
                                  (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir);
-        LoadedModel model = loadModelFile(path, limits);
+        model = loadModelFile(path, limits);
         for (auto& w : model.warnings) warnings.push_back(path + ": warning: " + w);
-        mesh = std::move(model.mesh);
+        model.warnings.clear();
+        if (settings.materials == MeshMaterials::Preset) {
+            model.mesh.parts.clear();
+            model.materials.clear();
+            model.images.clear();
+        }
     }
-    // The course's order: the vertices first (weld), then their normals.
+    MeshData& mesh = model.mesh;
+    model.phases.import = since(t0);
+    t0 = Clock::now();
+    if (settings.normals != MeshNormals::File) model.origin.normals = false;
+    // The course's order: the vertices first (weld), then their normals. Both keep the triangles' order,
+    // so the parts stay valid.
     if (settings.weld) weldVertices(mesh);
     if (settings.normals == MeshNormals::Smooth) computeSmoothNormals(mesh);
     if (settings.normals == MeshNormals::Flat) makeFlatNormals(mesh);
     if (effectiveFit(settings)) fitToUnitSphere(mesh);
     // Built-ins and imported models alike, when normal or parallax mapping needs them.
-    if (tangents) computeTangents(mesh);
-    return mesh;
+    // A file material with a normal map reads them too.
+    model.phases.normals = since(t0);
+    t0 = Clock::now();
+    model.tangents = tangents || std::any_of(model.materials.begin(), model.materials.end(),
+                                             [](const FileMaterial& m) { return !m.normal_map.empty(); });
+    if (model.tangents) computeTangents(mesh);
+    model.phases.tangents = since(t0);
+    return model;
 }
 
 }  // namespace sp

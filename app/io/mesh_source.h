@@ -18,7 +18,9 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
 // Throws AssetError (io/model_loader.h) naming the file and what is wrong.
 // With `tangents`, fills Vertex::tangent (geometry/tangent_space.h); without,
 // it keeps its default, which nothing reads then.
-MeshData loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
+// The mesh with its parts, materials and embedded images when the file has
+// materials and `settings.materials` is "file"; else one part, no materials.
+LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
                        const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents = true,
                        const ModelImportLimits& limits = {});
 

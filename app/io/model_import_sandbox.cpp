@@ -16,11 +16,13 @@
 #include <fcntl.h>
 #include <fstream>
 #include <new>
+#include <optional>
 #include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "core/bounded_read.h"
 #include "io/model_loader.h"
 
 
@@ -85,10 +87,26 @@ struct Writer {
     }
     template <class T>
     void value(const T& v) { bytes(&v, sizeof v); }
-    void text(const std::string& s) {
-        const uint32_t n = uint32_t(std::min(s.size(), kMaxMessage));
+    void text(const std::string& s, size_t limit = kMaxMessage) {
+        const uint32_t n = uint32_t(std::min(s.size(), limit));
         value(n);
         bytes(s.data(), n);
+    }
+    template <class T>
+    void optional(const std::optional<T>& v) {
+        value(uint8_t(v.has_value()));
+        if (v) value(*v);
+    }
+    void material(const FileMaterial& m) {
+        text(m.name);
+        optional(m.color);
+        optional(m.ambient);
+        optional(m.specular);
+        optional(m.shininess);
+        optional(m.normal_strength);
+        text(m.diffuse_map);
+        text(m.normal_map);
+        text(m.specular_map);
     }
     template <class T>
     void array(const std::vector<T>& v) {
@@ -154,6 +172,16 @@ bool reportsOutOfMemory(const std::string& err) {
         w.array(m.mesh.indices);
         w.array(m.mesh.line_indices);
         w.array(m.mesh.point_indices);
+        w.array(m.mesh.parts);
+        w.value(m.origin);
+        w.value(uint32_t(m.materials.size()));
+        for (const FileMaterial& fm : m.materials) w.material(fm);
+        w.value(uint32_t(m.images.size()));
+        for (const EmbeddedImage& img : m.images) {
+            w.text(img.bytes, kMaxModelFileBytes);
+            w.value(img.width);
+            w.value(img.height);
+        }
         const uint32_t n = uint32_t(std::min<size_t>(m.warnings.size(), kMaxWarnings));
         w.value(n);
         for (uint32_t i = 0; i < n; ++i) w.text(m.warnings[i]);
@@ -201,12 +229,29 @@ struct Reader {
         bytes(&v, sizeof v);
         return v;
     }
-    std::string text() {
+    std::string text(size_t limit = kMaxMessage) {
         const uint32_t n = value<uint32_t>();
-        if (n > kMaxMessage) throw std::runtime_error("the importer sent a malformed reply");
+        if (n > limit) throw std::runtime_error("the importer sent a malformed reply");
         std::string s(n, '\0');
         bytes(s.data(), n);
         return s;
+    }
+    template <class T>
+    void optional(std::optional<T>& v) {
+        if (value<uint8_t>()) v = value<T>();
+    }
+    FileMaterial material() {
+        FileMaterial m;
+        m.name = text();
+        optional(m.color);
+        optional(m.ambient);
+        optional(m.specular);
+        optional(m.shininess);
+        optional(m.normal_strength);
+        m.diffuse_map = text();
+        m.normal_map = text();
+        m.specular_map = text();
+        return m;
     }
     template <class T>
     void array(std::vector<T>& v, size_t& budget) {
@@ -265,6 +310,31 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
             r.array(out.mesh.indices, budget);
             r.array(out.mesh.line_indices, budget);
             r.array(out.mesh.point_indices, budget);
+            r.array(out.mesh.parts, budget);
+            out.origin = r.value<MeshOrigin>();
+            const uint32_t materials = r.value<uint32_t>();
+            if (materials > out.mesh.parts.size()) throw std::runtime_error("the importer sent a malformed reply");
+            for (uint32_t i = 0; i < materials; ++i) out.materials.push_back(r.material());
+            // The parts must tile the triangle indices and name a material each.
+            size_t next = 0;
+            for (const MeshPart& part : out.mesh.parts) {
+                if (part.first != next || part.count % 3 != 0 || part.material >= materials ||
+                    size_t(part.first) + part.count > out.mesh.indices.size())
+                    throw std::runtime_error("the importer sent a malformed reply");
+                next = size_t(part.first) + part.count;
+            }
+            if (!out.mesh.parts.empty() && next != out.mesh.indices.size())
+                throw std::runtime_error("the importer sent a malformed reply");
+            const uint32_t images = r.value<uint32_t>();
+            if (images > 65536) throw std::runtime_error("the importer sent a malformed reply");
+            for (uint32_t i = 0; i < images; ++i) {
+                EmbeddedImage img;
+                img.bytes = r.text(std::min(budget, kMaxModelFileBytes));
+                budget -= img.bytes.size();
+                img.width = r.value<int>();
+                img.height = r.value<int>();
+                out.images.push_back(std::move(img));
+            }
             const uint32_t n = r.value<uint32_t>();
             if (n > kMaxWarnings) throw std::runtime_error("the importer sent a malformed reply");
             for (uint32_t i = 0; i < n; ++i) out.warnings.push_back(r.text());

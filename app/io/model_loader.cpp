@@ -2,6 +2,8 @@
 
 #include "core/bounded_read.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +11,7 @@
 
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
+#include <assimp/GltfMaterial.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -26,20 +29,110 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
                      m.c4, m.d4);
 }
 
+// A texture a material names, as the file wrote it, to a path: '\' read as '/' (MTL files from Windows
+// write `map_Kd .\tex.jpg`), relative to the model's folder; then its bare name in that folder. An image
+// embedded in the file (a .glb's, an FBX's) is "*N". A file found nowhere keeps the path it would have
+// beside the model: the texture set shows the checker there and says so.
+std::string resolveTexture(const aiScene* scene, const std::string& written, const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
+    if (written.empty()) return {};
+    if (auto [tex, index] = scene->GetEmbeddedTextureAndIndex(written.c_str()); tex && index >= 0)
+        return "*" + std::to_string(index);
+    std::string w = written;
+    std::replace(w.begin(), w.end(), '\\', '/');
+    // A URI's %20 and friends (glTF).
+    std::string decoded;
+    for (size_t i = 0; i < w.size(); ++i) {
+        if (w[i] == '%' && i + 2 < w.size() && std::isxdigit(uint8_t(w[i + 1])) && std::isxdigit(uint8_t(w[i + 2]))) {
+            decoded += char(std::stoi(w.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            decoded += w[i];
+        }
+    }
+    std::vector<fs::path> candidates;
+    for (const std::string& name : {w, decoded}) {
+        const fs::path p(name);
+        candidates.push_back(p.is_absolute() ? p : dir / p);
+        candidates.push_back(dir / p.filename());
+    }
+    std::error_code ec;
+    for (const fs::path& c : candidates)
+        if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+    return candidates.front().lexically_normal().string();
+}
+
+float meanOf(const aiColor3D& c) { return (c.r + c.g + c.b) / 3.0f; }
+
+bool finiteColor(const aiColor3D& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+
+float clamp01(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
+
+// A file's material in the preset's terms (scene/file_material.h says which key each becomes).
+FileMaterial readMaterial(const aiScene* scene, const aiMaterial* m, const std::filesystem::path& dir, bool gltf,
+                          std::vector<std::string>& warnings) {
+    FileMaterial out;
+    aiString name;
+    if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) out.name = name.C_Str();
+    auto texture = [&](aiTextureType type) -> std::string {
+        aiString path;
+        if (m->GetTextureCount(type) == 0 || m->GetTexture(type, 0, &path) != AI_SUCCESS) return {};
+        return resolveTexture(scene, path.C_Str(), dir);
+    };
+    out.diffuse_map = gltf ? texture(aiTextureType_BASE_COLOR) : "";
+    if (out.diffuse_map.empty()) out.diffuse_map = texture(aiTextureType_DIFFUSE);
+    out.normal_map = texture(aiTextureType_NORMALS);
+    if (out.normal_map.empty() && !gltf) out.normal_map = texture(aiTextureType_HEIGHT);  // OBJ's map_Bump / bump
+    out.specular_map = gltf ? "" : texture(aiTextureType_SPECULAR);
+    aiColor4D base;
+    aiColor3D c;
+    if (gltf && m->Get(AI_MATKEY_BASE_COLOR, base) == AI_SUCCESS && std::isfinite(base.r + base.g + base.b)) {
+        out.color = Vec3{clamp01(base.r), clamp01(base.g), clamp01(base.b)};
+    } else if (m->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS && finiteColor(c)) {
+        // OBJ: with map_Kd the texture alone is the colour, as Blender draws it.
+        out.color = out.diffuse_map.empty() || gltf ? Vec3{clamp01(c.r), clamp01(c.g), clamp01(c.b)} : Vec3{1, 1, 1};
+    }
+    if (!gltf) {
+        if (m->Get(AI_MATKEY_COLOR_AMBIENT, c) == AI_SUCCESS && finiteColor(c)) out.ambient = clamp01(meanOf(c));
+        if (m->Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS && finiteColor(c)) out.specular = clamp01(meanOf(c));
+        float ns = 0.0f;
+        if (m->Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && std::isfinite(ns))
+            out.shininess = std::min(std::max(ns, 1.0f), 10000.0f);
+    } else {
+        float scale = 1.0f;
+        if (!out.normal_map.empty() && m->Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), scale) == AI_SUCCESS &&
+            std::isfinite(scale))
+            out.normal_strength = std::min(std::max(scale, 0.0f), 4.0f);
+        if (m->GetTextureCount(aiTextureType_UNKNOWN) > 0 || m->GetTextureCount(aiTextureType_METALNESS) > 0 ||
+            m->GetTextureCount(aiTextureType_DIFFUSE_ROUGHNESS) > 0)
+            warnings.push_back("material '" + out.name +
+                               "': its metallic-roughness texture is ignored (the Phong model has no metalness)");
+    }
+    return out;
+}
+
 struct Collector {
     const aiScene* scene;
     LoadedModel out;
+    std::vector<std::vector<uint32_t>> triangles_by_material;  // by assimp material index (+1 for none)
     size_t skipped_faces = 0;
     size_t degenerate_faces = 0;
+    size_t meshes = 0;
 
     void addMesh(const aiMesh* mesh, const glm::mat4& transform) {
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(transform)));
-        MeshData part;
         if (!mesh->mVertices || (mesh->mNumFaces > 0 && !mesh->mFaces)) return;
-        part.vertices.resize(mesh->mNumVertices);
+        const uint32_t base = static_cast<uint32_t>(out.mesh.vertices.size());
+        const unsigned material = mesh->mMaterialIndex < scene->mNumMaterials ? mesh->mMaterialIndex : scene->mNumMaterials;
+        if (triangles_by_material.size() <= material) triangles_by_material.resize(material + 1);
+        std::vector<uint32_t>& triangles = triangles_by_material[material];
+        const size_t first_triangle = triangles.size();
+        // Straight into the merged mesh: no per-part copy.
+        out.mesh.vertices.resize(base + mesh->mNumVertices);
+        Vertex* verts = out.mesh.vertices.data() + base;
         std::vector<bool> bad(mesh->mNumVertices, false);
         for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
-            Vertex& v = part.vertices[i];
+            Vertex& v = verts[i];
             const aiVector3D& p = mesh->mVertices[i];
             bad[i] = !finite(p);
             v.position = glm::vec3(transform * glm::vec4(p.x, p.y, p.z, 1.0f));
@@ -57,21 +150,20 @@ struct Collector {
                 continue;
             }
             if (face.mNumIndices == 3) {
-                const glm::vec3 &a = part.vertices[face.mIndices[0]].position,
-                                &b = part.vertices[face.mIndices[1]].position,
-                                &c = part.vertices[face.mIndices[2]].position;
+                const glm::vec3 &a = verts[face.mIndices[0]].position, &b = verts[face.mIndices[1]].position,
+                                &c = verts[face.mIndices[2]].position;
                 if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) ++degenerate_faces;
-                part.indices.insert(part.indices.end(), {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+                triangles.insert(triangles.end(), {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
             } else if (face.mNumIndices == 2) {
-                part.line_indices.insert(part.line_indices.end(), {face.mIndices[0], face.mIndices[1]});
+                out.mesh.line_indices.insert(out.mesh.line_indices.end(), {base + face.mIndices[0], base + face.mIndices[1]});
             } else if (face.mNumIndices == 1) {
-                part.point_indices.push_back(face.mIndices[0]);
+                out.mesh.point_indices.push_back(base + face.mIndices[0]);
             }
         }
         // A point cloud (vertices, no faces) is drawn as its points.
         if (mesh->mNumFaces == 0)
             for (unsigned i = 0; i < mesh->mNumVertices; ++i)
-                if (!bad[i]) part.point_indices.push_back(i);
+                if (!bad[i]) out.mesh.point_indices.push_back(base + i);
         // Files without normals get smooth ones: n_i = sum n_t / |sum n_t| per vertex index.
         bool normals_ok = mesh->HasNormals();
         if (normals_ok) {
@@ -83,18 +175,86 @@ struct Collector {
                     normals_ok = false;
                     break;
                 }
-                part.vertices[i].normal = tn / len;
+                verts[i].normal = tn / len;
             }
             if (!normals_ok)
                 out.warnings.push_back(std::string("mesh '") + mesh->mName.C_Str() +
                                        "' has zero or invalid normals; computed them from its faces");
         }
-        if (!normals_ok) computeSmoothNormals(part);
-        const uint32_t base = static_cast<uint32_t>(out.mesh.vertices.size());
-        out.mesh.vertices.insert(out.mesh.vertices.end(), part.vertices.begin(), part.vertices.end());
-        for (uint32_t idx : part.indices) out.mesh.indices.push_back(base + idx);
-        for (uint32_t idx : part.line_indices) out.mesh.line_indices.push_back(base + idx);
-        for (uint32_t idx : part.point_indices) out.mesh.point_indices.push_back(base + idx);
+        if (!normals_ok) smoothNormals(base, mesh->mNumVertices, triangles, first_triangle);
+        // What the file gave: true only when every mesh of it gave it.
+        out.origin.normals = (meshes == 0 || out.origin.normals) && normals_ok;
+        out.origin.uvs = (meshes == 0 || out.origin.uvs) && mesh->HasTextureCoords(0);
+        out.origin.colors = (meshes == 0 || out.origin.colors) && mesh->HasVertexColors(0);
+        ++meshes;
+    }
+
+    // n_i = sum n_t / |sum n_t| over this mesh's triangles (computeSmoothNormals, on a range of the merged mesh).
+    void smoothNormals(uint32_t base, unsigned count, const std::vector<uint32_t>& triangles, size_t first) {
+        std::vector<glm::vec3> sum(count, glm::vec3(0.0f));
+        Vertex* verts = out.mesh.vertices.data();
+        for (size_t t = first; t + 2 < triangles.size(); t += 3) {
+            const glm::vec3 &a = verts[triangles[t]].position, &b = verts[triangles[t + 1]].position,
+                            &c = verts[triangles[t + 2]].position;
+            glm::vec3 n = glm::cross(b - a, c - a);
+            const float len = glm::length(n);
+            if (!(len > 0.0f) || !std::isfinite(len)) continue;
+            for (size_t k = 0; k < 3; ++k) sum[triangles[t + k] - base] += n / len;
+        }
+        for (unsigned i = 0; i < count; ++i) {
+            const float len = glm::length(sum[i]);
+            verts[base + i].normal = len > 1e-12f ? sum[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
+        }
+    }
+
+    // The triangles by material into the mesh, one part each, and the materials the parts use.
+    void finish(const std::string& path) {
+        const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+        std::string ext = std::filesystem::path(path).extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+        const bool gltf = ext == ".gltf" || ext == ".glb";
+        size_t total = 0;
+        for (const auto& t : triangles_by_material) total += t.size();
+        out.mesh.indices.reserve(total);
+        bool any_material = false;
+        for (size_t m = 0; m < triangles_by_material.size(); ++m) {
+            std::vector<uint32_t>& t = triangles_by_material[m];
+            if (t.empty()) continue;
+            FileMaterial fm;
+            if (m < scene->mNumMaterials && scene->mMaterials && scene->mMaterials[m]) {
+                fm = readMaterial(scene, scene->mMaterials[m], dir, gltf, out.warnings);
+                // assimp's stand-in for files without materials (STL, PLY, an OBJ without MTL) is no material.
+                if (fm.name == AI_DEFAULT_MATERIAL_NAME && fm.diffuse_map.empty() && fm.normal_map.empty()) fm = FileMaterial{};
+            }
+            any_material |= !fm.empty();
+            out.mesh.parts.push_back({uint32_t(out.mesh.indices.size()), uint32_t(t.size()), uint32_t(out.materials.size())});
+            out.materials.push_back(std::move(fm));
+            out.mesh.indices.insert(out.mesh.indices.end(), t.begin(), t.end());
+            std::vector<uint32_t>().swap(t);
+        }
+        if (!any_material) {
+            out.mesh.parts.clear();
+            out.materials.clear();
+            return;
+        }
+        // The images inside the file, for "*N".
+        for (unsigned i = 0; scene->mTextures && i < scene->mNumTextures; ++i) {
+            const aiTexture* tex = scene->mTextures[i];
+            EmbeddedImage img;
+            if (tex && tex->pcData && tex->mHeight == 0 && tex->mWidth > 0 && tex->mWidth <= kMaxModelFileBytes) {
+                img.bytes.assign(reinterpret_cast<const char*>(tex->pcData), tex->mWidth);
+            } else if (tex && tex->pcData && tex->mHeight > 0 && uint64_t(tex->mWidth) * tex->mHeight <= (64u << 20)) {
+                img.width = int(tex->mWidth);
+                img.height = int(tex->mHeight);
+                img.bytes.resize(size_t(tex->mWidth) * tex->mHeight * 4);
+                for (size_t k = 0; k < size_t(tex->mWidth) * tex->mHeight; ++k) {
+                    const aiTexel& x = tex->pcData[k];
+                    img.bytes[4 * k] = char(x.r), img.bytes[4 * k + 1] = char(x.g), img.bytes[4 * k + 2] = char(x.b),
+                    img.bytes[4 * k + 3] = char(x.a);
+                }
+            }
+            out.images.push_back(std::move(img));
+        }
     }
 
     // Depth-first over the node tree with an explicit stack (a file's nesting
@@ -189,8 +349,9 @@ public:
 constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindInvalidData;
 
 LoadedModel collect(const aiScene* scene, const std::string& path) {
-    Collector c{scene, {}};
+    Collector c{scene, {}, {}};
     if (scene->mRootNode) c.visitAll(scene->mRootNode);
+    c.finish(path);
     if (c.skipped_faces > 0)
         c.out.warnings.push_back(std::to_string(c.skipped_faces) +
                                  " faces skipped: they reference missing or non-finite vertices");

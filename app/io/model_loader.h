@@ -1,5 +1,6 @@
 // Model files through assimp: triangulated, node transforms applied, every
-// mesh of the file merged into one MeshData. Faces that are lines or points
+// mesh of the file merged into one MeshData, its triangles grouped by
+// material (MeshData::parts) and the file's materials read (scene/file_material.h). Faces that are lines or points
 // are kept apart so that a file of only those still draws something.
 //
 // Model files are hostile input, and assimp is large C++ that trusts them:
@@ -18,12 +19,39 @@
 
 #include "geometry/mesh_data.h"
 #include "io/asset_error.h"
+#include "scene/file_material.h"
 
 namespace sp {
 
+// An image inside the model file (a .glb's, a data URI's): what
+// FileMaterial's "*N" names. Compressed (PNG, JPEG: `height` 0, `bytes` the
+// file) or raw RGBA8 texels, top row first.
+struct EmbeddedImage {
+    std::string bytes;
+    int width = 0, height = 0;
+    bool operator==(const EmbeddedImage&) const = default;
+};
+
+// Which attributes the file itself gave (every mesh of it), for the mesh inspector.
+struct MeshOrigin {
+    bool normals = false, uvs = false, colors = false;
+    bool operator==(const MeshOrigin&) const = default;
+};
+
+// Seconds each phase of a load took (the mesh inspector): the import (read and parse, in the sandbox
+// child, with the transfer back), welding / normals / fitting, tangents, and the GPU upload.
+struct LoadPhases {
+    double import = 0.0, normals = 0.0, tangents = 0.0, upload = 0.0;
+};
+
 struct LoadedModel {
-    MeshData mesh;
+    MeshData mesh;                        // mesh.parts index `materials`
+    std::vector<FileMaterial> materials;  // empty when the file has none of its own
+    std::vector<EmbeddedImage> images;
     std::vector<std::string> warnings;  // what was skipped or repaired, for the user
+    bool tangents = false;              // whether Vertex::tangent holds them (io/mesh_source.h)
+    MeshOrigin origin;
+    LoadPhases phases;
 };
 
 // What one import may cost: --model-memory-limit and --model-time-limit.

@@ -15,11 +15,14 @@ public:
 
     // `instances` copies with one instanced draw call (gl_InstanceID 0..n-1).
     void drawTriangles(int instances = 1) const;
+    // Triangle indices [first, first + count): one part of a model (MeshPart).
+    void drawTriangleRange(size_t first, size_t count, int instances = 1) const;
     void drawLines(int instances = 1) const;
     void drawPoints(int instances = 1) const;
 
     size_t triangleCount() const { return triangles_ / 3; }
     size_t vertexCount() const { return vertices_; }
+    const std::vector<MeshPart>& parts() const { return parts_; }
     bool hasLinesOrPoints() const { return lines_ + points_ > 0; }
 
 private:
@@ -27,6 +30,7 @@ private:
     gl::Buffer vertex_buffer_;
     gl::Buffer index_buffer_;
     size_t vertices_ = 0, triangles_ = 0, lines_ = 0, points_ = 0;  // index counts
+    std::vector<MeshPart> parts_;
 };
 
 }  // namespace sp

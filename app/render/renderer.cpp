@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -149,17 +150,41 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
         if (found != meshes_.end() && (found->second.tangents || !tangents)) {
             og.mesh = found->second.mesh;
             og.mesh_path = found->second.path;
+            og.materials = found->second.materials;
+            og.info = found->second.info;
         } else if (auto failed = failed_meshes.find(key); failed != failed_meshes.end()) {
             report.asset_errors.push_back({prefix + "mesh.source", failed->second});
         } else {
             try {
                 // With tangents when any object of this mesh reads them: one upload serves all.
                 const bool with_tangents = tangents || (found != meshes_.end() && found->second.tangents);
-                MeshData data = loadSceneMesh(m, preset_dir, paths_.assets_dir, report.warnings, with_tangents,
-                                              model_limits_);
-                MeshEntry entry{std::make_shared<GpuMesh>(data), with_tangents, path};
+                LoadedModel model = loadSceneMesh(m, preset_dir, paths_.assets_dir, report.warnings, with_tangents,
+                                                  model_limits_);
+                auto info = std::make_shared<MeshInfo>();
+                info->source = m.source;
+                info->path = path;
+                info->origin = model.origin;
+                info->phases = model.phases;
+                if (analyze_meshes_) {
+                    info->report = analyzeMesh(model.mesh);
+                    info->analyzed = true;
+                } else {
+                    info->report.vertices = model.mesh.vertices.size();
+                    info->report.triangles = model.mesh.triangleCount();
+                }
+                for (const MeshPart& part : model.mesh.parts)
+                    info->materials.push_back(part.material < model.materials.size() ? model.materials[part.material].name : "");
+                const auto upload_start = std::chrono::steady_clock::now();
+                MeshEntry entry{std::make_shared<GpuMesh>(model.mesh), model.tangents, path, nullptr, nullptr};
+                info->phases.upload = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
+                entry.info = info;
+                if (!model.materials.empty())
+                    entry.materials = std::make_shared<const ModelMaterials>(
+                        ModelMaterials{path, std::move(model.materials), std::move(model.images)});
                 og.mesh = entry.mesh;
                 og.mesh_path = path;
+                og.materials = entry.materials;
+                og.info = entry.info;
                 meshes_[key] = std::move(entry);
             } catch (const AssetError& e) {
                 failed_meshes[key] = e.what();
@@ -170,6 +195,7 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             og.variant = variant;
             og.program_key = variant.key();
         }
+        prepareParts(scene, i, preset_dir, report, program);
         if (og.mesh && og.mesh->hasLinesOrPoints() && og.variant) {
             ProgramVariant unlit = *og.variant;
             unlit.kind = ProgramKind::Unlit;
@@ -190,8 +216,57 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
     return report;
 }
 
+template <class ProgramFor>
+void Renderer::prepareParts(const Scene& scene, size_t i, const std::string& preset_dir, PrepareReport& report,
+                            ProgramFor&& program) {
+    const SceneObject& obj = scene.objects[i];
+    ObjectGpu& og = objects_[i];
+    if (!og.mesh || !og.materials || og.mesh->parts().empty()) {
+        og.parts.clear();
+        return;
+    }
+    const ModelMaterials& mm = *og.materials;
+    const std::vector<MeshPart>& ranges = og.mesh->parts();
+    if (og.parts.size() != ranges.size()) og.parts.resize(ranges.size());
+    const std::string prefix = objectKeyPrefix(scene, i);
+    const EmbeddedTextures embedded{mm.path, &mm.images};
+    for (size_t p = 0; p < ranges.size(); ++p) {
+        PartGpu& part = og.parts[p];
+        part.range = ranges[p];
+        const FileMaterial& fm = ranges[p].material < mm.materials.size() ? mm.materials[ranges[p].material] : FileMaterial{};
+        part.material = fm.name;
+        part.surface = fileSurface(obj, fm);
+        if (!part.textures) part.textures = std::make_unique<TextureSet>();
+        std::vector<AssetProblem> errors;
+        part.textures->prepare(part.surface.texture, scene.debug.view, preset_dir, paths_.assets_dir, prefix,
+                               texture_cache_, errors, report.warnings, &embedded);
+        // A texture the file names and cannot be read is the checker and a warning (naming the file and the
+        // material); one the preset names stays the preset's error.
+        for (AssetProblem& e : errors) {
+            const std::string slot = e.key.substr(prefix.size());
+            if (obj.presetSets(slot)) report.asset_errors.push_back(std::move(e));
+            else
+                report.warnings.push_back(mm.path + ": warning: material '" + fm.name + "': " + slot + ": " +
+                                          e.message + "; drawing the checker pattern");
+        }
+        const TextureSet& ts = *part.textures;
+        BoundTextures bound{ts.slot(TextureRole::Diffuse) != nullptr, ts.slot(TextureRole::Normal) != nullptr,
+                            ts.slot(TextureRole::Height) != nullptr, ts.slot(TextureRole::Specular) != nullptr,
+                            skybox_.ready()};
+        SceneObject drawn = obj;
+        drawn.material = part.surface.material;
+        drawn.texture = part.surface.texture;
+        drawn.normal_map = part.surface.normal_map;
+        const ProgramVariant variant = variantFor(scene, drawn, preset_dir, bound);
+        if (program(variant)) {
+            part.variant = variant;
+            part.program_key = variant.key();
+        }
+    }
+}
+
 void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const SceneObject& object,
-                           const FrameInput& frame) const {
+                           const FrameInput& frame, const Surface* surface) const {
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
     const glm::mat4 model = modelMatrix(object.transform);
     const glm::mat4 view = viewMatrix(scene.camera);
@@ -207,7 +282,7 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Sce
     vec3("camera_position", scene.camera.position);
     f1("camera_near", scene.camera.near);
     f1("camera_far", scene.camera.far);
-    const MaterialSettings& mat = object.material;
+    const MaterialSettings& mat = surface ? surface->material : object.material;
     vec3("material_color", mat.color);
     f1("material_ambient", mat.ambient);
     f1("material_diffuse", mat.diffuse);
@@ -223,7 +298,8 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Sce
     vec3("instance_spacing", object.instances.spacing);
 
     // Textures: units as in render/texture_set.h.
-    const TextureSettings& ts = object.texture;
+    const TextureSettings& ts = surface ? surface->texture : object.texture;
+    const NormalMapSettings& normal_map = surface ? surface->normal_map : object.normal_map;
     glUniform2fv(p.location("uv_scale"), 1, ts.uv_scale.data());
     glUniform2fv(p.location("uv_offset"), 1, ts.uv_offset.data());
     glUniform1i(p.location("diffuse_map"), kUnitDiffuse);
@@ -232,7 +308,7 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Sce
     glUniform1i(p.location("specular_map"), kUnitSpecular);
     glUniform1i(p.location("environment_map"), kUnitEnvironment);
     glUniform1i(p.location("mip_level_map"), kUnitMipLevels);
-    f1("normal_strength", object.normal_map.strength);
+    f1("normal_strength", normal_map.strength);
     f1("parallax_height_scale", object.parallax.height_scale);
     glUniform1i(p.location("parallax_steps"), object.parallax.steps);
     vec3("environment_color", scene.background.color);
@@ -324,11 +400,24 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
     ObjectGpu& og = objects_[i];
     const int copies = obj.instances.total();
     applyRasterState(effectiveShading(scene, obj), effectiveDepth(scene, obj));
-    og.textures->bind(obj.texture);
-    glUseProgram(program.id());
-    setUniforms(program, scene, obj, frame);
-    og.mesh->drawTriangles(copies);
-    ++draw_calls_;
+    if (og.parts.empty()) {
+        og.textures->bind(obj.texture);
+        glUseProgram(program.id());
+        setUniforms(program, scene, obj, frame);
+        og.mesh->drawTriangles(copies);
+        ++draw_calls_;
+    }
+    // A model with its file's materials: one draw per material, each with its textures and program.
+    for (const PartGpu& part : og.parts) {
+        const CachedProgram* p = part.variant ? programs_.find(part.program_key) : nullptr;
+        if (!p) p = &program;  // its program failed: the object's keeps it drawn
+        part.textures->bind(part.surface.texture);
+        glUseProgram(p->id());
+        setUniforms(*p, scene, obj, frame, &part.surface);
+        og.mesh->drawTriangleRange(part.range.first, part.range.count, copies);
+        ++draw_calls_;
+    }
+    if (!og.parts.empty()) og.textures->bind(obj.texture);
     if (og.mesh->hasLinesOrPoints()) {
         if (const CachedProgram* u = programs_.find(og.unlit_key)) {
             glUseProgram(u->id());
@@ -554,6 +643,9 @@ std::set<std::string> Renderer::watchedFiles() const {
     for (const ObjectGpu& og : objects_) {
         if (og.textures)
             for (const std::string& f : og.textures->files()) files.insert(f);
+        for (const PartGpu& part : og.parts)
+            if (part.textures)
+                for (const std::string& f : part.textures->files()) files.insert(f);
         if (!og.mesh_path.empty()) files.insert(og.mesh_path);
     }
     for (const std::string& f : skybox_.files()) files.insert(f);
@@ -579,6 +671,10 @@ std::vector<CustomUniform> Renderer::customUniforms() {
                 if (seen.insert(u.name).second) out.push_back(u);
     }
     return out;
+}
+
+std::shared_ptr<const MeshInfo> Renderer::meshInfo(size_t object) const {
+    return object < objects_.size() ? objects_[object].info : nullptr;
 }
 
 RenderStats Renderer::stats(size_t object) const {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/mesh_analysis.h"
 #include "gl/shader_program.h"
 #include "io/asset_error.h"
 #include "io/model_loader.h"
@@ -21,6 +22,7 @@
 #include "render/program_cache.h"
 #include "render/skybox.h"
 #include "render/texture_set.h"
+#include "scene/file_material.h"
 #include "scene/scene.h"
 
 namespace sp {
@@ -59,6 +61,17 @@ struct RenderStats {
     std::string program;  // the variant in use
 };
 
+// The mesh inspector's view of an object's mesh (Stats panel, --mesh-info).
+struct MeshInfo {
+    std::string source;  // mesh.source
+    std::string path;    // the model file; "" for a built-in
+    bool analyzed = false;  // `report`'s edges and defects were computed (Renderer::setAnalyzeMeshes)
+    MeshReport report;
+    MeshOrigin origin;   // what the file gave
+    LoadPhases phases;
+    std::vector<std::string> materials;  // the file's, one per part; empty when drawn with the preset's
+};
+
 // What a click hit: an object or a light marker, or nothing (-1).
 struct PickResult {
     int object = -1;
@@ -82,6 +95,10 @@ public:
     PickResult pick(const Scene& scene, const FrameInput& frame, int x, int y);
 
     RenderStats stats(size_t object = 0) const;
+    // The mesh inspector's figures of an object's mesh; null before it loaded. Counting edges and
+    // defects walks the whole mesh once per load: on when setAnalyzeMeshes(true) (the window, --mesh-info).
+    std::shared_ptr<const MeshInfo> meshInfo(size_t object) const;
+    void setAnalyzeMeshes(bool on) { analyze_meshes_ = on; }
     // Draw calls of the last draw(): one per visible object (and its lines and points), however many instances.
     int drawCalls() const { return draw_calls_; }
     size_t meshesLoaded() const { return meshes_.size(); }
@@ -112,11 +129,28 @@ public:
     float maxAnisotropy() const { return max_anisotropy_; }
 
 private:
+    // A model file's own materials and the images inside it (scene/file_material.h).
+    struct ModelMaterials {
+        std::string path;
+        std::vector<FileMaterial> materials;
+        std::vector<EmbeddedImage> images;
+    };
     // A mesh as loaded for one combination of [mesh] keys, shared by the objects that ask for it.
     struct MeshEntry {
         std::shared_ptr<GpuMesh> mesh;
         bool tangents = false;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
         std::string path;       // the model file, "" for built-ins
+        std::shared_ptr<const ModelMaterials> materials;  // null when drawn with the preset's
+        std::shared_ptr<const MeshInfo> info;
+    };
+    // One material's triangles of a model drawn with the file's materials.
+    struct PartGpu {
+        MeshPart range;
+        std::string material;  // the file's name for it
+        Surface surface;       // the file's material under the preset's keys
+        std::unique_ptr<TextureSet> textures;
+        std::optional<ProgramVariant> variant;
+        std::string program_key;
     };
     // The GPU side of one object.
     struct ObjectGpu {
@@ -127,9 +161,17 @@ private:
         // ProgramCache keys of `variant` and of its unlit twin (lines and points), made in prepare():
         // a key formats every #define, too much to redo per object per frame.
         std::string program_key, unlit_key;
+        std::shared_ptr<const ModelMaterials> materials;
+        std::shared_ptr<const MeshInfo> info;
+        std::vector<PartGpu> parts;  // empty: the whole mesh with the object's own surface
     };
+    // `surface`: a part's material and textures instead of the object's.
     void setUniforms(const CachedProgram& program, const Scene& scene, const SceneObject& object,
-                     const FrameInput& frame) const;
+                     const FrameInput& frame, const Surface* surface = nullptr) const;
+    // The parts of a model drawn with its file's materials: their textures and programs.
+    template <class ProgramFor>
+    void prepareParts(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,
+                      ProgramFor&& program);
     // Draws one object's triangles (and its lines and points) with its state.
     void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program);
     void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
@@ -147,6 +189,7 @@ private:
     std::unique_ptr<GpuMesh> marker_mesh_;     // the light markers' sphere
     float max_anisotropy_ = 1.0f;
     int draw_calls_ = 0;
+    bool analyze_meshes_ = false;
     double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
     std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
     std::unique_ptr<OffscreenTarget> trial_target_;

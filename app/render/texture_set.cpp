@@ -1,7 +1,9 @@
 #include "render/texture_set.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "io/image_loader.h"
@@ -46,6 +48,29 @@ const char* slotKey(int i) {
 const std::string& slotSource(const TextureSettings& t, int i) {
     const std::string* sources[] = {&t.diffuse, &t.normal, &t.height, &t.specular};
     return *sources[i];
+}
+
+// A model's embedded image: a compressed file's bytes (PNG, JPEG), or raw RGBA8 rows top first.
+Image embeddedImage(const EmbeddedTextures& e, const std::string& source) {
+    const std::string name = e.owner + " (embedded image " + source.substr(1) + ")";
+    size_t index = 0;
+    for (size_t i = 1; i < source.size(); ++i) {
+        if (!std::isdigit(static_cast<unsigned char>(source[i])) || index > 1u << 20) throw AssetError(name, "no such image in the file");
+        index = index * 10 + size_t(source[i] - '0');
+    }
+    if (!e.images || index >= e.images->size()) throw AssetError(name, "no such image in the file");
+    const EmbeddedImage& img = (*e.images)[index];
+    if (img.height == 0) return loadImageFromMemory(img.bytes, name);
+    if (img.width <= 0 || img.bytes.size() != size_t(img.width) * size_t(img.height) * 4)
+        throw AssetError(name, "corrupt embedded image");
+    Image out;
+    out.width = img.width;
+    out.height = img.height;
+    out.rgba.resize(img.bytes.size());
+    const size_t row = size_t(img.width) * 4;
+    for (int y = 0; y < img.height; ++y)  // bottom row first, as the textures are
+        std::memcpy(out.rgba.data() + size_t(y) * row, img.bytes.data() + size_t(img.height - 1 - y) * row, row);
+    return out;
 }
 
 }  // namespace
@@ -101,12 +126,17 @@ void TextureCache::prune() {
 
 void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir,
                          const std::string& assets_dir, const std::string& key_prefix, TextureCache& cache,
-                         std::vector<AssetProblem>& errors, std::vector<std::string>& warnings) {
+                         std::vector<AssetProblem>& errors, std::vector<std::string>& warnings,
+                         const EmbeddedTextures* embedded) {
     for (int i = 0; i < kSlots; ++i) {
         Slot& slot = slots_[size_t(i)];
         const std::string& source = slotSource(ts, i);
         const TextureRole role = TextureRole(i);
-        std::string path = source.empty() || isBuiltinTexture(source) ? "" : resolveAssetPath(source, preset_dir, assets_dir);
+        // "*N": the N-th image inside the model file.
+        const bool inside = embedded && source.size() > 1 && source[0] == '*';
+        std::string path = source.empty() || isBuiltinTexture(source) ? ""
+                           : inside                                   ? embedded->owner + source
+                                                                      : resolveAssetPath(source, preset_dir, assets_dir);
         // A built-in's image depends on the slot (bricks: colour, normal or height).
         std::string key = source.empty() ? ""
                                          : source + "|" + path + "|" + (ts.mipmaps ? "1" : "0") +
@@ -120,7 +150,9 @@ void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::s
             Image img;
             std::string error;
             try {
-                if (auto builtin = makeProceduralTexture(source, role)) {
+                if (inside) {
+                    img = embeddedImage(*embedded, source);
+                } else if (auto builtin = makeProceduralTexture(source, role)) {
                     img = std::move(*builtin);
                 } else if (path.empty()) {
                     error = source +
@@ -135,7 +167,9 @@ void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::s
             if (!error.empty()) img = makeMissingTexture();
             GpuTexture t = uploadTexture2D(img, ts.mipmaps, slotKey(i));
             // A missing file is watched where the preset's folder would hold it: creating it loads it.
-            if (path.empty() && !isBuiltinTexture(source)) {
+            if (inside) {
+                t.watch = embedded->owner;
+            } else if (path.empty() && !isBuiltinTexture(source)) {
                 std::filesystem::path p(source);
                 t.watch = (p.is_absolute() ? p : std::filesystem::path(preset_dir) / p).lexically_normal().string();
             } else {

@@ -18,6 +18,7 @@
 
 #include "gl/gl_objects.h"
 #include "io/asset_error.h"
+#include "io/model_loader.h"
 #include "scene/scene.h"
 #include "texture/procedural_textures.h"
 
@@ -69,6 +70,12 @@ private:
     uint64_t generation_ = 0;
 };
 
+// A model file's embedded images, which its materials name "*N".
+struct EmbeddedTextures {
+    std::string owner;  // the model file
+    const std::vector<EmbeddedImage>* images = nullptr;
+};
+
 // One object's texture slots and its sampler state.
 class TextureSet {
 public:
@@ -79,7 +86,7 @@ public:
     // Loads what changed; appends load errors (by `key_prefix` + texture.* key) and warnings.
     void prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir, const std::string& assets_dir,
                  const std::string& key_prefix, TextureCache& cache, std::vector<AssetProblem>& errors,
-                 std::vector<std::string>& warnings);
+                 std::vector<std::string>& warnings, const EmbeddedTextures* embedded = nullptr);
 
     // Binds the slots in use and the "mip_levels" texture to their units,
     // with the sampler state of scene.texture; unbind() restores units 0..5.

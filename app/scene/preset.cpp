@@ -294,11 +294,21 @@ std::vector<std::string> readKeys(TableReader& r, const SectionSpec& spec, void*
 }
 
 // A whole table of one section: its keys, nothing else, and its cross-key rules.
-void readSection(const Context& ctx, const toml::table& t, const std::string& prefix, const SectionSpec& spec, void* out) {
+std::vector<std::string> readSection(const Context& ctx, const toml::table& t, const std::string& prefix,
+                                     const SectionSpec& spec, void* out) {
     TableReader r(ctx, t, prefix);
-    readKeys(r, spec, out);
+    std::vector<std::string> given = readKeys(r, spec, out);
     r.finish();
     if (auto p = spec.validate(out)) r.fail(r.get(p->key), p->key, p->message);
+    return given;
+}
+
+// An object's table; the keys it sets of those a model's materials also give are recorded.
+void readObjectTable(const Context& ctx, const toml::table& t, const std::string& prefix, const schema::ObjectTable& ot,
+                     SceneObject& o) {
+    std::vector<std::string> given = readSection(ctx, t, prefix, *ot.spec, ot.in(o));
+    if (ot.from_file_materials)
+        for (const std::string& k : given) o.markPresetKey(ot.spec->name + "." + k);
 }
 
 // [objects.shading] and [objects.depth]: some keys of a scene-wide section.
@@ -361,7 +371,7 @@ void readObject(const Context& ctx, const toml::table& t, const std::string& pre
     if (o.name.find('.') != std::string::npos || o.name.find('=') != std::string::npos)
         r.fail(r.get("name"), "name", "must not contain '.' or '=' (it is part of --set objects.NAME.key paths)");
     for (const schema::ObjectTable& ot : S.object_tables)
-        if (auto sub = r.table(ot.spec->name)) readSection(ctx, *sub, r.path(ot.spec->name), *ot.spec, ot.in(o));
+        if (auto sub = r.table(ot.spec->name)) readObjectTable(ctx, *sub, r.path(ot.spec->name), ot, o);
     if (auto sub = r.table("instances")) readSection(ctx, *sub, r.path("instances"), S.instances, &o.instances);
     if (auto sub = r.table("shading")) readOverride(ctx, *sub, r.path("shading"), S.shading, scene.shading, o.shading);
     if (auto sub = r.table("depth")) readOverride(ctx, *sub, r.path("depth"), S.depth, scene.depth, o.depth);
@@ -443,7 +453,7 @@ Scene readScene(const Context& ctx, const toml::table& root) {
     } else {
         SceneObject& o = scene.objects.front();
         for (const schema::ObjectTable& ot : S.object_tables)
-            if (auto t = r.table(ot.spec->name)) readSection(ctx, *t, ot.spec->name, *ot.spec, ot.in(o));
+            if (auto t = r.table(ot.spec->name)) readObjectTable(ctx, *t, ot.spec->name, ot, o);
     }
     r.finish();
     return scene;
@@ -682,11 +692,22 @@ std::string valueText(const schema::KeySpec& k, const void* section) {
     return "";
 }
 
+// An object's table whose keys a model file's materials may give: a key is written when the preset sets it
+// or it differs from the default, so that what the file gives stays the file's after a save.
+struct PresetKeys {
+    const SceneObject* object;
+    std::string table;
+    bool written(const schema::KeySpec& k, const schema::SectionSpec& spec, const void* section) const {
+        return object->presetSets(table + "." + k.name) || valueText(k, section) != valueText(k, spec.defaults.get());
+    }
+};
+
 // The keys of a section as `key = value` lines; `only` limits them to an override's.
 void writeKeys(std::ostringstream& out, const schema::SectionSpec& spec, const void* section,
-               const std::vector<std::string>* only = nullptr) {
+               const std::vector<std::string>* only = nullptr, const PresetKeys* preset_keys = nullptr) {
     for (const schema::KeySpec& k : spec.keys) {
         if (only && std::find(only->begin(), only->end(), k.name) == only->end()) continue;
+        if (preset_keys && !preset_keys->written(k, spec, section)) continue;
         if (!k.given(section)) continue;
         if (k.omit_empty && k.type == schema::KeyType::String && k.at<std::string>(section).empty()) continue;
         out << keyText(k.name) << " = " << valueText(k, section) << "\n";
@@ -694,9 +715,15 @@ void writeKeys(std::ostringstream& out, const schema::SectionSpec& spec, const v
 }
 
 void writeTable(std::ostringstream& out, const std::string& header, const schema::SectionSpec& spec, const void* section,
-                const std::vector<std::string>* only = nullptr) {
+                const std::vector<std::string>* only = nullptr, const PresetKeys* preset_keys = nullptr) {
     out << "\n[" << header << "]\n";
-    writeKeys(out, spec, section, only);
+    writeKeys(out, spec, section, only, preset_keys);
+}
+
+void writeObjectTable(std::ostringstream& out, const std::string& header, const schema::ObjectTable& ot,
+                      const SceneObject& o) {
+    const PresetKeys keys{&o, ot.spec->name};
+    writeTable(out, header, *ot.spec, ot.in_const(o), nullptr, ot.from_file_materials ? &keys : nullptr);
 }
 
 }  // namespace
@@ -727,14 +754,14 @@ std::string savePresetToString(const Scene& s) {
     if (savesAsTopLevelObject(s)) {
         // One object: the form without [[objects]], its tables at the top level.
         for (const schema::ObjectTable& ot : S.object_tables)
-            writeTable(out, ot.spec->name, *ot.spec, ot.in_const(s.objects.front()));
+            writeObjectTable(out, ot.spec->name, ot, s.objects.front());
     } else {
         for (const SceneObject& o : s.objects) {
             out << "\n[[objects]]\n";
             if (!o.name.empty()) out << "name = " << stringText(o.name) << "\n";
             out << "visible = " << (o.visible ? "true" : "false") << "\n";
             for (const schema::ObjectTable& ot : S.object_tables)
-                writeTable(out, "objects." + ot.spec->name, *ot.spec, ot.in_const(o));
+                writeObjectTable(out, "objects." + ot.spec->name, ot, o);
             if (o.instances != InstanceSettings{}) writeTable(out, "objects.instances", S.instances, &o.instances);
             if (!o.shading.keys.empty()) writeTable(out, "objects.shading", S.shading, &o.shading.values, &o.shading.keys);
             if (!o.depth.keys.empty()) writeTable(out, "objects.depth", S.depth, &o.depth.values, &o.depth.keys);

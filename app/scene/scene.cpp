@@ -2,6 +2,8 @@
 
 #include "scene/schema.h"
 
+#include <algorithm>
+
 namespace sp {
 
 bool isBuiltinMesh(const std::string& source) {
@@ -44,6 +46,15 @@ DepthSettings effectiveDepth(const Scene& scene, const SceneObject& object) {
     return object.depth.keys.empty() ? scene.depth : withOverride(scene.depth, object.depth, schema::presetSchema().depth);
 }
 
+bool SceneObject::presetSets(const std::string& key) const {
+    return std::binary_search(preset_keys.begin(), preset_keys.end(), key);
+}
+
+void SceneObject::markPresetKey(const std::string& key) {
+    auto it = std::lower_bound(preset_keys.begin(), preset_keys.end(), key);
+    if (it == preset_keys.end() || *it != key) preset_keys.insert(it, key);
+}
+
 std::string objectLabel(const SceneObject& object, size_t index) {
     return object.name.empty() ? "objects." + std::to_string(index) : object.name;
 }
@@ -57,5 +68,6 @@ const char* toString(WrapMode w) { return schema::presetSchema().wrap_modes.name
 const char* toString(ParallaxMode m) { return schema::presetSchema().parallax_modes.nameOf(int(m)); }
 const char* toString(DepthFunc f) { return schema::presetSchema().depth_funcs.nameOf(int(f)); }
 const char* toString(MeshNormals n) { return schema::presetSchema().mesh_normals.nameOf(int(n)); }
+const char* toString(MeshMaterials m) { return schema::presetSchema().mesh_materials.nameOf(int(m)); }
 
 }  // namespace sp

@@ -34,6 +34,10 @@ enum class DepthFunc : int { Less, LEqual, Greater, GEqual, Equal, NotEqual, Alw
 // file without normals gets "smooth"), n_i = sum n_t / |sum n_t| over the
 // triangles using vertex index i, or one normal per triangle.
 enum class MeshNormals : int { File, Smooth, Flat };
+// Whose materials a model file is drawn with: its own (one part per material
+// of the file, each key the preset sets winning over the file's), or the
+// preset's [material] and [texture] for the whole mesh.
+enum class MeshMaterials : int { File, Preset };
 using IVec3 = std::array<int, 3>;
 
 struct CameraSettings {
@@ -56,6 +60,7 @@ struct MeshSettings {
     bool fit_given = false;         // whether the preset said `fit` (else: true for files, false for built-ins)
     MeshNormals normals = MeshNormals::File;
     bool weld = false;              // merge vertices of equal position before normals are computed
+    MeshMaterials materials = MeshMaterials::File;
 
     bool operator==(const MeshSettings&) const = default;
 };
@@ -229,7 +234,13 @@ struct SceneObject {
     InstanceSettings instances;
     ObjectOverride<ShadingSettings> shading;  // model, toon_levels, wireframe, cull_backfaces
     ObjectOverride<DepthSettings> depth;
+    // The [material], [texture] and [normal_map] keys the preset itself sets
+    // ("material.color", sorted): over a model file's own materials they win;
+    // the others come from the file. The UI and --set add the keys they edit.
+    std::vector<std::string> preset_keys;
 
+    bool presetSets(const std::string& key) const;
+    void markPresetKey(const std::string& key);
     bool operator==(const SceneObject&) const = default;
 };
 
@@ -281,5 +292,6 @@ const char* toString(WrapMode w);
 const char* toString(ParallaxMode m);
 const char* toString(DepthFunc f);
 const char* toString(MeshNormals n);
+const char* toString(MeshMaterials m);
 
 }  // namespace sp

@@ -249,6 +249,7 @@ void declareEnums(Schema& s) {
                       {"notequal", int(DepthFunc::NotEqual)},
                       {"always", int(DepthFunc::Always)},
                       {"never", int(DepthFunc::Never)}}};
+    s.mesh_materials = {"", {{"file", int(MeshMaterials::File)}, {"preset", int(MeshMaterials::Preset)}}};
     s.mesh_normals = {"", {{"file", int(MeshNormals::File)}, {"smooth", int(MeshNormals::Smooth)}, {"flat", int(MeshNormals::Flat)}}};
 }
 
@@ -419,6 +420,10 @@ void declareObjectTables(Schema& s) {
                 "duplicated per triangle, n = the triangle's normal")
         .boolean("weld", &MeshSettings::weld,
                  "merge vertices of equal position (keeping the first one's attributes) before normals are computed")
+        .choice("materials", &MeshSettings::materials, s.mesh_materials,
+                "file: a model file's own materials (OBJ's MTL, glTF's), one part per material, each "
+                "`[material]`/`[texture]`/`[normal_map]` key the preset sets winning over the file's; preset: "
+                "the preset's for the whole mesh (files without materials, and built-ins, always)")
         .notes("Built-ins, unit-sized at the origin, all with normals and UVs in [0,1]^2:\n"
                "`sphere` (radius 1, u around +Y starting at -Z so the seam is at the back, v\n"
                "from the south pole up), `cube` ([-1,1]^3, 24 vertices, one normal per face),\n"
@@ -549,9 +554,9 @@ struct SchemaHolder {
         s.object_tables = {
             {&s.mesh, [](SceneObject& o) -> void* { return &o.mesh; }},
             {&s.transform, [](SceneObject& o) -> void* { return &o.transform; }},
-            {&s.material, [](SceneObject& o) -> void* { return &o.material; }},
-            {&s.texture, [](SceneObject& o) -> void* { return &o.texture; }},
-            {&s.normal_map, [](SceneObject& o) -> void* { return &o.normal_map; }},
+            {&s.material, [](SceneObject& o) -> void* { return &o.material; }, true},
+            {&s.texture, [](SceneObject& o) -> void* { return &o.texture; }, true},
+            {&s.normal_map, [](SceneObject& o) -> void* { return &o.normal_map; }, true},
             {&s.parallax, [](SceneObject& o) -> void* { return &o.parallax; }},
         };
     }

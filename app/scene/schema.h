@@ -134,6 +134,9 @@ struct SceneTable {
 struct ObjectTable {
     const SectionSpec* spec;
     void* (*in)(SceneObject&);
+    // Its keys may come from a model file's materials ([material], [texture],
+    // [normal_map]): the reader records those the preset sets (SceneObject::preset_keys).
+    bool from_file_materials = false;
     const void* in_const(const SceneObject& o) const { return in(const_cast<SceneObject&>(o)); }
 };
 
@@ -144,7 +147,7 @@ struct Schema {
     SectionSpec object;     // [[objects]]: name, visible
     SectionSpec instances;  // [objects.instances]
     EnumSpec projections, shading_models, debug_views, mag_filters, min_filters, wrap_modes, parallax_modes,
-        depth_funcs, mesh_normals;
+        depth_funcs, mesh_normals, mesh_materials;
     std::vector<SceneTable> scene_tables;    // camera, shading, fog, ... depth: in file order
     std::vector<ObjectTable> object_tables;  // mesh, transform, material, texture, normal_map, parallax
 };

@@ -29,6 +29,7 @@
 #include "render/renderer.h"
 #include "render/texture_previews.h"
 #include "render/transforms.h"
+#include "scene/file_material.h"
 #include "ui/orbit_camera.h"
 #include "ui/panels.h"
 #include "window/ui_layer.h"
@@ -66,6 +67,7 @@ struct WindowState {
     std::string preset_path;  // "" when none
     PresetLocations preset_locations;  // where the loaded preset said each key, for asset errors
     int last_toon_levels = 4; // what T turns toon shading back on to
+    SceneObject object_before_edit;  // the selected object as the panels found it this frame
     bool show_ui = true;
     bool dirty = true;        // the renderer must reconcile with the scene
     PresetsView presets;
@@ -238,6 +240,8 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
             if (s.selected != before) s.outline = true, changed = true;
         }
         SceneObject* obj = selectedObject(s);
+        // What the panels below change of a model's materials is the preset's from then on (file_material.h).
+        if (obj) s.object_before_edit = *obj;
         const std::string which = obj ? " (" + objectLabel(*obj, size_t(s.selected)) + ")###" : "###";
         if (obj && ImGui::CollapsingHeader(("Mesh and transform" + which + "mesh").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
             changed |= drawScenePanel(obj->mesh, obj->transform, s.mesh_files);
@@ -265,6 +269,7 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
         if (ImGui::CollapsingHeader("Sky and environment"))
             changed |= drawSkyPanel(s.scene.skybox, s.scene.environment, s.textures);
         if (ImGui::CollapsingHeader("Background")) changed |= drawBackgroundPanel(s.scene.background, s.scene.output);
+        if (obj && changed) markEditedPresetKeys(s.object_before_edit, *obj);
     }
     ImGui::End();
     if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;

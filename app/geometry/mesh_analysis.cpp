@@ -1,0 +1,88 @@
+#include "geometry/mesh_analysis.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace sp {
+
+namespace {
+// A position by its bits: exactly equal positions are one (-0 and +0 too).
+struct PositionKey {
+    uint32_t x, y, z;
+    bool operator==(const PositionKey&) const = default;
+};
+struct PositionHash {
+    size_t operator()(const PositionKey& k) const {
+        uint64_t h = k.x * 0x9E3779B97F4A7C15ull;
+        h ^= (h >> 29) + k.y * 0xBF58476D1CE4E5B9ull;
+        h ^= (h >> 31) + k.z * 0x94D049BB133111EBull;
+        return size_t(h ^ (h >> 32));
+    }
+};
+uint32_t bits(float f) {
+    if (f == 0.0f) f = 0.0f;
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+}  // namespace
+
+MeshReport analyzeMesh(const MeshData& mesh) {
+    MeshReport r;
+    r.vertices = mesh.vertices.size();
+    r.triangles = mesh.triangleCount();
+    r.lines = mesh.line_indices.size() / 2;
+    r.points = mesh.point_indices.size();
+
+    // Each vertex to its position's id.
+    std::vector<uint32_t> position_id(mesh.vertices.size());
+    {
+        std::unordered_map<PositionKey, uint32_t, PositionHash> ids;
+        ids.reserve(mesh.vertices.size());
+        for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+            const glm::vec3& p = mesh.vertices[i].position;
+            auto [it, fresh] = ids.emplace(PositionKey{bits(p.x), bits(p.y), bits(p.z)}, uint32_t(ids.size()));
+            position_id[i] = it->second;
+        }
+        r.duplicated_positions = mesh.vertices.size() - ids.size();
+    }
+
+    bool any = false;
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const auto* list : {&mesh.indices, &mesh.line_indices, &mesh.point_indices})
+        for (uint32_t i : *list) {
+            if (i >= mesh.vertices.size()) continue;
+            lo = glm::min(lo, mesh.vertices[i].position);
+            hi = glm::max(hi, mesh.vertices[i].position);
+            any = true;
+        }
+    if (any) r.bounds_min = lo, r.bounds_max = hi;
+
+    // Edges by their two position ids (smaller first), counted over the triangles' sides.
+    std::unordered_map<uint64_t, uint32_t> uses;
+    uses.reserve(mesh.indices.size());
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        if (a >= r.vertices || b >= r.vertices || c >= r.vertices) continue;
+        const glm::vec3 &pa = mesh.vertices[a].position, &pb = mesh.vertices[b].position, &pc = mesh.vertices[c].position;
+        if (!(glm::length(glm::cross(pb - pa, pc - pa)) > 0.0f)) ++r.degenerate_triangles;
+        const uint32_t ids[3] = {position_id[a], position_id[b], position_id[c]};
+        for (int k = 0; k < 3; ++k) {
+            uint32_t u = ids[k], v = ids[(k + 1) % 3];
+            if (u == v) continue;  // a collapsed side is no edge
+            if (u > v) std::swap(u, v);
+            ++uses[uint64_t(u) << 32 | v];
+        }
+    }
+    r.edges = uses.size();
+    for (const auto& [edge, n] : uses) {
+        if (n == 1) ++r.boundary_edges;
+        if (n > 2) ++r.non_manifold_edges;
+    }
+    return r;
+}
+
+}  // namespace sp
