@@ -92,7 +92,7 @@ add_library(sp_ui STATIC
   app/ui/texture_panels.cpp app/ui/objects_panel.cpp app/ui/schema_widgets.cpp)
 target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
 
-add_library(sp_headless STATIC app/headless/headless_runner.cpp)
+add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mesh_info_json.cpp)
 target_link_libraries(sp_headless PUBLIC sp_scene PRIVATE sp_render sp_platform sp_io)
 
 add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp)

@@ -57,6 +57,11 @@ int main(int argc, char** argv) {
     app.add_option("--model-time-limit", opt.model_limits.seconds,
                    "most seconds one model import may take (default 30); past it the file is refused")
         ->check(CLI::Range(0.1, 86400.0));
+    app.add_option("--mesh-info", opt.mesh_info_source,
+                   "headless: print the mesh inspector's figures (counts, bounds, boundary / non-manifold edges, "
+                   "degenerate triangles, duplicated positions, what the file gave, load phases) as JSON on stdout, "
+                   "for every object of --preset, or for the model file (or built-in) given here")
+        ->expected(0, 1);
     bool reference = false;
     app.add_flag("--print-preset-reference", reference,
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
@@ -79,6 +84,12 @@ int main(int argc, char** argv) {
         return sp::kExitBadInput;
     }
     if (frames > 0) opt.frames = frames;
+    opt.mesh_info = app.count("--mesh-info") > 0;
+    if (opt.mesh_info) headless = true;  // a headless report, whichever front end was asked for
+    if (opt.mesh_info && opt.preset.empty() && opt.mesh_info_source.empty()) {
+        std::cerr << "playground: --mesh-info needs --preset FILE or a model file: --mesh-info model.obj\n";
+        return sp::kExitBadInput;
+    }
     try {
         opt.model_limits.memory_bytes = sp::parseByteSize(model_memory);
         if (opt.model_limits.memory_bytes < (size_t(16) << 20)) throw std::invalid_argument("at least 16M");
@@ -115,6 +126,8 @@ int main(int argc, char** argv) {
         w.model_limits = opt.model_limits;
         return sp::runWindow(w, dirs);
     }
+    if (opt.mesh_info && opt.all_dir.empty() && opt.out_dir.empty() && opt.save_preset.empty())
+        return sp::runHeadless(opt, dirs);
     const bool single = !opt.preset.empty() || !opt.out.empty();
     const bool all = !opt.all_dir.empty() || !opt.out_dir.empty();
     if (single == all || (single && (opt.preset.empty() || (opt.out.empty() && opt.save_preset.empty()))) ||

@@ -79,8 +79,8 @@ void makeFlatNormals(MeshData& mesh) {
     mesh.vertices = std::move(out);
 }
 
-void fitToUnitSphere(MeshData& mesh) {
-    if (mesh.vertices.empty()) return;
+MeshFit fitToUnitSphere(MeshData& mesh) {
+    if (mesh.vertices.empty()) return {};
     // Only what is drawn counts: a file may list vertices no face uses.
     std::vector<bool> used(mesh.vertices.size(), false);
     bool any = false;
@@ -99,6 +99,7 @@ void fitToUnitSphere(MeshData& mesh) {
         if (used[i]) radius = std::max(radius, glm::length(mesh.vertices[i].position - centre));
     float s = radius > 0.0f ? 1.0f / radius : 1.0f;
     for (Vertex& v : mesh.vertices) v.position = (v.position - centre) * s;
+    return MeshFit{centre, s};
 }
 
 }  // namespace sp

@@ -55,7 +55,12 @@ void weldVertices(MeshData& mesh);
 void makeFlatNormals(MeshData& mesh);
 
 // Centres the mesh on the bounding-box centre of the vertices its faces use and
-// scales it uniformly so that the farthest of them lies on the unit sphere.
-void fitToUnitSphere(MeshData& mesh);
+// scales it uniformly so that the farthest of them lies on the unit sphere:
+// p' = (p - centre) * scale. Returns what it applied.
+struct MeshFit {
+    glm::vec3 centre{0.0f};
+    float scale = 1.0f;
+};
+MeshFit fitToUnitSphere(MeshData& mesh);
 
 }  // namespace sp

@@ -1,4 +1,5 @@
 #include "headless/headless_runner.h"
+#include "headless/mesh_info_json.h"
 
 #include <algorithm>
 #include <chrono>
@@ -59,20 +60,27 @@ Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, Pres
 void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
                const std::string& out_path) {
     PresetLocations where;
-    const Scene scene = loadScene(opt, preset_path, &where);
+    Scene scene;
+    // --mesh-info SOURCE without a preset: a scene of that one mesh, its path relative to here.
+    const bool bare = preset_path.empty() && !opt.mesh_info_source.empty();
+    if (bare) scene.objects.front().mesh.source = opt.mesh_info_source;
+    else scene = loadScene(opt, preset_path, &where);
 
     checkOutputBudget(opt, scene, where, preset_path);
     // Refuse a FIFO, device or folder as --out before spending a render on it.
-    try {
-        checkWritableTarget(out_path);
-    } catch (const WriteRefused& e) {
-        throw BadInput(std::string("--out ") + e.what());
+    if (!out_path.empty()) {
+        try {
+            checkWritableTarget(out_path);
+        } catch (const WriteRefused& e) {
+            throw BadInput(std::string("--out ") + e.what());
+        }
     }
 
     Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
+    renderer.setAnalyzeMeshes(opt.mesh_info);
     // The preset's absolute folder anchors its relative paths, however the preset path was written
     // ("x.toml", "./x.toml", "../presets/x.toml").
-    PrepareReport report = renderer.prepare(scene, presetFolder(preset_path));
+    PrepareReport report = renderer.prepare(scene, bare ? fs::current_path().string() : presetFolder(preset_path));
     for (const auto& w : report.warnings) std::cerr << attributedWarning(w, preset_path) << "\n";
     if (!report.ok()) {
         std::string msg;
@@ -83,6 +91,13 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
             if (!d.source_line.empty()) msg += "\n    " + d.source_line;
         }
         throw BadInput(msg);
+    }
+    if (opt.mesh_info) {
+        std::vector<MeshInfoEntry> entries;
+        for (size_t i = 0; i < scene.objects.size(); ++i)
+            if (auto info = renderer.meshInfo(i)) entries.push_back({objectLabel(scene.objects[i], i), *info});
+        std::cout << meshInfoJson(entries) << std::flush;
+        if (out_path.empty()) return;
     }
     OffscreenTarget target(scene.output.width, scene.output.height, scene.output.msaa);
     if (scene.output.msaa && target.samples() != scene.output.msaa)
@@ -167,6 +182,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     } else {
         jobs.emplace_back(opt.preset, opt.out);
     }
+    const std::string job_name = opt.preset.empty() ? opt.mesh_info_source : opt.preset;
 
     std::unique_ptr<EglContext> context;
     try {
@@ -190,7 +206,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
             std::ostringstream seconds;
             seconds << opt.timeout_seconds;
             watchdog.arm(opt.timeout_seconds,
-                         preset + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
+                         job_name + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
             renderOne(opt, dirs, preset, out);
         } catch (const PresetError& e) {
             code = kExitBadInput;
@@ -200,10 +216,10 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
             error = e.what();
         } catch (const std::bad_alloc&) {
             code = kExitEnvironment;
-            error = preset + ": out of memory";
+            error = job_name + ": out of memory";
         } catch (const std::exception& e) {
             code = kExitEnvironment;
-            error = preset + ": " + e.what();
+            error = job_name + ": " + e.what();
         }
         watchdog.disarm();
         if (!error.empty()) std::cerr << error << "\n";

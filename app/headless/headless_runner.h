@@ -28,6 +28,10 @@ struct HeadlessOptions {
     int max_output_side = 8192;            // --max-output-size
     long long max_output_samples = 16ll << 20;  // --max-output-samples (16 Mi)
     double timeout_seconds = 60.0;         // --timeout: one preset's load + render + write
+    // --mesh-info [SOURCE]: print the mesh inspector's JSON of every object's mesh (of the preset, or of a
+    // scene holding SOURCE, a model file or built-in); with --out it renders too.
+    bool mesh_info = false;
+    std::string mesh_info_source;
 };
 
 enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2 };

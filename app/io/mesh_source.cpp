@@ -53,7 +53,7 @@ LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& prese
     if (settings.weld) weldVertices(mesh);
     if (settings.normals == MeshNormals::Smooth) computeSmoothNormals(mesh);
     if (settings.normals == MeshNormals::Flat) makeFlatNormals(mesh);
-    if (effectiveFit(settings)) fitToUnitSphere(mesh);
+    if (effectiveFit(settings)) model.fit = fitToUnitSphere(mesh);
     // Built-ins and imported models alike, when normal or parallax mapping needs them.
     // A file material with a normal map reads them too.
     model.phases.normals = since(t0);

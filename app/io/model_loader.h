@@ -52,6 +52,7 @@ struct LoadedModel {
     bool tangents = false;              // whether Vertex::tangent holds them (io/mesh_source.h)
     MeshOrigin origin;
     LoadPhases phases;
+    MeshFit fit;  // what [mesh] fit applied (identity when off)
 };
 
 // What one import may cost: --model-memory-limit and --model-time-limit.

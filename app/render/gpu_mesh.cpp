@@ -55,6 +55,12 @@ void GpuMesh::drawTriangleRange(size_t first, size_t count, int instances) const
                             reinterpret_cast<void*>(first * sizeof(uint32_t)), instances);
 }
 
+void GpuMesh::drawVertices(int instances) const {
+    if (!vertices_ || instances < 1) return;
+    glBindVertexArray(vao_.id());
+    glDrawArraysInstanced(GL_POINTS, 0, GLsizei(vertices_), instances);
+}
+
 void GpuMesh::drawLines(int instances) const {
     if (!lines_ || instances < 1) return;
     glBindVertexArray(vao_.id());

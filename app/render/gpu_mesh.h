@@ -18,6 +18,8 @@ public:
     // Triangle indices [first, first + count): one part of a model (MeshPart).
     void drawTriangleRange(size_t first, size_t count, int instances = 1) const;
     void drawLines(int instances = 1) const;
+    // Every vertex as a point ([debug] normal_lines draws a segment per vertex from it).
+    void drawVertices(int instances = 1) const;
     void drawPoints(int instances = 1) const;
 
     size_t triangleCount() const { return triangles_ / 3; }

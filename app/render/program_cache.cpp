@@ -38,7 +38,7 @@ std::vector<std::string> ProgramVariant::defines() const {
 }
 
 std::string ProgramVariant::name() const {
-    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox", "id"};
+    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox", "id", "normal lines"};
     std::string n = kinds[static_cast<int>(kind)];
     if (kind == ProgramKind::Skybox) return n;
     if (kind == ProgramKind::Custom)
@@ -197,6 +197,9 @@ std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(const Progr
             return {{GL_VERTEX_SHADER, in("skybox.vert")}, {GL_FRAGMENT_SHADER, in("skybox.frag")}};
         case ProgramKind::Id:
             return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_FRAGMENT_SHADER, in("id.frag")}};
+        case ProgramKind::NormalLines:
+            return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_GEOMETRY_SHADER, in("normal_lines.geom")},
+                    {GL_FRAGMENT_SHADER, in("normal_lines.frag")}};
     }
     return {};
 }

@@ -17,6 +17,15 @@
 namespace sp {
 
 namespace {
+// [debug] normal_lines: mesh.vert, normal_lines.geom and normal_lines.frag.
+ProgramVariant normalLinesVariant(bool instanced) {
+    ProgramVariant v;
+    v.kind = ProgramKind::NormalLines;
+    v.num_lights = 0;
+    v.instanced = instanced;
+    return v;
+}
+
 ProgramVariant skyboxVariant() {
     ProgramVariant v;
     v.kind = ProgramKind::Skybox;
@@ -165,6 +174,7 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
                 info->path = path;
                 info->origin = model.origin;
                 info->phases = model.phases;
+                info->fit = model.fit;
                 if (analyze_meshes_) {
                     info->report = analyzeMesh(model.mesh);
                     info->analyzed = true;
@@ -207,6 +217,8 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
     for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.mesh.use_count() == 1 ? meshes_.erase(it) : std::next(it);
     texture_cache_.prune();
     if (skybox_.ready()) program(skyboxVariant());
+    if (scene.debug.normal_lines > 0.0f)
+        for (const SceneObject& o : scene.objects) program(normalLinesVariant(o.instances.total() > 1));
     // The light markers' program (the selection outline's is built at its first draw: the window's alone).
     if (scene.debug.show_lights) {
         program(unlitVariant(scene));
@@ -461,6 +473,7 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     }
     restoreRasterState();
     skybox_.unbind();
+    if (scene.debug.normal_lines > 0.0f) drawNormalLines(scene, frame);
     if (scene.debug.show_lights) drawLightMarkers(scene, frame, nullptr);
     if (frame.selected_object >= 0 && size_t(frame.selected_object) < scene.objects.size())
         drawOutline(scene, size_t(frame.selected_object), frame);
@@ -550,6 +563,22 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
         }
     glDisable(GL_STENCIL_TEST);
     glDepthMask(GL_TRUE);
+}
+
+void Renderer::drawNormalLines(const Scene& scene, const FrameInput& frame) {
+    applyRasterState(ShadingSettings{}, DepthSettings{});
+    for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
+        const SceneObject& obj = scene.objects[i];
+        const ObjectGpu& og = objects_[i];
+        if (!obj.visible || !og.mesh) continue;
+        const CachedProgram* p = programs_.get(normalLinesVariant(obj.instances.total() > 1));
+        if (!p) continue;
+        glUseProgram(p->id());
+        setUniforms(*p, scene, obj, frame);
+        glUniform1f(p->location("normal_line_length"), scene.debug.normal_lines);
+        og.mesh->drawVertices(obj.instances.total());
+        ++draw_calls_;
+    }
 }
 
 namespace {

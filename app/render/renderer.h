@@ -69,6 +69,7 @@ struct MeshInfo {
     MeshReport report;
     MeshOrigin origin;   // what the file gave
     LoadPhases phases;
+    MeshFit fit;         // report's bounds are the drawn mesh's: p_file = p / fit.scale + fit.centre
     std::vector<std::string> materials;  // the file's, one per part; empty when drawn with the preset's
 };
 
@@ -176,6 +177,7 @@ private:
     void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program);
     void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
     void drawOutline(const Scene& scene, size_t index, const FrameInput& frame);
+    void drawNormalLines(const Scene& scene, const FrameInput& frame);
     std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
     ProgramVariant unlitVariant(const Scene& scene) const;
 

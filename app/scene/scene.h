@@ -170,6 +170,7 @@ struct EnvironmentSettings {
 struct DebugSettings {
     DebugView view = DebugView::Shaded;
     bool show_lights = false;  // a small marker in each light's colour at its position
+    float normal_lines = 0.0f; // each vertex normal drawn as a segment this long (world units); 0 = off
     bool operator==(const DebugSettings&) const = default;
 };
 

@@ -352,6 +352,9 @@ void declareSceneTables(Schema& s) {
                 "uv: (u, v, 0) after `uv_scale`/`uv_offset`, folded into [0,1] by the wrap modes; mip_levels: the "
                 "level the sampler reads, as colours (below); tangents: 0.5 T + 0.5")
         .boolean("show_lights", &DebugSettings::show_lights, "draw a small marker in each enabled light's colour at its position")
+        .number("normal_lines", &DebugSettings::normal_lines, NumberRange{0.0, 1e6},
+                "every vertex normal of every visible object as a segment from p to p + length n (world space), "
+                "coloured 0.5 n + 0.5; 0 = off", "world units")
         .notes("`mip_levels` samples, with the scene's sampler state, a texture of the\n"
                "diffuse texture's size (256^2 without one) whose every level is one colour:\n"
                "0 red, 1 yellow, 2 green, 3 cyan, 4 blue, 5 magenta, 6 white, 7 grey,\n"

@@ -76,6 +76,8 @@ struct StatsView {
     int draw_calls = 0;          // of the last frame
     std::string renderer;        // GL_RENDERER and version
     std::string program;         // the shader variant in use
+    // The mesh inspector (render/renderer.h MeshInfo): label, value rows of the selected object's mesh.
+    std::vector<std::pair<std::string, std::string>> mesh_rows;
 };
 void drawStatsPanel(const StatsView& stats);
 

@@ -112,6 +112,7 @@ bool drawShadingPanel(ShadingSettings& s, DebugSettings& d, DepthSettings& depth
     c |= ui::keyWidget(S.shading, "wireframe", &s, "wireframe", "Key: W");
     c |= ui::keyWidget(S.debug, "view", &d, "debug view");
     c |= ui::keyWidget(S.debug, "show_lights", &d, "show lights", "Click a marker to select its light.");
+    c |= ui::keyWidget(S.debug, "normal_lines", &d, "normal lines", "0 = off. The Stats panel's mesh inspector counts the mesh's defects.");
     ImGui::Separator();
     ImGui::TextDisabled("depth buffer (scene-wide)");
     c |= ui::keyWidget(S.depth, "test", &depth, "depth test");

@@ -60,6 +60,19 @@ void drawStatsPanel(const StatsView& s) {
     ImGui::TextDisabled("%zu object%s in the scene, %d draw call%s a frame", s.objects, s.objects == 1 ? "" : "s",
                         s.draw_calls, s.draw_calls == 1 ? "" : "s");
     ImGui::TextWrapped("program: %s", s.program.c_str());
+    if (!s.mesh_rows.empty() && ImGui::TreeNode("Mesh inspector")) {
+        if (ImGui::BeginTable("mesh", 2, ImGuiTableFlags_SizingFixedFit)) {
+            for (const auto& [label, value] : s.mesh_rows) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextDisabled("%s", label.c_str());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(value.c_str());
+            }
+            ImGui::EndTable();
+        }
+        ImGui::TreePop();
+    }
     ImGui::TextWrapped("%s", s.renderer.c_str());
 }
 

@@ -225,6 +225,44 @@ bool refreshMipChain(WindowState& s, const Renderer& renderer) {
     return true;
 }
 
+// The Stats panel's mesh inspector rows, from what the renderer measured when it loaded the mesh.
+std::vector<std::pair<std::string, std::string>> inspectorRows(const MeshInfo* m) {
+    if (!m) return {};
+    auto count = [](size_t n) { return std::to_string(n); };
+    auto ms = [](double s) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.1f ms", s * 1000.0);
+        return std::string(b);
+    };
+    auto yes = [](bool b) { return b ? std::string("file") : std::string("computed"); };
+    const MeshReport& r = m->report;
+    const glm::vec3 size = (r.bounds_max - r.bounds_min) / m->fit.scale;
+    char box[96];
+    std::snprintf(box, sizeof box, "%.4g x %.4g x %.4g", size.x, size.y, size.z);
+    std::vector<std::pair<std::string, std::string>> rows = {
+        {"vertices", count(r.vertices)},
+        {"triangles", count(r.triangles)},
+        {"bounding box", box},
+        {"boundary edges", count(r.boundary_edges)},
+        {"non-manifold edges", count(r.non_manifold_edges)},
+        {"degenerate triangles", count(r.degenerate_triangles)},
+        {"duplicated positions", count(r.duplicated_positions)},
+    };
+    if (!m->path.empty()) {
+        rows.push_back({"normals", yes(m->origin.normals)});
+        rows.push_back({"uvs", m->origin.uvs ? "file" : "none"});
+        rows.push_back({"colours", m->origin.colors ? "file" : "none"});
+        std::string materials;
+        for (const std::string& name : m->materials) materials += (materials.empty() ? "" : ", ") + name;
+        if (!materials.empty()) rows.push_back({"materials", materials});
+    }
+    rows.push_back({"import", ms(m->phases.import)});
+    rows.push_back({"normals / fit", ms(m->phases.normals)});
+    rows.push_back({"tangents", ms(m->phases.tangents)});
+    rows.push_back({"upload", ms(m->phases.upload)});
+    return rows;
+}
+
 void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     // The panels fit their contents: on llvmpipe every pixel of a panel is
     // blended on the CPU, so empty panel area is frame time (docs/performance.md).
@@ -350,6 +388,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
     int exit_code = kExitOk;
     {
         Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
+        renderer.setAnalyzeMeshes(true);  // the Stats panel's mesh inspector
         // A saved shader that loops forever must not replace the program drawing now.
         renderer.enableProgramTrials(2.0);
         std::unique_ptr<OffscreenTarget> target;
@@ -550,6 +589,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 s.live.triangles = rs.triangles;
                 s.live.vertices = rs.vertices;
                 s.live.program = rs.program;
+                s.live.mesh_rows = inspectorRows(renderer.meshInfo(size_t(std::max(s.selected, 0))).get());
                 s.dirty = false;
             }
             std::string want_title = "Shader Playground - " + (s.scene.title.empty() ? first : s.scene.title);
