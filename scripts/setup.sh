@@ -15,6 +15,8 @@ PACKAGES=(
   libegl1 libegl-mesa0 libgl1-mesa-dri libgl-dev libegl-dev
   assimp-testmodels
   xvfb xauth xdotool imagemagick x11-utils time
+  # bench/model_bench.sh: tinyobjloader's parse beside ours and assimp's, and its arithmetic
+  libtinyobjloader-dev bc
 )
 # libFuzzer: clang with its runtime (scripts/fuzz.sh). The sanitizer build of
 # the test suite uses gcc's own ASan/UBSan and needs nothing more.

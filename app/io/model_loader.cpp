@@ -1,6 +1,7 @@
 #include "io/model_loader.h"
 
 #include "core/bounded_read.h"
+#include "io/obj_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -29,37 +30,12 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
                      m.c4, m.d4);
 }
 
-// A texture a material names, as the file wrote it, to a path: '\' read as '/' (MTL files from Windows
-// write `map_Kd .\tex.jpg`), relative to the model's folder; then its bare name in that folder. An image
-// embedded in the file (a .glb's, an FBX's) is "*N". A file found nowhere keeps the path it would have
-// beside the model: the texture set shows the checker there and says so.
+// A texture of an assimp material: an image embedded in the file (a .glb's, an FBX's) is "*N".
 std::string resolveTexture(const aiScene* scene, const std::string& written, const std::filesystem::path& dir) {
-    namespace fs = std::filesystem;
     if (written.empty()) return {};
     if (auto [tex, index] = scene->GetEmbeddedTextureAndIndex(written.c_str()); tex && index >= 0)
         return "*" + std::to_string(index);
-    std::string w = written;
-    std::replace(w.begin(), w.end(), '\\', '/');
-    // A URI's %20 and friends (glTF).
-    std::string decoded;
-    for (size_t i = 0; i < w.size(); ++i) {
-        if (w[i] == '%' && i + 2 < w.size() && std::isxdigit(uint8_t(w[i + 1])) && std::isxdigit(uint8_t(w[i + 2]))) {
-            decoded += char(std::stoi(w.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            decoded += w[i];
-        }
-    }
-    std::vector<fs::path> candidates;
-    for (const std::string& name : {w, decoded}) {
-        const fs::path p(name);
-        candidates.push_back(p.is_absolute() ? p : dir / p);
-        candidates.push_back(dir / p.filename());
-    }
-    std::error_code ec;
-    for (const fs::path& c : candidates)
-        if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
-    return candidates.front().lexically_normal().string();
+    return resolveModelTexture(written, dir);
 }
 
 float meanOf(const aiColor3D& c) { return (c.r + c.g + c.b) / 3.0f; }
@@ -352,28 +328,62 @@ LoadedModel collect(const aiScene* scene, const std::string& path) {
     Collector c{scene, {}, {}};
     if (scene->mRootNode) c.visitAll(scene->mRootNode);
     c.finish(path);
-    if (c.skipped_faces > 0)
-        c.out.warnings.push_back(std::to_string(c.skipped_faces) +
-                                 " faces skipped: they reference missing or non-finite vertices");
-    if (c.degenerate_faces > 0)
-        c.out.warnings.push_back(std::to_string(c.degenerate_faces) + " of " +
-                                 std::to_string(c.out.mesh.triangleCount()) +
-                                 " triangles have zero area and draw nothing");
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
         c.out.warnings.push_back("assimp marked the scene incomplete; drawing what it read");
-    const MeshData& m = c.out.mesh;
-    if (m.indices.empty() && m.line_indices.empty() && m.point_indices.empty())
-        throw AssetError(path, "contains no triangles, lines or points to draw");
-    if (m.indices.empty())
-        c.out.warnings.push_back("contains no triangles; drawing its " +
-                                 std::to_string(m.line_indices.size() / 2) + " lines and " +
-                                 std::to_string(m.point_indices.size()) + " points unlit");
+    summarizeModel(c.out, c.skipped_faces, c.degenerate_faces, path);
     return std::move(c.out);
+}
+
+bool isObj(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    return ext == ".obj";
 }
 
 }  // namespace
 
+std::string resolveModelTexture(const std::string& written, const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
+    if (written.empty()) return {};
+    std::string w = written;
+    std::replace(w.begin(), w.end(), '\\', '/');
+    std::string decoded;
+    for (size_t i = 0; i < w.size(); ++i) {
+        if (w[i] == '%' && i + 2 < w.size() && std::isxdigit(uint8_t(w[i + 1])) && std::isxdigit(uint8_t(w[i + 2]))) {
+            decoded += char(std::stoi(w.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            decoded += w[i];
+        }
+    }
+    std::vector<fs::path> candidates;
+    for (const std::string& name : {w, decoded}) {
+        const fs::path p(name);
+        candidates.push_back(p.is_absolute() ? p : dir / p);
+        candidates.push_back(dir / p.filename());
+    }
+    std::error_code ec;
+    for (const fs::path& c : candidates)
+        if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
+    return candidates.front().lexically_normal().string();
+}
+
+void summarizeModel(LoadedModel& model, size_t skipped_faces, size_t degenerate_faces, const std::string& path) {
+    if (skipped_faces > 0)
+        model.warnings.push_back(std::to_string(skipped_faces) + " faces skipped: they reference missing or non-finite vertices");
+    if (degenerate_faces > 0)
+        model.warnings.push_back(std::to_string(degenerate_faces) + " of " + std::to_string(model.mesh.triangleCount()) +
+                                 " triangles have zero area and draw nothing");
+    const MeshData& m = model.mesh;
+    if (m.indices.empty() && m.line_indices.empty() && m.point_indices.empty())
+        throw AssetError(path, "contains no triangles, lines or points to draw");
+    if (m.indices.empty())
+        model.warnings.push_back("contains no triangles; drawing its " + std::to_string(m.line_indices.size() / 2) +
+                                 " lines and " + std::to_string(m.point_indices.size()) + " points unlit");
+}
+
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name) {
+    if (isObj("x." + hint)) return readObjText(bytes, name);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
     if (!scene) throw AssetError(name, std::string("cannot be loaded: ") + importer.GetErrorString());
@@ -405,6 +415,8 @@ LoadedModel importModelInProcess(const std::string& path) {
         }
         return importModelFromMemory(converted, hint, path);
     }
+    // OBJ: the playground's own reader, the fastest (io/obj_reader.h); every other format through assimp.
+    if (isObj(path)) return readObjFile(path);
     Assimp::Importer importer;
     importer.SetIOHandler(new CheckedIOSystem);  // the importer owns and deletes it
     const aiScene* scene = importer.ReadFile(path, kImportFlags);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,6 +71,16 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
 LoadedModel importModelInProcess(const std::string& path);
 // The same from bytes in memory (`hint`: the format's file extension, "obj").
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name);
+
+// Shared by the importers (assimp's, io/obj_reader.h):
+// A texture a material names, as the file wrote it, to a path: '\' read as '/' (MTL files from Windows
+// write `map_Kd .\tex.jpg`), %XX decoded (glTF URIs), relative to the model's folder `dir`; then its bare
+// name in that folder. A file found nowhere keeps the path it would have beside the model: the texture set
+// shows the checker there and says so.
+std::string resolveModelTexture(const std::string& written, const std::filesystem::path& dir);
+// The warnings every import ends with (faces skipped, zero-area triangles, only lines and points), and
+// the refusal of a file with nothing to draw (throws AssetError).
+void summarizeModel(LoadedModel& model, size_t skipped_faces, size_t degenerate_faces, const std::string& path);
 
 // "2G", "512M", "64K", "2GiB" (powers of 1024), or a plain number of MiB ("2048") -> bytes;
 // throws std::invalid_argument.
