@@ -44,6 +44,7 @@ gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The real window under a private Xvfb, driven with xdotool and photographed with import.
 add_executable(window_tests window/window_test.cpp window/live_reload_test.cpp window/texture_window_test.cpp
+  window/model_loading_test.cpp
   window/window_driver.cpp)
 target_link_libraries(window_tests PRIVATE sp_test_support GTest::gtest_main)
 target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/window)

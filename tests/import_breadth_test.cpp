@@ -31,6 +31,8 @@ const std::vector<Format>& formats() {
     return kFormats;
 }
 
+void PrintTo(const Format& f, std::ostream* os) { *os << f.folder; }
+
 class ImportBreadth : public ::testing::TestWithParam<Format> {};
 
 TEST_P(ImportBreadth, EveryFileLoadsOrIsRefusedWithAMessage) {

@@ -1,4 +1,9 @@
 #include "headless/headless_runner.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
 #include "headless/mesh_info_json.h"
 
 #include <algorithm>
@@ -56,6 +61,39 @@ Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, Pres
     return scene;
 }
 
+// A model load that takes over 1 s is shown on stderr: on a terminal one line updated in place
+// ("big.obj: read 45%"), ending "big.obj: loaded in 2.31 s"; elsewhere (a log) only that last line.
+class LoadProgressLine {
+public:
+    explicit LoadProgressLine(bool terminal) : state_(std::make_shared<State>()) { state_->terminal = terminal; }
+    void operator()(const std::string& file, LoadPhase phase, float fraction, double seconds) const {
+        State& st = *state_;
+        const std::string name = fs::path(file).filename().string();
+        if (phase == LoadPhase::Done) {
+            if (seconds >= 1.0) {
+                char line[64];
+                std::snprintf(line, sizeof line, "loaded in %.2f s", seconds);
+                std::cerr << (st.shown ? "\r\033[K" : "") << name << ": " << line << std::endl;
+            }
+            st.shown = false;
+            return;
+        }
+        if (!st.terminal || seconds < 1.0 || seconds - st.last < 0.1) return;
+        st.last = seconds;
+        st.shown = true;
+        std::cerr << "\r\033[K" << name << ": " << toString(phase);
+        if (fraction >= 0.0f) std::cerr << " " << int(fraction * 100.0f) << "%";
+        std::cerr << std::flush;
+    }
+
+private:
+    struct State {
+        bool terminal = false, shown = false;
+        double last = -1.0;
+    };
+    std::shared_ptr<State> state_;
+};
+
 // Renders one preset to one PNG. Throws PresetError / BadInput for bad input.
 void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
                const std::string& out_path) {
@@ -78,6 +116,7 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
 
     Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
     renderer.setAnalyzeMeshes(opt.mesh_info);
+    renderer.setLoadObserver(LoadProgressLine(isatty(STDERR_FILENO) == 1));
     // The preset's absolute folder anchors its relative paths, however the preset path was written
     // ("x.toml", "./x.toml", "../presets/x.toml").
     PrepareReport report = renderer.prepare(scene, bare ? fs::current_path().string() : presetFolder(preset_path));

@@ -21,7 +21,7 @@ std::string resolveMeshPath(const std::string& source, const std::string& preset
 
 LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
                           const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents,
-                          const ModelImportLimits& limits) {
+                          const ModelImportLimits& limits, LoadProgress* progress) {
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
     auto t0 = Clock::now();
@@ -35,7 +35,7 @@ LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& prese
                              "is neither a built-in (sphere, cube, plane, quad, triangle, torus, "
                              "cylinder) nor a file found relative to " +
                                  (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir);
-        model = loadModelFile(path, limits);
+        model = loadModelFile(path, limits, progress);
         for (auto& w : model.warnings) warnings.push_back(path + ": warning: " + w);
         model.warnings.clear();
         if (settings.materials == MeshMaterials::Preset) {
@@ -46,6 +46,12 @@ LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& prese
     }
     MeshData& mesh = model.mesh;
     model.phases.import = since(t0);
+    auto phase = [&](LoadPhase p) {
+        if (!progress) return;
+        if (progress->cancel) throw LoadCancelled(settings.source);
+        progress->set(p);
+    };
+    phase(LoadPhase::Normals);
     t0 = Clock::now();
     if (settings.normals != MeshNormals::File) model.origin.normals = false;
     // The course's order: the vertices first (weld), then their normals. Both keep the triangles' order,
@@ -57,6 +63,7 @@ LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& prese
     // Built-ins and imported models alike, when normal or parallax mapping needs them.
     // A file material with a normal map reads them too.
     model.phases.normals = since(t0);
+    phase(LoadPhase::Tangents);
     t0 = Clock::now();
     model.tangents = tangents || std::any_of(model.materials.begin(), model.materials.end(),
                                              [](const FileMaterial& m) { return !m.normal_map.empty(); });

@@ -15,13 +15,14 @@ namespace sp {
 std::string resolveMeshPath(const std::string& source, const std::string& preset_dir,
                             const std::string& assets_dir);
 
-// Throws AssetError (io/model_loader.h) naming the file and what is wrong.
+// Throws AssetError (io/model_loader.h) naming the file and what is wrong;
+// LoadCancelled when `progress->cancel` is set (checked between the phases).
 // With `tangents`, fills Vertex::tangent (geometry/tangent_space.h); without,
 // it keeps its default, which nothing reads then.
 // The mesh with its parts, materials and embedded images when the file has
 // materials and `settings.materials` is "file"; else one part, no materials.
 LoadedModel loadSceneMesh(const MeshSettings& settings, const std::string& preset_dir,
                        const std::string& assets_dir, std::vector<std::string>& warnings, bool tangents = true,
-                       const ModelImportLimits& limits = {});
+                       const ModelImportLimits& limits = {}, LoadProgress* progress = nullptr);
 
 }  // namespace sp

@@ -8,6 +8,7 @@
 // at the deadline. The mesh comes back over a pipe; the parent checks every
 // size it reads against the same budget before allocating.
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -54,7 +55,7 @@ size_t parseByteSize(const std::string& text) {
 namespace {
 
 constexpr uint32_t kMagic = 0x53504d31;  // "SPM1"
-enum : uint8_t { kOk = 0, kFailed = 1, kOutOfMemory = 2 };
+enum : uint8_t { kOk = 0, kFailed = 1, kOutOfMemory = 2, kProgress = 3 };
 constexpr size_t kMaxMessage = 64 * 1024;
 constexpr uint32_t kMaxWarnings = 1000;
 
@@ -165,8 +166,20 @@ bool reportsOutOfMemory(const std::string& err) {
     });
     Writer w{fd};
     w.value(kMagic);
+    // Progress frames before the reply, at most one per percent of a phase.
+    int last_phase = -1;
+    float last_fraction = -2.0f;
+    const ImportProgress progress = [&](LoadPhase phase, float f) {
+        if (int(phase) == last_phase && f >= 0.0f && f - last_fraction < 0.01f) return;
+        if (int(phase) == last_phase && f < 0.0f && last_fraction < 0.0f) return;
+        last_phase = int(phase);
+        last_fraction = f;
+        w.value(kProgress);
+        w.value(uint8_t(phase));
+        w.value(f);
+    };
     try {
-        LoadedModel m = importModelInProcess(path);
+        LoadedModel m = importModelInProcess(path, progress);
         w.value(kOk);
         w.array(m.mesh.vertices);
         w.array(m.mesh.indices);
@@ -203,16 +216,21 @@ bool reportsOutOfMemory(const std::string& err) {
 
 struct Deadline {};
 
+struct Cancelled {};
+
 struct Reader {
     int fd;
     std::chrono::steady_clock::time_point deadline;
+    const std::atomic<bool>* cancel = nullptr;
     void bytes(void* p, size_t n) {
         char* c = static_cast<char*>(p);
         while (n > 0) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
             if (left.count() <= 0) throw Deadline{};
+            if (cancel && *cancel) throw Cancelled{};
             pollfd pfd{fd, POLLIN, 0};
-            int r = ::poll(&pfd, 1, int(std::min<long long>(left.count(), 1000)));
+            // Short waits: a cancel is heard within 50 ms.
+            int r = ::poll(&pfd, 1, int(std::min<long long>(left.count(), cancel ? 50 : 1000)));
             if (r < 0 && errno == EINTR) continue;
             if (r < 0) throw std::runtime_error(std::strerror(errno));
             if (r == 0) continue;
@@ -272,7 +290,7 @@ std::string secondsText(double s) {
 
 }  // namespace
 
-LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits) {
+LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits, LoadProgress* progress) {
     int fds[2], err[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
     if (::pipe2(err, O_CLOEXEC | O_NONBLOCK) != 0) {
@@ -296,14 +314,22 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
     const std::string memory_text = "needs more than the model memory budget of " +
                                     std::to_string(limits.memory_bytes >> 20) +
                                     " MiB to import (--model-memory-limit raises it)";
-    Reader r{fds[0], std::chrono::steady_clock::now() +
-                         std::chrono::milliseconds(static_cast<long long>(limits.seconds * 1000.0))};
+    Reader r{fds[0],
+             std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(limits.seconds * 1000.0)),
+             progress ? &progress->cancel : nullptr};
     LoadedModel out;
     std::string failure;
-    bool timed_out = false, replied = false;
+    bool timed_out = false, replied = false, cancelled = false;
     try {
         if (r.value<uint32_t>() != kMagic) throw std::runtime_error("the importer sent a malformed reply");
-        const uint8_t status = r.value<uint8_t>();
+        uint8_t status = r.value<uint8_t>();
+        while (status == kProgress) {
+            const uint8_t phase = r.value<uint8_t>();
+            const float f = r.value<float>();
+            if (phase > uint8_t(LoadPhase::Import) || !(f <= 1.0f)) throw std::runtime_error("the importer sent a malformed reply");
+            if (progress) progress->set(LoadPhase(phase), f);
+            status = r.value<uint8_t>();
+        }
         if (status == kOk) {
             size_t budget = limits.memory_bytes;
             r.array(out.mesh.vertices, budget);
@@ -347,16 +373,19 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
         }
     } catch (const Deadline&) {
         timed_out = true;
+    } catch (const Cancelled&) {
+        cancelled = true;
     } catch (const std::exception& e) {
         failure = e.what();
     }
     ::close(fds[0]);
-    if (timed_out || !failure.empty()) ::kill(pid, SIGKILL);
+    if (timed_out || cancelled || !failure.empty()) ::kill(pid, SIGKILL);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
     const std::string child_err = drain(err[0]);
     ::close(err[0]);
+    if (cancelled) throw LoadCancelled(path);
     if (timed_out)
         throw AssetError(path, "import took longer than the model time limit of " + secondsText(limits.seconds) +
                                    " s and was stopped (--model-time-limit raises it)");

@@ -13,6 +13,7 @@
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/GltfMaterial.h>
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -390,7 +391,26 @@ LoadedModel importModelFromMemory(const std::string& bytes, const std::string& h
     return collect(scene, name);
 }
 
-LoadedModel importModelInProcess(const std::string& path) {
+namespace {
+// assimp's progress: the file read, then its parse and post-processing.
+class ProgressHandler : public Assimp::ProgressHandler {
+public:
+    explicit ProgressHandler(const ImportProgress& p) : progress_(p) {}
+    bool Update(float percentage) override {
+        progress_(LoadPhase::Import, percentage);
+        return true;
+    }
+    void UpdateFileRead(int step, int steps) override {
+        progress_(LoadPhase::Read, steps > 0 ? float(step) / float(steps) : -1.0f);
+    }
+    void UpdatePostProcess(int, int) override { progress_(LoadPhase::Import, -1.0f); }
+
+private:
+    const ImportProgress& progress_;
+};
+}  // namespace
+
+LoadedModel importModelInProcess(const std::string& path, const ImportProgress& progress) {
     try {
         checkRegularFile(path, kMaxModelFileBytes);
     } catch (const FileRefused& e) {
@@ -416,9 +436,10 @@ LoadedModel importModelInProcess(const std::string& path) {
         return importModelFromMemory(converted, hint, path);
     }
     // OBJ: the playground's own reader, the fastest (io/obj_reader.h); every other format through assimp.
-    if (isObj(path)) return readObjFile(path);
+    if (isObj(path)) return readObjFile(path, progress);
     Assimp::Importer importer;
     importer.SetIOHandler(new CheckedIOSystem);  // the importer owns and deletes it
+    if (progress) importer.SetProgressHandler(new ProgressHandler(progress));  // owned by the importer too
     const aiScene* scene = importer.ReadFile(path, kImportFlags);
     if (!scene) throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString());
     return collect(scene, path);

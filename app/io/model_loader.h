@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,7 @@
 
 #include "geometry/mesh_data.h"
 #include "io/asset_error.h"
+#include "io/load_progress.h"
 #include "scene/file_material.h"
 
 namespace sp {
@@ -63,12 +65,18 @@ struct ModelImportLimits {
 };
 
 // Throws AssetError when the file cannot be read, holds nothing drawable, or
-// its import exceeds `limits`, crashes or fails.
-LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits = {});
+// its import exceeds `limits`, crashes or fails. With `progress`, the child's
+// read and import progress is set there as it arrives, and a set `cancel`
+// ends the child and throws LoadCancelled.
+LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits = {},
+                          LoadProgress* progress = nullptr);
+
+// What an importer reports as it goes: the phase and how far into it (0..1, -1 unknown).
+using ImportProgress = std::function<void(LoadPhase, float)>;
 
 // The import itself, in this process, without budgets: for the sandbox's
 // child and for the fuzzer. Throws AssetError.
-LoadedModel importModelInProcess(const std::string& path);
+LoadedModel importModelInProcess(const std::string& path, const ImportProgress& progress = {});
 // The same from bytes in memory (`hint`: the format's file extension, "obj").
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name);
 

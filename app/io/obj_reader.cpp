@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string_view>
@@ -96,6 +97,7 @@ public:
         return true;
     }
     size_t lineNumber() const { return number_; }
+    std::function<void(size_t bytes_read)> on_chunk;  // after each chunk of a file
 
 private:
     [[noreturn]] void tooLong() const {
@@ -140,6 +142,8 @@ private:
             buf_.resize(had + kChunk);
             const size_t got = std::fread(buf_.data() + had, 1, kChunk, file_);
             buf_.resize(had + got);
+            read_ += got;
+            if (on_chunk) on_chunk(read_);
             if (got < kChunk) {
                 if (std::ferror(file_)) throw AssetError(name_, "cannot be read");
                 eof_ = true;
@@ -151,7 +155,7 @@ private:
     const std::string* text_;
     std::string name_;
     std::string buf_, joined_;
-    size_t pos_ = 0, number_ = 0;
+    size_t pos_ = 0, number_ = 0, read_ = 0;
     bool eof_ = false;
 };
 
@@ -577,13 +581,18 @@ LoadedModel readObjText(const std::string& bytes, const std::string& path) {
     return parser.finish();
 }
 
-LoadedModel readObjFile(const std::string& path) {
+LoadedModel readObjFile(const std::string& path, const ImportProgress& progress) {
     std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!file) throw AssetError(path, "cannot be opened for reading");
+    std::error_code ec;
+    const double size = double(fs::file_size(path, ec));
     ObjParser parser{path, fs::path(path).parent_path()};
     Lines in(file.get(), nullptr, path);
+    if (progress && size > 0.0)
+        in.on_chunk = [&](size_t read) { progress(LoadPhase::Read, float(std::min(1.0, double(read) / size))); };
     parser.parse(in);
     file.reset();
+    if (progress) progress(LoadPhase::Import, -1.0f);
     return parser.finish();
 }
 

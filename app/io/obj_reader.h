@@ -25,7 +25,8 @@ namespace sp {
 
 // Throws AssetError naming the file. `bytes`: the text, when not read from `path` (UTF-16 converted, the
 // fuzzer); an MTL file is still looked up beside `path`.
-LoadedModel readObjFile(const std::string& path);
+// `progress` hears the share of the file's bytes read (phase read), then the import phase.
+LoadedModel readObjFile(const std::string& path, const ImportProgress& progress = {});
 LoadedModel readObjText(const std::string& bytes, const std::string& path);
 
 }  // namespace sp

@@ -20,4 +20,15 @@ public:
     virtual std::string description() const = 0;  // API, version, renderer
 };
 
+// A second context sharing the first one's objects (buffers, textures), made
+// current on a worker thread to upload there: a large mesh's buffers cost
+// llvmpipe about 3 ms per MB to allocate, which must not stall the frames.
+// One thread at a time may hold it (the user locks).
+class SharedUploadContext {
+public:
+    virtual ~SharedUploadContext() = default;
+    virtual void makeCurrent() = 0;  // on the calling thread
+    virtual void release() = 0;      // no context current on the calling thread
+};
+
 }  // namespace sp

@@ -48,6 +48,28 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     glfwSetMouseButtonCallback(window_, onMouseButton);
 }
 
+namespace {
+class GlfwUploadContext final : public SharedUploadContext {
+public:
+    explicit GlfwUploadContext(GLFWwindow* w) : window_(w) {}
+    ~GlfwUploadContext() override { glfwDestroyWindow(window_); }
+    void makeCurrent() override { glfwMakeContextCurrent(window_); }
+    void release() override { glfwMakeContextCurrent(nullptr); }
+
+private:
+    GLFWwindow* window_;
+};
+}  // namespace
+
+std::unique_ptr<SharedUploadContext> GlfwWindow::createUploadContext() {
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* hidden = glfwCreateWindow(1, 1, "upload", nullptr, window_);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    glfwMakeContextCurrent(window_);  // creating a window may change the current context
+    if (!hidden) return nullptr;
+    return std::make_unique<GlfwUploadContext>(hidden);
+}
+
 void GlfwWindow::onKey(GLFWwindow* w, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
     static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.keys_pressed.push_back({key, mods});

@@ -2,6 +2,7 @@
 // and the raw input the front end asks for. Knows nothing of shading or UI.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,10 @@ public:
     // Framebuffer pixels per screen unit (cursor positions are in screen units).
     float framebufferScale() const;
     double time() const;  // seconds since GLFW started; the front end passes it on as an input
+
+    // An invisible 1x1 window whose context shares this one's objects (on this, the main thread);
+    // null when the driver refuses one.
+    std::unique_ptr<SharedUploadContext> createUploadContext();
 
     InputEvents takeInput();
     void cursorPosition(double& x, double& y) const;  // screen units, from the top left

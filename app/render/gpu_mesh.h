@@ -12,6 +12,21 @@ namespace sp {
 class GpuMesh {
 public:
     explicit GpuMesh(const MeshData& mesh);
+    // The buffers made and sized, nothing written yet: upload() fills them in slices (a large mesh's
+    // upload spread over frames, so that the window keeps drawing).
+    struct Deferred {};
+    GpuMesh(const MeshData& mesh, Deferred);
+    // Writes bytes [from, from + max_bytes) of the mesh's vertices-then-indices; returns where it stopped.
+    size_t upload(const MeshData& mesh, size_t from, size_t max_bytes);
+    size_t uploadBytes() const;
+    // The buffers written in one go, for a shared context on a worker thread (SharedUploadContext):
+    // the vertices, then the triangles, lines and points. The vertex array, which contexts do not share,
+    // is made on the GL thread by the constructor below.
+    struct Buffers {
+        gl::Buffer vertices, indices;
+    };
+    static Buffers uploadBuffers(const MeshData& mesh);
+    GpuMesh(const MeshData& mesh, Buffers buffers);
 
     // `instances` copies with one instanced draw call (gl_InstanceID 0..n-1).
     void drawTriangles(int instances = 1) const;
@@ -28,6 +43,7 @@ public:
     bool hasLinesOrPoints() const { return lines_ + points_ > 0; }
 
 private:
+    void bindAttributes();
     gl::VertexArray vao_;
     gl::Buffer vertex_buffer_;
     gl::Buffer index_buffer_;

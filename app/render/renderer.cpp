@@ -1,7 +1,12 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -117,6 +122,7 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
     skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
     objects_.resize(scene.objects.size());
     std::map<std::string, std::string> failed_meshes;  // this call's load errors, once per mesh
+    std::set<std::string> wanted_loads;                // background loads an object asks for
     std::set<std::string> asked;                       // variants whose errors are reported already
     auto program = [&](const ProgramVariant& v) {
         const bool first = asked.insert(v.key()).second;
@@ -155,47 +161,50 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
                                 "|" + (effectiveFit(m) ? "fit" : "") + "|" + toString(m.normals) + "|" +
                                 (m.weld ? "weld" : "");
         const bool tangents = variant.readsTangents();
+        // With tangents when any object of this mesh reads them: one upload serves all.
         auto found = meshes_.find(key);
+        const bool with_tangents = tangents || (found != meshes_.end() && found->second.tangents);
+        auto attach = [&](const MeshEntry& e) {
+            og.mesh = e.mesh;
+            og.mesh_settings = m;
+            og.mesh_path = e.path;
+            og.materials = e.materials;
+            og.info = e.info;
+        };
         if (found != meshes_.end() && (found->second.tangents || !tangents)) {
-            og.mesh = found->second.mesh;
-            og.mesh_path = found->second.path;
-            og.materials = found->second.materials;
-            og.info = found->second.info;
+            attach(found->second);
         } else if (auto failed = failed_meshes.find(key); failed != failed_meshes.end()) {
             report.asset_errors.push_back({prefix + "mesh.source", failed->second});
+        } else if (async_loads_ && !path.empty()) {
+            // A model file loads in the background; the object draws its last mesh meanwhile.
+            wanted_loads.insert(key);
+            if (auto e = load_errors_.find(key); e != load_errors_.end()) {
+                report.asset_errors.push_back({prefix + "mesh.source", e->second});
+            } else if (cancelled_.count(key)) {
+                report.warnings.push_back("warning: " + prefix + "mesh.source: loading " + path +
+                                          " was cancelled; F5 (reload all) loads it again");
+            } else {
+                startLoad(key, m, path, preset_dir, with_tangents);
+                report.loading = true;
+            }
         } else {
             try {
-                // With tangents when any object of this mesh reads them: one upload serves all.
-                const bool with_tangents = tangents || (found != meshes_.end() && found->second.tangents);
+                const auto start = std::chrono::steady_clock::now();
+                LoadProgress progress;
+                if (load_observer_)
+                    progress.on_change = [&](LoadPhase p, float f) {
+                        load_observer_(path.empty() ? m.source : path, p, f,
+                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                    };
                 LoadedModel model = loadSceneMesh(m, preset_dir, paths_.assets_dir, report.warnings, with_tangents,
-                                                  model_limits_);
-                auto info = std::make_shared<MeshInfo>();
-                info->source = m.source;
-                info->path = path;
-                info->origin = model.origin;
-                info->phases = model.phases;
-                info->fit = model.fit;
-                if (analyze_meshes_) {
-                    info->report = analyzeMesh(model.mesh);
-                    info->analyzed = true;
-                } else {
-                    info->report.vertices = model.mesh.vertices.size();
-                    info->report.triangles = model.mesh.triangleCount();
-                }
-                for (const MeshPart& part : model.mesh.parts)
-                    info->materials.push_back(part.material < model.materials.size() ? model.materials[part.material].name : "");
+                                                  model_limits_, load_observer_ ? &progress : nullptr);
+                if (load_observer_) progress.set(LoadPhase::Upload);
                 const auto upload_start = std::chrono::steady_clock::now();
-                MeshEntry entry{std::make_shared<GpuMesh>(model.mesh), model.tangents, path, nullptr, nullptr};
-                info->phases.upload = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
-                entry.info = info;
-                if (!model.materials.empty())
-                    entry.materials = std::make_shared<const ModelMaterials>(
-                        ModelMaterials{path, std::move(model.materials), std::move(model.images)});
-                og.mesh = entry.mesh;
-                og.mesh_path = path;
-                og.materials = entry.materials;
-                og.info = entry.info;
-                meshes_[key] = std::move(entry);
+                auto gpu = std::make_shared<GpuMesh>(model.mesh);
+                const double upload = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
+                meshes_[key] = makeEntry(m, path, model, std::move(gpu), upload);
+                if (load_observer_) progress.set(LoadPhase::Done, 1.0f);
+                attach(meshes_[key]);
             } catch (const AssetError& e) {
                 failed_meshes[key] = e.what();
                 report.asset_errors.push_back({prefix + "mesh.source", e.what()});
@@ -213,6 +222,15 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             og.unlit_key = unlit.key();
         }
     }
+    // Loads no object asks for any more (its source changed again) are dropped.
+    for (auto& [key, job] : jobs_)
+        if (!wanted_loads.count(key)) {
+            job->abandoned = true;
+            job->progress.cancel = true;
+        }
+    for (std::string& w : load_warnings_) report.warnings.push_back(std::move(w));
+    load_warnings_.clear();
+    report.loading |= loading().active;
     // What no object uses any more is freed; what several use stays once.
     for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.mesh.use_count() == 1 ? meshes_.erase(it) : std::next(it);
     texture_cache_.prune();
@@ -226,6 +244,155 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             if (auto sphere = makeBuiltinMesh("sphere", 12)) marker_mesh_ = std::make_unique<GpuMesh>(*sphere);
     }
     return report;
+}
+
+Renderer::MeshEntry Renderer::makeEntry(const MeshSettings& m, const std::string& path, LoadedModel& model,
+                                       std::shared_ptr<GpuMesh> gpu, double upload_seconds,
+                                       const std::optional<MeshReport>& report) const {
+    auto info = std::make_shared<MeshInfo>();
+    info->source = m.source;
+    info->path = path;
+    info->origin = model.origin;
+    info->phases = model.phases;
+    info->phases.upload = upload_seconds;
+    info->fit = model.fit;
+    if (report) {
+        info->report = *report;
+        info->analyzed = true;
+    } else if (analyze_meshes_) {
+        info->report = analyzeMesh(model.mesh);
+        info->analyzed = true;
+    } else {
+        info->report.vertices = model.mesh.vertices.size();
+        info->report.triangles = model.mesh.triangleCount();
+    }
+    for (const MeshPart& part : model.mesh.parts)
+        info->materials.push_back(part.material < model.materials.size() ? model.materials[part.material].name : "");
+    MeshEntry entry{std::move(gpu), model.tangents, path, nullptr, info};
+    if (!model.materials.empty())
+        entry.materials = std::make_shared<const ModelMaterials>(
+            ModelMaterials{path, std::move(model.materials), std::move(model.images)});
+    return entry;
+}
+
+void Renderer::startLoad(const std::string& key, const MeshSettings& settings, const std::string& path,
+                         const std::string& preset_dir, bool tangents) {
+    auto& slot = jobs_[key];
+    if (slot) {
+        slot->abandoned = false;  // asked for again before it was dropped
+        return;
+    }
+    slot = std::make_unique<LoadJob>();
+    LoadJob* job = slot.get();
+    job->key = key;
+    job->path = path;
+    job->preset_dir = preset_dir;
+    job->settings = settings;
+    job->tangents = tangents;
+    job->started = std::chrono::steady_clock::now();
+    job->analyze = analyze_meshes_;
+    job->worker = std::thread([job, limits = model_limits_, assets = paths_.assets_dir, context = upload_context_,
+                               mutex = &upload_mutex_] {
+        // Below the GL thread: on a 2-core machine the frames (llvmpipe's threads) come first. The import
+        // sandbox's child, forked from here, inherits it.
+        ::setpriority(PRIO_PROCESS, pid_t(::syscall(SYS_gettid)), 10);
+        try {
+            job->model = loadSceneMesh(job->settings, job->preset_dir, assets, job->warnings, job->tangents, limits,
+                                       &job->progress);
+            // The inspector's walk over the mesh (a second for 2M triangles) is not the GL thread's to wait for.
+            if (job->analyze && !job->progress.cancel) job->report = analyzeMesh(job->model->mesh);
+            if (context && !job->progress.cancel) {
+                std::lock_guard<std::mutex> lock(*mutex);
+                context->makeCurrent();
+                job->progress.set(LoadPhase::Upload);
+                job->buffers = GpuMesh::uploadBuffers(job->model->mesh);
+                glFinish();  // complete before the GL thread's context uses them
+                context->release();
+            }
+        } catch (const LoadCancelled&) {
+            job->progress.cancel = true;
+        } catch (const AssetError& e) {
+            job->error = e.what();
+        } catch (const std::exception& e) {
+            job->error = job->path + ": " + e.what();
+        }
+        job->finished = true;
+    });
+}
+
+bool Renderer::pollLoads() {
+    // Per frame: at most this much is written to the GPU (about 10 ms on llvmpipe).
+    constexpr size_t kUploadSlice = size_t(16) << 20;
+    bool changed = false;
+    for (auto it = jobs_.begin(); it != jobs_.end();) {
+        LoadJob& j = *it->second;
+        if (!j.finished) {
+            ++it;
+            continue;
+        }
+        if (j.worker.joinable()) j.worker.join();
+        const bool dropped = j.abandoned || j.progress.cancel;
+        if (j.model && !dropped) {
+            const auto start = std::chrono::steady_clock::now();
+            if (j.buffers) {
+                j.gpu = std::make_shared<GpuMesh>(j.model->mesh, std::move(*j.buffers));
+                j.buffers.reset();
+                j.uploaded = j.gpu->uploadBytes();
+            } else {
+                if (!j.gpu) {
+                    j.progress.set(LoadPhase::Upload, 0.0f);
+                    j.gpu = std::make_shared<GpuMesh>(j.model->mesh, GpuMesh::Deferred{});
+                }
+                j.uploaded = j.gpu->upload(j.model->mesh, j.uploaded, kUploadSlice);
+            }
+            j.upload_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            j.progress.fraction = float(double(j.uploaded) / double(std::max<size_t>(j.gpu->uploadBytes(), 1)));
+            if (j.uploaded < j.gpu->uploadBytes()) {
+                ++it;
+                continue;
+            }
+            meshes_[j.key] = makeEntry(j.settings, j.path, *j.model, j.gpu, j.upload_seconds, j.report);
+        } else if (!dropped && !j.error.empty()) {
+            load_errors_[j.key] = j.error;
+        } else if (!j.abandoned) {
+            cancelled_.insert(j.key);
+        }
+        if (!dropped)
+            for (const std::string& w : j.warnings) load_warnings_.push_back(w);
+        it = jobs_.erase(it);
+        changed = true;
+    }
+    return changed;
+}
+
+LoadingStatus Renderer::loading() const {
+    LoadingStatus s;
+    for (const auto& [key, job] : jobs_) {
+        if (job->abandoned || job->progress.cancel) continue;
+        if (s.loads++ == 0) {
+            s.active = true;
+            s.file = job->path;
+            s.phase = job->progress.currentPhase();
+            s.fraction = job->progress.fraction;
+            s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - job->started).count();
+        }
+    }
+    return s;
+}
+
+void Renderer::cancelLoads() {
+    for (auto& [key, job] : jobs_) job->progress.cancel = true;
+}
+
+std::optional<MeshSettings> Renderer::drawnMesh(size_t object) const {
+    return object < objects_.size() && objects_[object].mesh ? objects_[object].mesh_settings : std::nullopt;
+}
+
+Renderer::~Renderer() {
+    for (auto& [key, job] : jobs_) {
+        job->progress.cancel = true;
+        if (job->worker.joinable()) job->worker.join();
+    }
 }
 
 template <class ProgramFor>
@@ -646,6 +813,11 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
 }
 
 bool Renderer::reloadChanged(const std::set<std::string>& files) {
+    // A failed or cancelled background load is tried again when its file changes.
+    for (auto it = load_errors_.begin(); it != load_errors_.end();)
+        it = std::any_of(files.begin(), files.end(), [&](const std::string& f) { return it->first.find("|" + f + "|") != std::string::npos; })
+                 ? load_errors_.erase(it)
+                 : std::next(it);
     bool any = programs_.rebuildUsing(files) > 0;
     any |= texture_cache_.forget(files);
     any |= skybox_.reloadChanged(files);
@@ -661,6 +833,8 @@ bool Renderer::reloadChanged(const std::set<std::string>& files) {
 }
 
 void Renderer::reloadAll() {
+    load_errors_.clear();
+    cancelled_.clear();
     programs_.rebuildAll();
     texture_cache_.forgetAll();
     skybox_.reloadAll();

@@ -6,17 +6,24 @@
 // size are inputs (FrameInput); nothing here reads a clock, GLFW or ImGui.
 #pragma once
 
+#include <atomic>
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "geometry/mesh_analysis.h"
 #include "gl/shader_program.h"
 #include "io/asset_error.h"
+#include "io/load_progress.h"
 #include "io/model_loader.h"
+#include "platform/gl_context.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
 #include "render/program_cache.h"
@@ -43,6 +50,7 @@ struct FrameInput {
 // What prepare() found wrong or worth saying. On any error, the previous
 // good mesh and program stay in use.
 struct PrepareReport {
+    bool loading = false;  // a model is loading in the background (Renderer::setAsyncLoads)
     std::vector<gl::Diagnostic> shader_errors;
     std::vector<AssetProblem> asset_errors;  // by the preset key that names the asset
     std::vector<std::string> warnings;
@@ -73,6 +81,16 @@ struct MeshInfo {
     std::vector<std::string> materials;  // the file's, one per part; empty when drawn with the preset's
 };
 
+// The background loads of setAsyncLoads, for a progress bar.
+struct LoadingStatus {
+    bool active = false;
+    std::string file;        // the first of them
+    LoadPhase phase = LoadPhase::Read;
+    float fraction = -1.0f;  // of the phase; -1 unknown
+    double seconds = 0.0;    // since it started
+    int loads = 0;           // how many are under way
+};
+
 // What a click hit: an object or a light marker, or nothing (-1).
 struct PickResult {
     int object = -1;
@@ -82,6 +100,27 @@ struct PickResult {
 class Renderer {
 public:
     explicit Renderer(ResourcePaths paths, ModelImportLimits model_limits = {});
+    ~Renderer();  // abandons background loads and waits for their threads
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Model files load on a worker thread (the window): prepare() starts the load and the object keeps
+    // drawing its last mesh; pollLoads() (each frame, on the GL thread) uploads a finished one in slices
+    // and says when one is ready, for another prepare() to use it. Off (headless): prepare() loads.
+    void setAsyncLoads(bool on) { async_loads_ = on; }
+    // With a context sharing this one's objects, the worker also uploads the mesh (its buffers);
+    // without, pollLoads() uploads it in slices on the GL thread.
+    void setUploadContext(SharedUploadContext* context) { upload_context_ = context; }
+    bool pollLoads();
+    LoadingStatus loading() const;
+    // Esc / Cancel: every load under way is abandoned; the objects keep the meshes they draw.
+    void cancelLoads();
+    // The [mesh] settings of the mesh object `i` draws now; nullopt when it has none.
+    std::optional<MeshSettings> drawnMesh(size_t object) const;
+    // Headless: hears the phases of each (synchronous) load, and LoadPhase::Done at its end, with the
+    // seconds since it started.
+    using LoadObserver = std::function<void(const std::string& file, LoadPhase, float fraction, double seconds)>;
+    void setLoadObserver(LoadObserver observer) { load_observer_ = std::move(observer); }
 
     // `preset_dir` anchors relative mesh paths. Every object's mesh and
     // textures are loaded once per distinct file and options, and shared.
@@ -153,9 +192,36 @@ private:
         std::optional<ProgramVariant> variant;
         std::string program_key;
     };
+    // A model loading on a worker thread (setAsyncLoads).
+    struct LoadJob {
+        std::string key, path, preset_dir;
+        MeshSettings settings;
+        bool tangents = false;
+        LoadProgress progress;
+        std::thread worker;
+        std::atomic<bool> finished{false};
+        bool abandoned = false;  // no object asks for it any more: dropped without a trace
+        std::optional<LoadedModel> model;
+        std::optional<MeshReport> report;  // the inspector's, made on the worker thread
+        bool analyze = false;
+        std::string error;
+        std::vector<std::string> warnings;
+        std::optional<GpuMesh::Buffers> buffers;  // uploaded by the worker (upload context)
+        std::shared_ptr<GpuMesh> gpu;  // being uploaded, in slices
+        size_t uploaded = 0;
+        double upload_seconds = 0.0;
+        std::chrono::steady_clock::time_point started;
+    };
+    void startLoad(const std::string& key, const MeshSettings& settings, const std::string& path,
+                   const std::string& preset_dir, bool tangents);
+    // `report`: the mesh inspector's analysis when already made (on the worker thread), else made here.
+    MeshEntry makeEntry(const MeshSettings& settings, const std::string& path, LoadedModel& model,
+                        std::shared_ptr<GpuMesh> gpu, double upload_seconds,
+                        const std::optional<MeshReport>& report = std::nullopt) const;
     // The GPU side of one object.
     struct ObjectGpu {
         std::shared_ptr<GpuMesh> mesh;  // the last good one
+        std::optional<MeshSettings> mesh_settings;  // what `mesh` was loaded for
         std::string mesh_path;
         std::unique_ptr<TextureSet> textures;
         std::optional<ProgramVariant> variant;  // last good one
@@ -192,6 +258,14 @@ private:
     float max_anisotropy_ = 1.0f;
     int draw_calls_ = 0;
     bool analyze_meshes_ = false;
+    bool async_loads_ = false;
+    SharedUploadContext* upload_context_ = nullptr;
+    std::mutex upload_mutex_;  // one worker at a time holds the upload context
+    std::map<std::string, std::unique_ptr<LoadJob>> jobs_;  // by mesh key
+    std::map<std::string, std::string> load_errors_;        // background loads that failed, by key
+    std::set<std::string> cancelled_;                       // keys whose load the user cancelled
+    std::vector<std::string> load_warnings_;                // of finished loads, for the next report
+    LoadObserver load_observer_;
     double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
     std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
     std::unique_ptr<OffscreenTarget> trial_target_;

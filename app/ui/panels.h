@@ -81,6 +81,17 @@ struct StatsView {
 };
 void drawStatsPanel(const StatsView& stats);
 
+// A model loading in the background: its file, phase and share done (-1: unknown), shown over the
+// view with a progress bar and a Cancel button; returns whether Cancel was pressed.
+struct LoadingView {
+    std::string file;
+    std::string phase;
+    float fraction = -1.0f;
+    double seconds = 0.0;
+    int loads = 1;
+};
+bool drawLoadingOverlay(const LoadingView& view);
+
 // The Presets panel: it lists, the front end loads and saves.
 struct PresetsView {
     std::vector<std::string> files;  // presets/*.toml and the opened preset's folder

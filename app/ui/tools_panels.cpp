@@ -76,6 +76,29 @@ void drawStatsPanel(const StatsView& s) {
     ImGui::TextWrapped("%s", s.renderer.c_str());
 }
 
+bool drawLoadingOverlay(const LoadingView& v) {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 20.0f),
+                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+    ImGui::SetNextWindowSize(ImVec2(420.0f, 0.0f));
+    bool cancel = false;
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize;
+    if (ImGui::Begin("Loading", nullptr, flags)) {
+        ImGui::Text("Loading %s%s", v.file.c_str(), v.loads > 1 ? (" (+" + std::to_string(v.loads - 1) + " more)").c_str() : "");
+        char overlay[64];
+        if (v.fraction >= 0.0f) std::snprintf(overlay, sizeof overlay, "%s %d%%", v.phase.c_str(), int(v.fraction * 100.0f));
+        else std::snprintf(overlay, sizeof overlay, "%s ...", v.phase.c_str());
+        // An unknown share shows as a bar that sweeps with time.
+        const float shown = v.fraction >= 0.0f ? v.fraction : float(std::fmod(v.seconds, 1.0));
+        ImGui::ProgressBar(shown, ImVec2(-1.0f, 0.0f), overlay);
+        ImGui::TextDisabled("%.1f s - the last mesh draws until this one is ready", v.seconds);
+        cancel = ImGui::Button("Cancel (Esc)");
+    }
+    ImGui::End();
+    return cancel;
+}
+
 bool drawProblemsPanel(const std::vector<Problem>& problems) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.45f, 1.0f));
     for (const Problem& p : problems) {

@@ -387,8 +387,17 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
 
     int exit_code = kExitOk;
     {
+        // Model files are uploaded on their loading thread, through a context sharing the window's
+        // (made before the renderer, so that it outlives the renderer's threads).
+        std::unique_ptr<SharedUploadContext> upload_context = window->createUploadContext();
         Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
         renderer.setAnalyzeMeshes(true);  // the Stats panel's mesh inspector
+        renderer.setAsyncLoads(true);     // model files load off the frame loop
+        if (upload_context) renderer.setUploadContext(upload_context.get());
+        else std::cerr << "playground: no shared GL context; large models upload in slices between frames\n";
+        uint64_t settled_frames = 0;      // frames drawn with no load under way: what --frames counts
+        std::vector<double> load_frame_ms;  // frame times while a load is under way
+        bool was_loading = false;
         // A saved shader that loops forever must not replace the program drawing now.
         renderer.enableProgramTrials(2.0);
         std::unique_ptr<OffscreenTarget> target;
@@ -434,7 +443,9 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         double active_until = window->time() + 1.0;
         bool waited = false;
         for (uint64_t frame = 0; !window->shouldClose(); ++frame) {
-            const bool continuous = opt.frames > 0 || opt.log_frame_times || renderer.animated();
+            const LoadingStatus loading = renderer.loading();
+            // While a model loads the loop keeps drawing: the progress bar moves, the upload goes on.
+            const bool continuous = opt.frames > 0 || opt.log_frame_times || renderer.animated() || loading.active;
             waited = !continuous && !s.dirty && !s.reload_all && window->time() >= active_until;
             if (waited) window->waitEvents(watcher && watcher->hasPending() ? 0.002 : 0.5);
             else window->pollEvents();
@@ -521,6 +532,16 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 ui_layer->invalidate();
                 active_until = window->time() + 1.0;
             }
+            // Esc while a model loads abandons the load (and closes the window otherwise).
+            bool cancel_load = false;
+            if (loading.active)
+                for (auto it = input.keys_pressed.begin(); it != input.keys_pressed.end();)
+                    if (it->key == GLFW_KEY_ESCAPE) {
+                        cancel_load = true;
+                        it = input.keys_pressed.erase(it);
+                    } else {
+                        ++it;
+                    }
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
             // Input keeps the loop drawing for a second: ImGui's hover, tooltips and text cursor need frames.
             if (!input.keys_pressed.empty() || input.scroll != 0.0 || dx || dy || io.WantTextInput ||
@@ -536,6 +557,24 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
             if (s.show_ui) drawUi(s, opt.overrides);
+            if (loading.active) {
+                LoadingView view{fs::path(loading.file).filename().string(), toString(loading.phase), loading.fraction,
+                                 loading.seconds, loading.loads};
+                cancel_load |= drawLoadingOverlay(view);
+                ui_layer->invalidate();  // the bar moves every frame
+            }
+            if (cancel_load) {
+                renderer.cancelLoads();
+                // The objects keep the meshes they draw, and the scene says so again.
+                for (size_t i = 0; i < s.scene.objects.size(); ++i)
+                    if (auto drawn = renderer.drawnMesh(i); drawn && *drawn != s.scene.objects[i].mesh) {
+                        s.scene.objects[i].mesh = *drawn;
+                        s.dirty = true;
+                    }
+                std::cerr << "loading cancelled: " << loading.file << "\n";
+            }
+            // A background load finished (or failed): the next prepare() puts it to use.
+            if (renderer.pollLoads()) s.dirty = true;
 
             if (s.reload_all) {
                 renderer.reloadAll();
@@ -620,7 +659,9 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     return readBoundRgb(fb_w, fb_h);
                 };
 
-                const bool last = opt.frames > 0 && frame + 1 >= uint64_t(opt.frames);
+                // --frames counts the frames of the scene as loaded, not those drawn while a model loads.
+                if (!renderer.loading().active) ++settled_frames;
+                const bool last = opt.frames > 0 && settled_frames >= uint64_t(opt.frames);
                 if (screenshot_requested) {
                     std::string name = timestampedName();
                     try {
@@ -646,6 +687,17 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 glViewport(0, 0, fb_w, fb_h);
                 // A frame after a sleep says how long the sleep was, not what a frame costs.
                 if (frame > 0 && !waited) s.live.frame_ms.push_back(float((now - last_time) * 1000.0));
+                // The frame times while a model loads, said when it is done (the bound: 50 ms).
+                const bool still_loading = renderer.loading().active;  // not the frame that shows the new mesh
+                if (loading.active && still_loading && frame > 0 && !waited)
+                    load_frame_ms.push_back((now - last_time) * 1000.0);
+                if (!loading.active && was_loading && !load_frame_ms.empty()) {
+                    std::sort(load_frame_ms.begin(), load_frame_ms.end());
+                    std::fprintf(stderr, "load finished: %zu frames drawn during it, median %.1f ms, max %.1f ms\n",
+                                 load_frame_ms.size(), load_frame_ms[load_frame_ms.size() / 2], load_frame_ms.back());
+                    load_frame_ms.clear();
+                }
+                was_loading = loading.active;
                 last_time = now;
                 while (s.live.frame_ms.size() > 300) s.live.frame_ms.pop_front();
                 // A display a person can read, and one that lets the UI layer
