@@ -169,6 +169,29 @@ struct Corner {
 class CornerTable {
 public:
     uint32_t id(const Corner& c) {
+        // Most corners of a position are the first one seen with it (a seam has two or three): that one
+        // is remembered by position index, no hashing; the others go through the table.
+        const size_t v = size_t(c.v);
+        if (v < (size_t(1) << 28)) {
+            if (v >= by_position_.size()) by_position_.resize(std::max(v + 1, by_position_.size() * 2), 0);
+            uint32_t& first = by_position_[v];
+            if (first == 0) {  // the position's first corner: a new vertex, kept out of the table
+                keys_.push_back(c);
+                first = uint32_t(keys_.size());
+                return first - 1;
+            }
+            if (keys_[first - 1] == c) return first - 1;
+        }
+        return lookup(c);
+    }
+    const std::vector<Corner>& keys() const { return keys_; }
+    void release() {
+        std::vector<uint32_t>().swap(slots_);
+        std::vector<uint32_t>().swap(by_position_);
+    }
+
+private:
+    uint32_t lookup(const Corner& c) {
         if ((keys_.size() + 1) * 2 > slots_.size()) grow();
         size_t i = hash(c) & (slots_.size() - 1);
         for (;;) {
@@ -182,12 +205,6 @@ public:
             i = (i + 1) & (slots_.size() - 1);
         }
     }
-    const std::vector<Corner>& keys() const { return keys_; }
-    void release() {
-        std::vector<uint32_t>().swap(slots_);
-    }
-
-private:
     static size_t hash(const Corner& c) {
         uint64_t h = uint64_t(c.v) * 0x9E3779B97F4A7C15ull;
         h ^= (h >> 31) + uint64_t(c.t) * 0xBF58476D1CE4E5B9ull;
@@ -205,6 +222,7 @@ private:
     }
     std::vector<uint32_t> slots_;
     std::vector<Corner> keys_;
+    std::vector<uint32_t> by_position_;  // vertex id + 1 of the first corner of each position; 0 none
 };
 
 // Triangulates a polygon of `ids` (vertex ids) whose positions are `p` into `out`: ear clipping in the
@@ -349,6 +367,7 @@ std::map<std::string, FileMaterial> readMtl(const std::string& path, const fs::p
 }
 
 struct ObjParser {
+    ObjParser(std::string p, fs::path d) : path(std::move(p)), dir(std::move(d)) {}
     std::string path;
     fs::path dir;
     std::vector<glm::vec3> positions, normals;
@@ -514,9 +533,6 @@ struct ObjParser {
         std::vector<glm::vec3>().swap(colors);
 
         // Faces using a bad vertex are dropped; the triangles by material into one list, a part each.
-        size_t total = 0;
-        for (const auto& t : triangles) total += t.size();
-        mesh.indices.reserve(total);
         std::map<std::string, FileMaterial> library;
         for (const std::string& lib : libraries) {
             std::string w = lib;
@@ -525,15 +541,20 @@ struct ObjParser {
             for (auto& [name, m] : readMtl(file, dir, warnings)) library.emplace(name, std::move(m));
         }
         bool any_material = false;
+        const bool any_bad = std::find(bad.begin(), bad.end(), true) != bad.end();
         for (size_t s = 0; s < triangles.size(); ++s) {
             std::vector<uint32_t>& t = triangles[s];
             const uint32_t first = uint32_t(mesh.indices.size());
-            for (size_t k = 0; k + 2 < t.size(); k += 3) {
-                if (bad[t[k]] || bad[t[k + 1]] || bad[t[k + 2]]) {
-                    ++skipped_faces;
-                    continue;
+            if (!any_bad && mesh.indices.empty()) {
+                mesh.indices = std::move(t);  // the common case, one material and nothing bad: no copy
+            } else {
+                for (size_t k = 0; k + 2 < t.size(); k += 3) {
+                    if (bad[t[k]] || bad[t[k + 1]] || bad[t[k + 2]]) {
+                        ++skipped_faces;
+                        continue;
+                    }
+                    mesh.indices.insert(mesh.indices.end(), {t[k], t[k + 1], t[k + 2]});
                 }
-                mesh.indices.insert(mesh.indices.end(), {t[k], t[k + 1], t[k + 2]});
             }
             std::vector<uint32_t>().swap(t);
             if (mesh.indices.size() == first) continue;
@@ -575,7 +596,7 @@ struct ObjParser {
 }  // namespace
 
 LoadedModel readObjText(const std::string& bytes, const std::string& path) {
-    ObjParser parser{path, fs::path(path).parent_path()};
+    ObjParser parser(path, fs::path(path).parent_path());
     Lines in(nullptr, &bytes, path);
     parser.parse(in);
     return parser.finish();
@@ -586,7 +607,7 @@ LoadedModel readObjFile(const std::string& path, const ImportProgress& progress)
     if (!file) throw AssetError(path, "cannot be opened for reading");
     std::error_code ec;
     const double size = double(fs::file_size(path, ec));
-    ObjParser parser{path, fs::path(path).parent_path()};
+    ObjParser parser(path, fs::path(path).parent_path());
     Lines in(file.get(), nullptr, path);
     if (progress && size > 0.0)
         in.on_chunk = [&](size_t read) { progress(LoadPhase::Read, float(std::min(1.0, double(read) / size))); };

@@ -397,6 +397,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         else std::cerr << "playground: no shared GL context; large models upload in slices between frames\n";
         uint64_t settled_frames = 0;      // frames drawn with no load under way: what --frames counts
         std::vector<double> load_frame_ms;  // frame times while a load is under way
+        double slowest_load_frame = 0.0;
+        std::string slowest_load_phase;     // the load's phase during the slowest of them
         bool was_loading = false;
         // A saved shader that loops forever must not replace the program drawing now.
         renderer.enableProgramTrials(2.0);
@@ -534,14 +536,16 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             }
             // Esc while a model loads abandons the load (and closes the window otherwise).
             bool cancel_load = false;
-            if (loading.active)
-                for (auto it = input.keys_pressed.begin(); it != input.keys_pressed.end();)
+            if (loading.active) {
+                for (auto it = input.keys_pressed.begin(); it != input.keys_pressed.end();) {
                     if (it->key == GLFW_KEY_ESCAPE) {
                         cancel_load = true;
                         it = input.keys_pressed.erase(it);
                     } else {
                         ++it;
                     }
+                }
+            }
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
             // Input keeps the loop drawing for a second: ImGui's hover, tooltips and text cursor need frames.
             if (!input.keys_pressed.empty() || input.scroll != 0.0 || dx || dy || io.WantTextInput ||
@@ -690,12 +694,20 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 // The frame times while a model loads, said when it is done (the bound: 50 ms).
                 const bool still_loading = renderer.loading().active;  // not the frame that shows the new mesh
                 if (loading.active && still_loading && frame > 0 && !waited)
+                {
                     load_frame_ms.push_back((now - last_time) * 1000.0);
+                    if (load_frame_ms.back() > slowest_load_frame) {
+                        slowest_load_frame = load_frame_ms.back();
+                        slowest_load_phase = toString(loading.phase);
+                    }
+                }
                 if (!loading.active && was_loading && !load_frame_ms.empty()) {
                     std::sort(load_frame_ms.begin(), load_frame_ms.end());
-                    std::fprintf(stderr, "load finished: %zu frames drawn during it, median %.1f ms, max %.1f ms\n",
-                                 load_frame_ms.size(), load_frame_ms[load_frame_ms.size() / 2], load_frame_ms.back());
+                    std::fprintf(stderr, "load finished: %zu frames drawn during it, median %.1f ms, max %.1f ms (%s)\n",
+                                 load_frame_ms.size(), load_frame_ms[load_frame_ms.size() / 2], load_frame_ms.back(),
+                                 slowest_load_phase.c_str());
                     load_frame_ms.clear();
+                    slowest_load_frame = 0.0;
                 }
                 was_loading = loading.active;
                 last_time = now;
