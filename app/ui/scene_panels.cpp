@@ -39,6 +39,10 @@ bool drawScenePanel(MeshSettings& mesh, TransformSettings& t, const std::vector<
     ui::tip(ui::keyTooltip(*S.mesh.find("fit")).c_str());
     c |= ui::keyWidget(S.mesh, "normals", &mesh, "normals", "The vertex-duplication lesson: cube_8_vertices vs cube_24_vertices.");
     c |= ui::keyWidget(S.mesh, "weld", &mesh, "weld vertices");
+    if (!isBuiltinMesh(mesh.source))
+        c |= ui::keyWidget(S.mesh, "materials", &mesh, "materials",
+                           "file: the model's own materials, one part each; a material or texture key edited here "
+                           "wins over the file's for every part.");
     ImGui::Separator();
     ImGui::TextDisabled("transform: Model = T R S");
     c |= ui::keyWidget(S.transform, "translate", &t, "translate T");

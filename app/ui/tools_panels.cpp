@@ -60,7 +60,7 @@ void drawStatsPanel(const StatsView& s) {
     ImGui::TextDisabled("%zu object%s in the scene, %d draw call%s a frame", s.objects, s.objects == 1 ? "" : "s",
                         s.draw_calls, s.draw_calls == 1 ? "" : "s");
     ImGui::TextWrapped("program: %s", s.program.c_str());
-    if (!s.mesh_rows.empty() && ImGui::TreeNode("Mesh inspector")) {
+    if (!s.mesh_rows.empty() && ImGui::TreeNodeEx("Mesh inspector", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (ImGui::BeginTable("mesh", 2, ImGuiTableFlags_SizingFixedFit)) {
             for (const auto& [label, value] : s.mesh_rows) {
                 ImGui::TableNextRow();

@@ -295,8 +295,14 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
         if (s.scene.shading.model == ShadingModel::Custom &&
             ImGui::CollapsingHeader("Custom uniforms", ImGuiTreeNodeFlags_DefaultOpen))
             changed |= drawCustomUniformsPanel(s.uniform_widgets, s.scene.uniforms);
-        if (obj && ImGui::CollapsingHeader(("Lighting: material" + which + "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+        if (obj && ImGui::CollapsingHeader(("Lighting: material" + which + "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            // A model drawn with its own materials: what is edited here overrides them all.
+            for (const auto& [label, value] : s.stats.mesh_rows)
+                if (label == "materials" && obj->mesh.materials == MeshMaterials::File)
+                    ImGui::TextWrapped("The file's materials (%s) draw this model; a key edited here wins over "
+                                       "theirs for every part.", value.c_str());
             changed |= drawMaterialPanel(obj->material);
+        }
         if (s.selected_light >= 0) ImGui::SetNextItemOpen(true);
         if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights, s.selected_light);
         if (ImGui::CollapsingHeader("Fog")) changed |= drawFogPanel(s.scene.fog);
