@@ -111,38 +111,29 @@ size_t GpuMesh::upload(const MeshData& mesh, size_t from, size_t max_bytes) {
     return pos;
 }
 
-void GpuMesh::drawTriangles(int instances) const {
-    if (!triangles_ || instances < 1) return;
+void GpuMesh::drawElements(GLenum mode, size_t first, size_t count, int instances) const {
+    if (!count || instances < 1) return;
     glBindVertexArray(vao_.id());
-    glDrawElementsInstanced(GL_TRIANGLES, GLsizei(triangles_), GL_UNSIGNED_INT, nullptr, instances);
+    glDrawElementsInstanced(mode, GLsizei(count), GL_UNSIGNED_INT, reinterpret_cast<void*>(first * sizeof(uint32_t)),
+                            instances);
 }
 
+// The one index buffer holds the triangles, then the lines, then the points.
+void GpuMesh::drawTriangles(int instances) const { drawElements(GL_TRIANGLES, 0, triangles_, instances); }
+
 void GpuMesh::drawTriangleRange(size_t first, size_t count, int instances) const {
-    if (first >= triangles_ || instances < 1) return;
-    count = std::min(count, triangles_ - first);
-    glBindVertexArray(vao_.id());
-    glDrawElementsInstanced(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
-                            reinterpret_cast<void*>(first * sizeof(uint32_t)), instances);
+    if (first >= triangles_) return;
+    drawElements(GL_TRIANGLES, first, std::min(count, triangles_ - first), instances);
 }
+
+void GpuMesh::drawLines(int instances) const { drawElements(GL_LINES, triangles_, lines_, instances); }
+
+void GpuMesh::drawPoints(int instances) const { drawElements(GL_POINTS, triangles_ + lines_, points_, instances); }
 
 void GpuMesh::drawVertices(int instances) const {
     if (!vertices_ || instances < 1) return;
     glBindVertexArray(vao_.id());
     glDrawArraysInstanced(GL_POINTS, 0, GLsizei(vertices_), instances);
-}
-
-void GpuMesh::drawLines(int instances) const {
-    if (!lines_ || instances < 1) return;
-    glBindVertexArray(vao_.id());
-    glDrawElementsInstanced(GL_LINES, GLsizei(lines_), GL_UNSIGNED_INT,
-                            reinterpret_cast<void*>(triangles_ * sizeof(uint32_t)), instances);
-}
-
-void GpuMesh::drawPoints(int instances) const {
-    if (!points_ || instances < 1) return;
-    glBindVertexArray(vao_.id());
-    glDrawElementsInstanced(GL_POINTS, GLsizei(points_), GL_UNSIGNED_INT,
-                            reinterpret_cast<void*>((triangles_ + lines_) * sizeof(uint32_t)), instances);
 }
 
 }  // namespace sp

@@ -44,6 +44,7 @@ public:
 
 private:
     void bindAttributes();
+    void drawElements(GLenum mode, size_t first, size_t count, int instances) const;
     gl::VertexArray vao_;
     gl::Buffer vertex_buffer_;
     gl::Buffer index_buffer_;

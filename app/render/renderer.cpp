@@ -22,14 +22,17 @@
 namespace sp {
 
 namespace {
-// [debug] normal_lines: mesh.vert, normal_lines.geom and normal_lines.frag.
-ProgramVariant normalLinesVariant(bool instanced) {
+// A program that lights nothing: the ID buffer's (mesh.vert and id.frag) and [debug] normal_lines'
+// (mesh.vert, normal_lines.geom and normal_lines.frag), instanced or not.
+ProgramVariant plainVariant(ProgramKind kind, bool instanced) {
     ProgramVariant v;
-    v.kind = ProgramKind::NormalLines;
+    v.kind = kind;
     v.num_lights = 0;
     v.instanced = instanced;
     return v;
 }
+ProgramVariant normalLinesVariant(bool instanced) { return plainVariant(ProgramKind::NormalLines, instanced); }
+ProgramVariant idVariant(bool instanced) { return plainVariant(ProgramKind::Id, instanced); }
 
 ProgramVariant skyboxVariant() {
     ProgramVariant v;
@@ -748,16 +751,6 @@ void Renderer::drawNormalLines(const Scene& scene, const FrameInput& frame) {
     }
 }
 
-namespace {
-// The ID buffer's program: mesh.vert (instanced or not) and id.frag.
-ProgramVariant idVariant(bool instanced) {
-    ProgramVariant v;
-    v.kind = ProgramKind::Id;
-    v.num_lights = 0;
-    v.instanced = instanced;
-    return v;
-}
-}  // namespace
 
 PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {
     PickResult result;
