@@ -251,6 +251,17 @@ TEST(ModelMaterials, BoxTexturedVariantsShowTheCesiumLogo) {
     }
 }
 
+TEST(ModelMaterials, AMetallicRoughnessTextureIsIgnoredWithAWarning) {
+    const std::string dir = scratchDir("materials_mr");
+    writeFile(dir, "mr.toml", "[mesh]\nsource = \"" + kModels + "/glTF2/BoxTexcoords-glTF/boxTexcoords.gltf\"\n"
+                              "[output]\nwidth = 64\nheight = 48\n");
+    RunResult r = runPlayground({"--headless", "--preset", dir + "/mr.toml", "--out", dir + "/mr.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("boxTexcoords.gltf: warning: material 'Material': its metallic-roughness texture is ignored"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST(ModelMaterials, SpiderObjFindsItsFiveTexturesWrittenWithBackslashes) {
     const std::string preset = "[mesh]\nsource = \"" + kModels + "/OBJ/spider.obj\"\n"
                                "[camera]\nposition = [0.0, 0.6, 2.4]\n[output]\nwidth = 160\nheight = 120\n";
