@@ -61,9 +61,10 @@ MeshReport analyzeMesh(const MeshData& mesh) {
         }
     if (any) r.bounds_min = lo, r.bounds_max = hi;
 
-    // Edges by their two position ids (smaller first), counted over the triangles' sides.
-    std::unordered_map<uint64_t, uint32_t> uses;
-    uses.reserve(mesh.indices.size());
+    // Edges by their two position ids (smaller first), one key per triangle side; sorted, a run of
+    // equal keys is one edge and its length the number of triangles on it.
+    std::vector<uint64_t> sides;
+    sides.reserve(mesh.indices.size());
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
         if (a >= r.vertices || b >= r.vertices || c >= r.vertices) continue;
@@ -74,13 +75,17 @@ MeshReport analyzeMesh(const MeshData& mesh) {
             uint32_t u = ids[k], v = ids[(k + 1) % 3];
             if (u == v) continue;  // a collapsed side is no edge
             if (u > v) std::swap(u, v);
-            ++uses[uint64_t(u) << 32 | v];
+            sides.push_back(uint64_t(u) << 32 | v);
         }
     }
-    r.edges = uses.size();
-    for (const auto& [edge, n] : uses) {
-        if (n == 1) ++r.boundary_edges;
-        if (n > 2) ++r.non_manifold_edges;
+    std::sort(sides.begin(), sides.end());
+    for (size_t i = 0; i < sides.size();) {
+        size_t j = i + 1;
+        while (j < sides.size() && sides[j] == sides[i]) ++j;
+        ++r.edges;
+        if (j - i == 1) ++r.boundary_edges;
+        if (j - i > 2) ++r.non_manifold_edges;
+        i = j;
     }
     return r;
 }

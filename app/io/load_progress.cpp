@@ -8,6 +8,7 @@ const char* toString(LoadPhase phase) {
         case LoadPhase::Import: return "import";
         case LoadPhase::Normals: return "normals";
         case LoadPhase::Tangents: return "tangents";
+        case LoadPhase::Inspect: return "inspect";
         case LoadPhase::Upload: return "upload";
         case LoadPhase::Done: return "done";
     }

@@ -4,7 +4,8 @@
 //
 // The phases of a load: read (the file's bytes; OBJ parses as it reads),
 // import (the importer's own work, in the sandbox child), normals (weld,
-// normals, fit), tangents, upload (to the GPU, on the GL thread, in slices).
+// normals, fit), tangents, inspect (the mesh inspector's counts), upload (to
+// the GPU).
 #pragma once
 
 #include <atomic>
@@ -14,7 +15,7 @@
 
 namespace sp {
 
-enum class LoadPhase : int { Read, Import, Normals, Tangents, Upload, Done };
+enum class LoadPhase : int { Read, Import, Normals, Tangents, Inspect, Upload, Done };
 
 const char* toString(LoadPhase phase);
 

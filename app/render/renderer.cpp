@@ -303,7 +303,10 @@ void Renderer::startLoad(const std::string& key, const MeshSettings& settings, c
             job->model = loadSceneMesh(job->settings, job->preset_dir, assets, job->warnings, job->tangents, limits,
                                        &job->progress);
             // The inspector's walk over the mesh (a second for 2M triangles) is not the GL thread's to wait for.
-            if (job->analyze && !job->progress.cancel) job->report = analyzeMesh(job->model->mesh);
+            if (job->analyze && !job->progress.cancel) {
+                job->progress.set(LoadPhase::Inspect);
+                job->report = analyzeMesh(job->model->mesh);
+            }
             if (context && !job->progress.cancel) {
                 std::lock_guard<std::mutex> lock(*mutex);
                 context->makeCurrent();

@@ -452,10 +452,14 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         bool waited = false;
         for (uint64_t frame = 0; !window->shouldClose(); ++frame) {
             const LoadingStatus loading = renderer.loading();
-            // While a model loads the loop keeps drawing: the progress bar moves, the upload goes on.
-            const bool continuous = opt.frames > 0 || opt.log_frame_times || renderer.animated() || loading.active;
+            // While a model loads the loop keeps drawing (the progress bar moves), at most 30 times a
+            // second: on 2 cores every frame llvmpipe draws is CPU the load does not get. Input wakes it.
+            const bool must_draw = opt.frames > 0 || opt.log_frame_times || renderer.animated();
+            const bool continuous = must_draw || loading.active;
             waited = !continuous && !s.dirty && !s.reload_all && window->time() >= active_until;
+            const double load_pause = loading.active && !must_draw ? 1.0 / 30.0 - (window->time() - last_time) : 0.0;
             if (waited) window->waitEvents(watcher && watcher->hasPending() ? 0.002 : 0.5);
+            else if (load_pause > 0.0) window->waitEvents(load_pause);
             else window->pollEvents();
             InputEvents input = window->takeInput();
             // Live reload, first thing after waking: what changed on disk since the last frame, settled.
