@@ -3,7 +3,9 @@
 // object using it, and a click's pick reads the object (or light marker) drawn
 // at that pixel.
 #include <filesystem>
+#include <chrono>
 #include <fstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -70,6 +72,82 @@ TEST_F(RenderFixture, ABrokenMeshOfOneObjectIsReportedOnceByItsKey) {
     EXPECT_EQ(r.asset_errors[0].key, "objects.1.mesh.source");
     EXPECT_EQ(r.asset_errors[2].key, "objects.3.mesh.source");
     EXPECT_EQ(renderer.stats(0).triangles, 12u);
+}
+
+// The colour at the centre of a 32x32 frame of `s`.
+glm::vec3 centre(Renderer& renderer, const Scene& s) {
+    OffscreenTarget target(32, 32, 0);
+    target.bind();
+    renderer.draw(s, FrameInput{32, 32, 0.0, 0});
+    std::vector<uint8_t> rgb = target.readRgb();
+    const size_t i = (16 * 32 + 16) * 3;
+    return glm::vec3(rgb[i], rgb[i + 1], rgb[i + 2]) / 255.0f;
+}
+
+const char* kFacingQuad = "mtllib q.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nusemtl M\nf 1 2 3 4\n";
+const char* kAmbientOnlyQuad = "[mesh]\nsource = \"q.obj\"\n[material]\nambient = 1.0\ndiffuse = 0.0\nspecular = 0.0\n"
+                               "[camera]\nposition = [0, 0, 3]\n";
+
+TEST_F(RenderFixture, EditingAModelsMaterialLibraryReloadsIt) {
+    write("q.mtl", "newmtl M\nKd 1 0 0\n");
+    write("q.obj", kFacingQuad);
+    Scene s = loadPresetFromString(kAmbientOnlyQuad, dir + "/p.toml");
+    ASSERT_TRUE(renderer.prepare(s, dir).ok());
+    EXPECT_NEAR(centre(renderer, s).r, 1.0f, 0.01f);
+    const std::string mtl = fs::path(dir + "/q.mtl").lexically_normal().string();
+    EXPECT_TRUE(renderer.watchedFiles().count(mtl)) << "the MTL is not watched";
+    write("q.mtl", "newmtl M\nKd 0 1 0\n");
+    EXPECT_TRUE(renderer.reloadChanged({mtl}));
+    ASSERT_TRUE(renderer.prepare(s, dir).ok());
+    const glm::vec3 c = centre(renderer, s);
+    EXPECT_NEAR(c.r, 0.0f, 0.01f);
+    EXPECT_NEAR(c.g, 1.0f, 0.01f);
+}
+
+TEST_F(RenderFixture, BackgroundLoadsKeepTheLastMeshUntilReadyAndCancelKeepsIt) {
+    write("q.mtl", "newmtl M\nKd 1 0 0\n");
+    write("q.obj", kFacingQuad);
+    renderer.setAsyncLoads(true);
+    Scene s = loadPresetFromString(kAmbientOnlyQuad, dir + "/p.toml");
+    s.objects[0].mesh.source = "cube";  // a built-in loads at once
+    ASSERT_TRUE(renderer.prepare(s, dir).ok());
+    EXPECT_EQ(renderer.stats(0).triangles, 12u);
+    s.objects[0].mesh.source = "q.obj";
+    PrepareReport r = renderer.prepare(s, dir);
+    EXPECT_TRUE(r.loading);
+    EXPECT_EQ(renderer.stats(0).triangles, 12u);  // still the cube
+    EXPECT_EQ(renderer.drawnMesh(0)->source, "cube");
+    // Polled as the window does each frame, until it is ready.
+    bool ready = false;
+    for (int i = 0; i < 2000 && !ready; ++i) {
+        ready = renderer.pollLoads();
+        if (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_TRUE(ready);
+    ASSERT_TRUE(renderer.prepare(s, dir).ok());
+    EXPECT_EQ(renderer.stats(0).triangles, 2u);
+    EXPECT_FALSE(renderer.loading().active);
+    EXPECT_NEAR(centre(renderer, s).r, 1.0f, 0.01f);
+
+    // A cancelled load: the quad stays, and the load is not started again until asked (F5).
+    write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    s.objects[0].mesh.source = "tri.obj";
+    EXPECT_TRUE(renderer.prepare(s, dir).loading);
+    renderer.cancelLoads();
+    EXPECT_FALSE(renderer.loading().active);
+    // Its thread ends (the child killed, or done and dropped) and the next poll reaps it.
+    bool reaped = false;
+    for (int i = 0; i < 2000 && !reaped; ++i) {
+        reaped = renderer.pollLoads();
+        if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_TRUE(reaped);
+    r = renderer.prepare(s, dir);
+    EXPECT_FALSE(r.loading);
+    EXPECT_EQ(renderer.stats(0).triangles, 2u);
+    bool said = false;
+    for (const auto& w : r.warnings) said |= w.find("was cancelled") != std::string::npos;
+    EXPECT_TRUE(said);
 }
 
 TEST_F(RenderFixture, PickReadsTheObjectOrLightMarkerAtThePixel) {

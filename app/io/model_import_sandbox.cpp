@@ -187,6 +187,8 @@ bool reportsOutOfMemory(const std::string& err) {
         w.array(m.mesh.point_indices);
         w.array(m.mesh.parts);
         w.value(m.origin);
+        w.value(uint32_t(std::min<size_t>(m.dependencies.size(), 256)));
+        for (size_t i = 0; i < m.dependencies.size() && i < 256; ++i) w.text(m.dependencies[i]);
         w.value(uint32_t(m.materials.size()));
         for (const FileMaterial& fm : m.materials) w.material(fm);
         w.value(uint32_t(m.images.size()));
@@ -338,6 +340,9 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
             r.array(out.mesh.point_indices, budget);
             r.array(out.mesh.parts, budget);
             out.origin = r.value<MeshOrigin>();
+            const uint32_t dependencies = r.value<uint32_t>();
+            if (dependencies > 256) throw std::runtime_error("the importer sent a malformed reply");
+            for (uint32_t i = 0; i < dependencies; ++i) out.dependencies.push_back(r.text());
             const uint32_t materials = r.value<uint32_t>();
             if (materials > out.mesh.parts.size()) throw std::runtime_error("the importer sent a malformed reply");
             for (uint32_t i = 0; i < materials; ++i) out.materials.push_back(r.material());

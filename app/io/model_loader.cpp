@@ -316,8 +316,10 @@ public:
     Assimp::IOStream* Open(const char* file, const char* mode) override {
         if (std::string_view(mode).find_first_of("wa+") != std::string_view::npos) return nullptr;
         if (!Exists(file)) return nullptr;
+        if (opened.size() < 256) opened.push_back(std::filesystem::path(file).lexically_normal().string());
         return Assimp::DefaultIOSystem::Open(file, mode);
     }
+    std::vector<std::string> opened;  // every file the importer read
 };
 
 // Triangulate polygons; keep lines and points (they are drawn unlit when a file
@@ -438,11 +440,17 @@ LoadedModel importModelInProcess(const std::string& path, const ImportProgress& 
     // OBJ: the playground's own reader, the fastest (io/obj_reader.h); every other format through assimp.
     if (isObj(path)) return readObjFile(path, progress);
     Assimp::Importer importer;
-    importer.SetIOHandler(new CheckedIOSystem);  // the importer owns and deletes it
+    auto* io = new CheckedIOSystem;
+    importer.SetIOHandler(io);  // the importer owns and deletes it
     if (progress) importer.SetProgressHandler(new ProgressHandler(progress));  // owned by the importer too
     const aiScene* scene = importer.ReadFile(path, kImportFlags);
     if (!scene) throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString());
-    return collect(scene, path);
+    LoadedModel model = collect(scene, path);
+    const std::string self = std::filesystem::path(path).lexically_normal().string();
+    for (const std::string& f : io->opened)
+        if (f != self && std::find(model.dependencies.begin(), model.dependencies.end(), f) == model.dependencies.end())
+            model.dependencies.push_back(f);
+    return model;
 }
 
 }  // namespace sp

@@ -53,6 +53,8 @@ struct LoadedModel {
     std::vector<EmbeddedImage> images;
     std::vector<std::string> warnings;  // what was skipped or repaired, for the user
     bool tangents = false;              // whether Vertex::tangent holds them (io/mesh_source.h)
+    // The other files the import read (an OBJ's MTL, a glTF's .bin): live reload watches them too.
+    std::vector<std::string> dependencies;
     MeshOrigin origin;
     LoadPhases phases;
     MeshFit fit;  // what [mesh] fit applied (identity when off)

@@ -538,6 +538,7 @@ struct ObjParser {
             std::string w = lib;
             std::replace(w.begin(), w.end(), '\\', '/');
             const std::string file = resolveModelTexture(w, dir);
+            out.dependencies.push_back(file);
             for (auto& [name, m] : readMtl(file, dir, warnings)) library.emplace(name, std::move(m));
         }
         bool any_material = false;

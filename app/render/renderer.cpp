@@ -173,6 +173,7 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
             og.mesh_path = e.path;
             og.materials = e.materials;
             og.info = e.info;
+            og.mesh_dependencies = e.dependencies;
         };
         if (found != meshes_.end() && (found->second.tangents || !tangents)) {
             attach(found->second);
@@ -271,7 +272,8 @@ Renderer::MeshEntry Renderer::makeEntry(const MeshSettings& m, const std::string
     }
     for (const MeshPart& part : model.mesh.parts)
         info->materials.push_back(part.material < model.materials.size() ? model.materials[part.material].name : "");
-    MeshEntry entry{std::move(gpu), model.tangents, path, nullptr, info};
+    MeshEntry entry{std::move(gpu), model.tangents, path, nullptr, {}, info};
+    entry.dependencies = model.dependencies;
     if (!model.materials.empty())
         entry.materials = std::make_shared<const ModelMaterials>(
             ModelMaterials{path, std::move(model.materials), std::move(model.images)});
@@ -818,7 +820,9 @@ bool Renderer::reloadChanged(const std::set<std::string>& files) {
     any |= texture_cache_.forget(files);
     any |= skybox_.reloadChanged(files);
     for (auto it = meshes_.begin(); it != meshes_.end();) {
-        if (!it->second.path.empty() && files.count(it->second.path)) {
+        const auto& deps = it->second.dependencies;
+        const bool dependency = std::any_of(deps.begin(), deps.end(), [&](const std::string& d) { return files.count(d) > 0; });
+        if ((!it->second.path.empty() && files.count(it->second.path)) || dependency) {
             it = meshes_.erase(it);
             any = true;
         } else {
@@ -846,6 +850,7 @@ std::set<std::string> Renderer::watchedFiles() const {
             if (part.textures)
                 for (const std::string& f : part.textures->files()) files.insert(f);
         if (!og.mesh_path.empty()) files.insert(og.mesh_path);
+        for (const std::string& d : og.mesh_dependencies) files.insert(d);
     }
     for (const std::string& f : skybox_.files()) files.insert(f);
     return files;

@@ -181,6 +181,7 @@ private:
         bool tangents = false;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
         std::string path;       // the model file, "" for built-ins
         std::shared_ptr<const ModelMaterials> materials;  // null when drawn with the preset's
+        std::vector<std::string> dependencies;            // the other files its import read (MTL, .bin)
         std::shared_ptr<const MeshInfo> info;
     };
     // One material's triangles of a model drawn with the file's materials.
@@ -230,6 +231,7 @@ private:
         std::string program_key, unlit_key;
         std::shared_ptr<const ModelMaterials> materials;
         std::shared_ptr<const MeshInfo> info;
+        std::vector<std::string> mesh_dependencies;
         std::vector<PartGpu> parts;  // empty: the whole mesh with the object's own surface
     };
     // `surface`: a part's material and textures instead of the object's.
