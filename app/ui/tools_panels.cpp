@@ -90,7 +90,7 @@ bool drawLoadingOverlay(const LoadingView& v) {
         if (v.fraction >= 0.0f) std::snprintf(overlay, sizeof overlay, "%s %d%%", v.phase.c_str(), int(v.fraction * 100.0f));
         else std::snprintf(overlay, sizeof overlay, "%s ...", v.phase.c_str());
         // An unknown share shows as a bar that sweeps with time.
-        const float shown = v.fraction >= 0.0f ? v.fraction : float(std::fmod(v.seconds, 1.0));
+        const float shown = v.fraction >= 0.0f ? v.fraction : 0.1f + 0.8f * float(std::fmod(v.seconds, 1.0));
         ImGui::ProgressBar(shown, ImVec2(-1.0f, 0.0f), overlay);
         ImGui::TextDisabled("%.1f s - the last mesh draws until this one is ready", v.seconds);
         cancel = ImGui::Button("Cancel (Esc)");

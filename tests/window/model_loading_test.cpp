@@ -77,7 +77,9 @@ Scene scene() {
     return s;
 }
 
-// Switches the preset to the big model (live reload) and photographs until the bar is gone.
+// Switches the preset to the big model (live reload) and photographs it every 250 ms until the window
+// says the load ended (finished or cancelled); returns the photographs that show the bar. `key` is
+// pressed once, after the first of them.
 std::vector<Image> photographTheLoad(PlaygroundWindow& w, const Scene& s, double limit_s, const std::string& key = "") {
     writeFile(s.dir, "scene.toml", "[mesh]\nsource = \"" + s.big + "\"\n[output]\nwidth = 480\nheight = 360\n");
     std::vector<Image> shots;
@@ -85,13 +87,15 @@ std::vector<Image> photographTheLoad(PlaygroundWindow& w, const Scene& s, double
     bool pressed = false;
     while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < limit_s) {
         Image img = w.photograph();
-        const bool bar = showsProgressBar(img);
-        if (bar) shots.push_back(img);
-        if (!bar && !shots.empty()) break;
-        if (bar && !key.empty() && !pressed) {
-            w.key(key);
-            pressed = true;
+        if (showsProgressBar(img)) {
+            shots.push_back(img);
+            if (!key.empty() && !pressed) {
+                w.key(key);
+                pressed = true;
+            }
         }
+        const std::string log = w.readLog();
+        if (log.find("load finished") != std::string::npos || log.find("loading cancelled") != std::string::npos) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(250));
     }
     return shots;
