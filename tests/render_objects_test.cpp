@@ -150,6 +150,27 @@ TEST_F(RenderFixture, BackgroundLoadsKeepTheLastMeshUntilReadyAndCancelKeepsIt) 
     EXPECT_TRUE(said);
 }
 
+TEST_F(RenderFixture, ALoadDroppedAndAskedForAgainLoads) {
+    write("x.obj", kTwoTriangles);
+    renderer.setAsyncLoads(true);
+    Scene s = loadPresetFromString("[mesh]\nsource = \"x.obj\"\n", dir + "/p.toml");
+    EXPECT_TRUE(renderer.prepare(s, dir).loading);
+    s.objects[0].mesh.source = "cube";  // the load is dropped
+    EXPECT_FALSE(renderer.prepare(s, dir).loading);
+    s.objects[0].mesh.source = "x.obj";  // and asked for again
+    EXPECT_TRUE(renderer.prepare(s, dir).loading);
+    bool ready = false;
+    for (int i = 0; i < 2000 && !ready; ++i) {
+        ready = renderer.pollLoads() && !renderer.loading().active;
+        if (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_TRUE(ready);
+    PrepareReport r = renderer.prepare(s, dir);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(renderer.stats(0).triangles, 2u);
+    for (const auto& w : r.warnings) EXPECT_EQ(w.find("cancelled"), std::string::npos) << w;
+}
+
 TEST_F(RenderFixture, PickReadsTheObjectOrLightMarkerAtThePixel) {
     Scene s = loadPresetFromString(R"(
 [camera]

@@ -283,10 +283,10 @@ Renderer::MeshEntry Renderer::makeEntry(const MeshSettings& m, const std::string
 void Renderer::startLoad(const std::string& key, const MeshSettings& settings, const std::string& path,
                          const std::string& preset_dir, bool tangents) {
     auto& slot = jobs_[key];
-    if (slot) {
-        slot->abandoned = false;  // asked for again before it was dropped
-        return;
-    }
+    if (slot && !slot->abandoned) return;
+    // Asked for again after it was dropped (A, B, A again): that one is cancelled already; it ends on its
+    // own, and a fresh load starts.
+    if (slot) retired_jobs_.push_back(std::move(slot));
     slot = std::make_unique<LoadJob>();
     LoadJob* job = slot.get();
     job->key = key;
@@ -332,6 +332,14 @@ bool Renderer::pollLoads() {
     // Per frame: at most this much is written to the GPU (about 10 ms on llvmpipe).
     constexpr size_t kUploadSlice = size_t(16) << 20;
     bool changed = false;
+    for (auto it = retired_jobs_.begin(); it != retired_jobs_.end();) {
+        if (!(*it)->finished) {
+            ++it;
+            continue;
+        }
+        if ((*it)->worker.joinable()) (*it)->worker.join();
+        it = retired_jobs_.erase(it);
+    }
     for (auto it = jobs_.begin(); it != jobs_.end();) {
         LoadJob& j = *it->second;
         if (!j.finished) {
@@ -397,10 +405,12 @@ std::optional<MeshSettings> Renderer::drawnMesh(size_t object) const {
 }
 
 Renderer::~Renderer() {
-    for (auto& [key, job] : jobs_) {
-        job->progress.cancel = true;
+    for (auto& [key, job] : jobs_) job->progress.cancel = true;
+    for (auto& job : retired_jobs_) job->progress.cancel = true;
+    for (auto& [key, job] : jobs_)
         if (job->worker.joinable()) job->worker.join();
-    }
+    for (auto& job : retired_jobs_)
+        if (job->worker.joinable()) job->worker.join();
 }
 
 template <class ProgramFor>

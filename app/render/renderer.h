@@ -264,6 +264,7 @@ private:
     SharedUploadContext* upload_context_ = nullptr;
     std::mutex upload_mutex_;  // one worker at a time holds the upload context
     std::map<std::string, std::unique_ptr<LoadJob>> jobs_;  // by mesh key
+    std::vector<std::unique_ptr<LoadJob>> retired_jobs_;    // dropped, their threads not yet ended
     std::map<std::string, std::string> load_errors_;        // background loads that failed, by key
     std::set<std::string> cancelled_;                       // keys whose load the user cancelled
     std::vector<std::string> load_warnings_;                // of finished loads, for the next report
