@@ -23,21 +23,28 @@ bool triangleNormal(const MeshData& mesh, size_t t, glm::vec3& n) {
 }
 }  // namespace
 
-void computeSmoothNormals(MeshData& mesh) {
-    std::vector<glm::vec3> sum(mesh.vertices.size(), glm::vec3(0.0f));
-    std::vector<bool> used(mesh.vertices.size(), false);
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        glm::vec3 n;
-        for (int k = 0; k < 3; ++k) used[mesh.indices[t + size_t(k)]] = true;
-        if (!triangleNormal(mesh, t, n)) continue;
-        for (int k = 0; k < 3; ++k) sum[mesh.indices[t + size_t(k)]] += n;
+void computeSmoothNormals(Vertex* vertices, uint32_t first, size_t count, const uint32_t* indices, size_t index_count) {
+    std::vector<glm::vec3> sum(count, glm::vec3(0.0f));
+    std::vector<bool> used(count, false);
+    for (size_t t = 0; t + 2 < index_count; t += 3) {
+        for (size_t k = 0; k < 3; ++k) used[indices[t + k] - first] = true;
+        const glm::vec3 &a = vertices[indices[t]].position, &b = vertices[indices[t + 1]].position,
+                        &c = vertices[indices[t + 2]].position;
+        glm::vec3 n = glm::cross(b - a, c - a);
+        const float len = glm::length(n);
+        if (!(len > 0.0f) || !std::isfinite(len)) continue;
+        for (size_t k = 0; k < 3; ++k) sum[indices[t + k] - first] += n / len;
     }
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (size_t i = 0; i < count; ++i) {
         if (!used[i]) continue;
         const float len = glm::length(sum[i]);
         // Only degenerate triangles (or normals that cancel) around it: +Z keeps it finite.
-        mesh.vertices[i].normal = len > 1e-12f ? sum[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
+        vertices[first + i].normal = len > 1e-12f ? sum[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
     }
+}
+
+void computeSmoothNormals(MeshData& mesh) {
+    computeSmoothNormals(mesh.vertices.data(), 0, mesh.vertices.size(), mesh.indices.data(), mesh.indices.size());
 }
 
 void weldVertices(MeshData& mesh) {

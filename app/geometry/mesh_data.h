@@ -45,6 +45,9 @@ struct MeshData {
 // keep separate normals; degenerate triangles add nothing; a vertex no
 // triangle uses keeps its normal.
 void computeSmoothNormals(MeshData& mesh);
+// The same for the vertices [first, first + count) of `vertices`, from the triangles of `indices` (which
+// use only those): one mesh of a model file inside the merged one.
+void computeSmoothNormals(Vertex* vertices, uint32_t first, size_t count, const uint32_t* indices, size_t index_count);
 
 // Merges vertices of equal position into the first of them (its normal, UV
 // and colour stay), renumbering every index list.

@@ -88,6 +88,13 @@ FileMaterial readMaterial(const aiScene* scene, const aiMaterial* m, const std::
     return out;
 }
 
+// ".obj" for "a/B.OBJ".
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+    return ext;
+}
+
 struct Collector {
     const aiScene* scene;
     LoadedModel out;
@@ -158,7 +165,9 @@ struct Collector {
                 out.warnings.push_back(std::string("mesh '") + mesh->mName.C_Str() +
                                        "' has zero or invalid normals; computed them from its faces");
         }
-        if (!normals_ok) smoothNormals(base, mesh->mNumVertices, triangles, first_triangle);
+        if (!normals_ok)
+            computeSmoothNormals(out.mesh.vertices.data(), base, mesh->mNumVertices, triangles.data() + first_triangle,
+                                 triangles.size() - first_triangle);
         // What the file gave: true only when every mesh of it gave it.
         out.origin.normals = (meshes == 0 || out.origin.normals) && normals_ok;
         out.origin.uvs = (meshes == 0 || out.origin.uvs) && mesh->HasTextureCoords(0);
@@ -166,29 +175,10 @@ struct Collector {
         ++meshes;
     }
 
-    // n_i = sum n_t / |sum n_t| over this mesh's triangles (computeSmoothNormals, on a range of the merged mesh).
-    void smoothNormals(uint32_t base, unsigned count, const std::vector<uint32_t>& triangles, size_t first) {
-        std::vector<glm::vec3> sum(count, glm::vec3(0.0f));
-        Vertex* verts = out.mesh.vertices.data();
-        for (size_t t = first; t + 2 < triangles.size(); t += 3) {
-            const glm::vec3 &a = verts[triangles[t]].position, &b = verts[triangles[t + 1]].position,
-                            &c = verts[triangles[t + 2]].position;
-            glm::vec3 n = glm::cross(b - a, c - a);
-            const float len = glm::length(n);
-            if (!(len > 0.0f) || !std::isfinite(len)) continue;
-            for (size_t k = 0; k < 3; ++k) sum[triangles[t + k] - base] += n / len;
-        }
-        for (unsigned i = 0; i < count; ++i) {
-            const float len = glm::length(sum[i]);
-            verts[base + i].normal = len > 1e-12f ? sum[i] / len : glm::vec3(0.0f, 0.0f, 1.0f);
-        }
-    }
-
     // The triangles by material into the mesh, one part each, and the materials the parts use.
     void finish(const std::string& path) {
         const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-        std::string ext = std::filesystem::path(path).extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+        const std::string ext = lowerExtension(path);
         const bool gltf = ext == ".gltf" || ext == ".glb";
         size_t total = 0;
         for (const auto& t : triangles_by_material) total += t.size();
@@ -337,11 +327,7 @@ LoadedModel collect(const aiScene* scene, const std::string& path) {
     return std::move(c.out);
 }
 
-bool isObj(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    return ext == ".obj";
-}
+bool isObj(const std::string& path) { return lowerExtension(path) == ".obj"; }
 
 }  // namespace
 

@@ -8,22 +8,15 @@ namespace sp {
 GpuMesh::GpuMesh(const MeshData& mesh) : GpuMesh(mesh, Deferred{}) { upload(mesh, 0, uploadBytes()); }
 
 GpuMesh::GpuMesh(const MeshData& mesh, Deferred)
-    : vao_(gl::makeVertexArray("mesh")),
-      vertex_buffer_(gl::makeBuffer("mesh vertices")),
-      index_buffer_(gl::makeBuffer("mesh indices")),
-      vertices_(mesh.vertices.size()),
-      triangles_(mesh.indices.size()),
-      lines_(mesh.line_indices.size()),
-      points_(mesh.point_indices.size()),
-      parts_(mesh.parts) {
-    glBindVertexArray(vao_.id());
+    : GpuMesh(mesh, Buffers{gl::makeBuffer("mesh vertices"), gl::makeBuffer("mesh indices")}) {
+    // Sized, nothing written: upload() fills them. Triangles, then lines, then points, in one index buffer.
     glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_ * sizeof(Vertex)), nullptr, GL_STATIC_DRAW);
-    // Triangles, then lines, then points, in one buffer.
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr((triangles_ + lines_ + points_) * sizeof(uint32_t)), nullptr,
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, index_buffer_.id());
+    glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr((triangles_ + lines_ + points_) * sizeof(uint32_t)), nullptr,
                  GL_STATIC_DRAW);
-    bindAttributes();
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
 }
 
 void GpuMesh::bindAttributes() {
