@@ -262,6 +262,15 @@ TEST(ModelMaterials, AMetallicRoughnessTextureIsIgnoredWithAWarning) {
         << r.err;
 }
 
+TEST(ModelMaterials, PlyStlAndOffHaveNoMaterialsOfTheirOwn) {
+    // assimp gives such files a stand-in material; they are drawn with the preset's (docs/models.md).
+    for (const char* file : {"PLY/cube.ply", "STL/Spider_ascii.stl", "OFF/Cube.off"}) {
+        RunResult r = runPlayground({"--mesh-info", kModels + "/" + file});
+        ASSERT_EQ(r.exit_code, 0) << file << ": " << r.err;
+        EXPECT_NE(r.out.find("\"materials\": []"), std::string::npos) << file << ":\n" << r.out;
+    }
+}
+
 TEST(ModelMaterials, SpiderObjFindsItsFiveTexturesWrittenWithBackslashes) {
     const std::string preset = "[mesh]\nsource = \"" + kModels + "/OBJ/spider.obj\"\n"
                                "[camera]\nposition = [0.0, 0.6, 2.4]\n[output]\nwidth = 160\nheight = 120\n";

@@ -180,6 +180,8 @@ struct Collector {
         const std::filesystem::path dir = std::filesystem::path(path).parent_path();
         const std::string ext = lowerExtension(path);
         const bool gltf = ext == ".gltf" || ext == ".glb";
+        // PLY, STL and OFF hold no materials; what assimp makes up for them (a nameless grey) is none.
+        const bool material_format = ext != ".ply" && ext != ".stl" && ext != ".off";
         size_t total = 0;
         for (const auto& t : triangles_by_material) total += t.size();
         out.mesh.indices.reserve(total);
@@ -188,7 +190,7 @@ struct Collector {
             std::vector<uint32_t>& t = triangles_by_material[m];
             if (t.empty()) continue;
             FileMaterial fm;
-            if (m < scene->mNumMaterials && scene->mMaterials && scene->mMaterials[m]) {
+            if (material_format && m < scene->mNumMaterials && scene->mMaterials && scene->mMaterials[m]) {
                 fm = readMaterial(scene, scene->mMaterials[m], dir, gltf, out.warnings);
                 // assimp's stand-in for files without materials (STL, PLY, an OBJ without MTL) is no material.
                 if (fm.name == AI_DEFAULT_MATERIAL_NAME && fm.diffuse_map.empty() && fm.normal_map.empty()) fm = FileMaterial{};
