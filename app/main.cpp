@@ -4,11 +4,16 @@
 #include <CLI/CLI.hpp>
 
 #include "headless/headless_runner.h"
+#include "io/model_loader.h"
 #include "platform/allocator_tuning.h"
 #include "scene/schema.h"
 #include "window/window_app.h"
 
 int main(int argc, char** argv) {
+    // A model import's child process (io/model_loader.h): nothing of the program starts.
+    if (sp::isImportChildInvocation(argc, argv)) return sp::runImportChild(argc, argv);
+    // Model imports start this executable afresh instead of forking this process.
+    sp::useImportChildProgram("/proc/self/exe");
     // Before any allocation of the driver's: see platform/allocator_tuning.h.
     sp::tuneAllocatorForSoftwareGl();
     CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};

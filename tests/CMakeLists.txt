@@ -11,14 +11,15 @@ target_compile_definitions(sp_test_support PRIVATE
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 add_dependencies(sp_test_support playground)
 
-# Unit tests: no GL, no binary.
+# Unit tests: no GL; the binary only as the model importer's spawned child (hardening_test.cpp).
 add_executable(unit_tests
   preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp orbit_camera_test.cpp
   file_watcher_test.cpp texture_preset_test.cpp tangent_space_test.cpp procedural_textures_test.cpp
   hardening_test.cpp scene_schema_test.cpp obj_reader_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${STB_INCLUDE_DIR})
-target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+add_dependencies(unit_tests playground)
+target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYGROUND_BIN="$<TARGET_FILE:playground>"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 # In the sanitizer run (scripts/test.sh) LeakSanitizer is on for the tests without a GL context
 # only: docs/reliability.md, "Sanitizers", says why.

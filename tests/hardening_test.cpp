@@ -362,5 +362,35 @@ TEST(ModelSandbox, AnImportPastItsBudgetsIsStopped) {
     EXPECT_EQ(m.mesh.triangleCount(), 12u);
 }
 
+// The playground's way: the child is the executable started afresh (posix_spawn), told what to
+// import on its command line. A wrapper script that leaves a mark shows that it ran, and the
+// budgets hold in the spawned child as in a forked one.
+TEST(ModelSandbox, TheSpawnedChildImportsAndKeepsTheBudgets) {
+    const std::string d = dir("model_spawn");
+    const std::string mark = d + "/spawned";
+    fs::remove(mark);
+    put(d + "/child.sh", "#!/bin/sh\ntouch '" + mark + "'\nexec '" PLAYGROUND_BIN "' \"$@\"\n");
+    fs::permissions(d + "/child.sh", fs::perms::owner_all);
+    useImportChildProgram(d + "/child.sh");
+    struct Reset {
+        ~Reset() { useImportChildProgram(""); }
+    } reset;
+    ModelImportLimits small;
+    small.memory_bytes = size_t(64) << 20;
+    LoadedModel m = loadModelFile(std::string(SP_SOURCE_DIR) + "/assets/models/cube_with_normals.obj", small);
+    EXPECT_EQ(m.mesh.triangleCount(), 12u);
+    EXPECT_TRUE(fs::exists(mark));
+    put(d + "/big.off", "OFF\n50000000 50000000 0\n0 0 0\n");
+    try {
+        loadModelFile(d + "/big.off", small);
+        FAIL() << "no error";
+    } catch (const AssetError& e) {
+        EXPECT_NE(std::string(e.what()).find(d + "/big.off: "), std::string::npos) << e.what();
+    }
+    // A program that cannot start is no failure: the import forks instead.
+    useImportChildProgram(d + "/no-such-program");
+    EXPECT_EQ(loadModelFile(std::string(SP_SOURCE_DIR) + "/assets/models/cube_with_normals.obj").mesh.triangleCount(), 12u);
+}
+
 }  // namespace
 }  // namespace sp

@@ -2,11 +2,20 @@
 //
 // Why a child and not a thread: a budgeted allocator cannot see what assimp
 // allocates through its own containers, and a crash or an endless loop in a
-// thread takes the whole program down or cannot be stopped. A forked child
-// gets RLIMIT_DATA = its current data size + the budget, so an allocation past
+// thread takes the whole program down or cannot be stopped. The child gets
+// RLIMIT_DATA = its current data size + the budget, so an allocation past
 // the budget fails inside the child (std::bad_alloc), and the parent kills it
 // at the deadline. The mesh comes back over a pipe; the parent checks every
 // size it reads against the same budget before allocating.
+//
+// How the child starts: the playground names its own executable
+// (useImportChildProgram) and the child is that program started afresh with
+// posix_spawn, which shares the parent's memory until the exec instead of
+// copying its page tables. fork() marked every page of the window's process
+// copy-on-write: the frame that started a load then spent 54.6 ms in
+// swapBuffers (llvmpipe writing its own pages again, each a fault) against
+// about 1 ms, and fork itself took 6 to 10 ms (docs/performance.md). Other
+// callers (tests, fuzzers) have no such entry point and fork.
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -18,7 +27,9 @@
 #include <fstream>
 #include <new>
 #include <optional>
+#include <mutex>
 #include <poll.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -152,6 +163,7 @@ bool reportsOutOfMemory(const std::string& err) {
 }
 
 [[noreturn]] void runChild(int fd, const std::string& path, const ModelImportLimits& limits, size_t base) {
+    ::signal(SIGPIPE, SIG_DFL);  // a parent that stopped reading (cancel, deadline) ends the child
     // The budget: the heap may grow by memory_bytes from what the parent already had.
     rlimit data{base + limits.memory_bytes, base + limits.memory_bytes};
     ::setrlimit(RLIMIT_DATA, &data);
@@ -290,7 +302,84 @@ std::string secondsText(double s) {
     return t;
 }
 
+std::mutex g_program_mutex;
+std::string g_program;  // the executable that answers kImportChildFlag; empty: fork
+
+constexpr int kChildReplyFd = 3;  // where the spawned child finds the reply pipe
+
+std::string limitText(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+// Starts `program --import-child 3 MEMORY SECONDS PATH` with the reply pipe as
+// fd 3 and stderr on `err_fd`; -1 when no program is set or it cannot start.
+pid_t spawnChild(int reply_fd, int err_fd, const std::string& path, const ModelImportLimits& limits) {
+    std::string program;
+    {
+        std::lock_guard<std::mutex> lock(g_program_mutex);
+        program = g_program;
+    }
+    if (program.empty()) return -1;
+    const std::string fd_text = std::to_string(kChildReplyFd), memory = std::to_string(limits.memory_bytes),
+                      seconds = limitText(limits.seconds);
+    std::vector<char*> argv = {const_cast<char*>(program.c_str()), const_cast<char*>(kImportChildFlag),
+                               const_cast<char*>(fd_text.c_str()), const_cast<char*>(memory.c_str()),
+                               const_cast<char*>(seconds.c_str()), const_cast<char*>(path.c_str()), nullptr};
+    posix_spawn_file_actions_t actions;
+    posix_spawnattr_t attr;
+    if (posix_spawn_file_actions_init(&actions) != 0) return -1;
+    if (posix_spawnattr_init(&attr) != 0) {
+        posix_spawn_file_actions_destroy(&actions);
+        return -1;
+    }
+    // dup2 onto the same number clears close-on-exec (POSIX.1-2017, glibc 2.29 on), so fd 3 is
+    // the pipe in the child whatever number it had here.
+    posix_spawn_file_actions_adddup2(&actions, reply_fd, kChildReplyFd);
+    posix_spawn_file_actions_adddup2(&actions, err_fd, 2);
+    // The loader thread may block signals; the child starts with none blocked and SIGPIPE default.
+    sigset_t none, defaults;
+    sigemptyset(&none);
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGPIPE);
+    posix_spawnattr_setsigmask(&attr, &none);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    pid_t pid = -1;
+    const int rc = ::posix_spawn(&pid, program.c_str(), &actions, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    return rc == 0 ? pid : -1;
+}
+
 }  // namespace
+
+void useImportChildProgram(const std::string& executable) {
+    std::lock_guard<std::mutex> lock(g_program_mutex);
+    g_program = executable;
+}
+
+bool isImportChildInvocation(int argc, char** argv) {
+    return argc >= 2 && std::strcmp(argv[1], kImportChildFlag) == 0;
+}
+
+int runImportChild(int argc, char** argv) {
+    if (argc != 6) {
+        std::fprintf(stderr, "%s: internal use: %s FD MEMORY_BYTES SECONDS PATH\n", argv[0], kImportChildFlag);
+        return 2;
+    }
+    ModelImportLimits limits;
+    const int fd = std::atoi(argv[2]);
+    limits.memory_bytes = size_t(std::strtoull(argv[3], nullptr, 10));
+    limits.seconds = std::strtod(argv[4], nullptr);
+    if (fd < 0 || !(limits.seconds > 0.0) || limits.memory_bytes == 0) {
+        std::fprintf(stderr, "%s: bad %s arguments\n", argv[0], kImportChildFlag);
+        return 2;
+    }
+    // The base is this fresh process's own data segment: the parent's heap is not here.
+    runChild(fd, argv[5], limits, dataSegmentBytes());
+}
 
 LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits, LoadProgress* progress) {
     int fds[2], err[2];
@@ -300,16 +389,19 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
         ::close(fds[1]);
         throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
     }
-    const size_t base = dataSegmentBytes();
-    const pid_t pid = ::fork();
+    pid_t pid = spawnChild(fds[1], err[1], path, limits);
     if (pid < 0) {
-        for (int f : {fds[0], fds[1], err[0], err[1]}) ::close(f);
-        throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
-    }
-    if (pid == 0) {
-        ::close(fds[0]);
-        ::dup2(err[1], 2);  // the child's messages (assimp's, a sanitizer's) go to the parent
-        runChild(fds[1], path, limits, base);
+        const size_t base = dataSegmentBytes();
+        pid = ::fork();
+        if (pid < 0) {
+            for (int f : {fds[0], fds[1], err[0], err[1]}) ::close(f);
+            throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
+        }
+        if (pid == 0) {
+            ::close(fds[0]);
+            ::dup2(err[1], 2);  // the child's messages (assimp's, a sanitizer's) go to the parent
+            runChild(fds[1], path, limits, base);
+        }
     }
     ::close(fds[1]);
     ::close(err[1]);

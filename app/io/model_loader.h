@@ -4,7 +4,7 @@
 // are kept apart so that a file of only those still draws something.
 //
 // Model files are hostile input, and assimp is large C++ that trusts them:
-// loadModelFile imports in a child process (fork) under a memory budget
+// loadModelFile imports in a child process under a memory budget
 // (RLIMIT_DATA: the child's heap may grow by at most `memory_bytes`) and a
 // time budget (the parent kills it at the deadline), so a runaway allocation
 // (invalid/OutOfMemory.off asks for 16 GB), an endless loop or a crash inside
@@ -72,6 +72,18 @@ struct ModelImportLimits {
 // ends the child and throws LoadCancelled.
 LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits = {},
                           LoadProgress* progress = nullptr);
+
+// The child process: with a program set (the playground sets its own
+// executable, /proc/self/exe), loadModelFile starts it with posix_spawn as
+// `program --import-child FD MEMORY SECONDS PATH`, which answers through
+// runImportChild; without one it forks (tests, fuzzers). A spawned child does
+// not copy the caller's page tables: forking the window's process made the
+// next frame 50 ms slower (copy-on-write faults in the GL driver).
+constexpr const char* kImportChildFlag = "--import-child";
+void useImportChildProgram(const std::string& executable);
+bool isImportChildInvocation(int argc, char** argv);
+// Runs the import and writes the reply to FD, then exits; returns 2 only on bad arguments.
+int runImportChild(int argc, char** argv);
 
 // What an importer reports as it goes: the phase and how far into it (0..1, -1 unknown).
 using ImportProgress = std::function<void(LoadPhase, float)>;
