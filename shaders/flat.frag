@@ -16,11 +16,10 @@ layout(location = 0) out vec4 FragColor;
 
 void main()
 {
-#if DEBUG_VIEW != DEBUG_VIEW_SHADED
+#if DEBUG_VIEW != DEBUG_VIEW_SHADED && !DEBUG_TERM_VIEW
     FragColor = vec4(debugColor(g_normal, g_uv, g_world_position, normalize(g_tangent)), 1.0);
 #else
     vec3 c = surfaceColor(g_uv, g_ambient_diffuse) + specularScale(g_uv) * g_specular;
-    c = environment(c, g_normal, g_world_position);
-    FragColor = vec4(finishColor(c, g_world_position), 1.0);
+    FragColor = vec4(shadedColor(c, g_normal, g_world_position), 1.0);
 #endif
 }

@@ -16,11 +16,10 @@ layout(location = 0) out vec4 FragColor;
 
 void main()
 {
-#if DEBUG_VIEW != DEBUG_VIEW_SHADED
+#if DEBUG_VIEW != DEBUG_VIEW_SHADED && !DEBUG_TERM_VIEW
     FragColor = vec4(debugColor(normalize(v_normal), v_uv, v_world_position, normalize(v_tangent)), 1.0);
 #else
     vec3 c = surfaceColor(v_uv, v_ambient_diffuse) + specularScale(v_uv) * v_specular;
-    c = environment(c, normalize(v_normal), v_world_position);
-    FragColor = vec4(finishColor(c, v_world_position), 1.0);
+    FragColor = vec4(shadedColor(c, normalize(v_normal), v_world_position), 1.0);
 #endif
 }

@@ -14,6 +14,14 @@
 //
 // Linear distance attenuation, when d_att > 0:
 //   C_li <- (1 - min(|p - p_li| / d_att, 1)) C_li
+//
+// The term views of debug.view keep one term (DEBUG_VIEW_AMBIENT, _DIFFUSE,
+// _SPECULAR) or one light (DEBUG_VIEW_LIGHT_N: DEBUG_LIGHT is its index among
+// the enabled lights, -1 for a disabled one) and drop the rest.
+#define DEBUG_TERM_VIEW (DEBUG_VIEW >= DEBUG_VIEW_AMBIENT)
+#define DEBUG_KEEPS_AMBIENT (DEBUG_VIEW != DEBUG_VIEW_DIFFUSE && DEBUG_VIEW != DEBUG_VIEW_SPECULAR)
+#define DEBUG_KEEPS_DIFFUSE (DEBUG_VIEW != DEBUG_VIEW_AMBIENT && DEBUG_VIEW != DEBUG_VIEW_SPECULAR)
+#define DEBUG_KEEPS_SPECULAR (DEBUG_VIEW != DEBUG_VIEW_AMBIENT && DEBUG_VIEW != DEBUG_VIEW_DIFFUSE)
 
 uniform vec3 camera_position;      // p_eye, world space
 uniform float material_ambient;    // alpha_a
@@ -44,6 +52,9 @@ LightTerms phongTerms(vec3 p, vec3 n, float alpha_s)
     t.specular = vec3(0.0);
 #if NUM_LIGHTS > 0
     for (int i = 0; i < NUM_LIGHTS; ++i) {
+#if DEBUG_VIEW >= DEBUG_VIEW_LIGHT_0
+        if (i != DEBUG_LIGHT) continue;
+#endif
         vec3 to_light = light_position[i] - p;
         vec3 u_l = normalize(to_light);
         vec3 c_l = light_color[i];
@@ -51,8 +62,15 @@ LightTerms phongTerms(vec3 p, vec3 n, float alpha_s)
         if (d_att > 0.0)
             c_l *= 1.0 - min(length(to_light) / d_att, 1.0);
         vec3 u_r = reflect(-u_l, n);
-        t.ambient_diffuse += (material_ambient + material_diffuse * max(dot(n, u_l), 0.0)) * c_l;
+#if DEBUG_KEEPS_AMBIENT
+        t.ambient_diffuse += material_ambient * c_l;
+#endif
+#if DEBUG_KEEPS_DIFFUSE
+        t.ambient_diffuse += material_diffuse * max(dot(n, u_l), 0.0) * c_l;
+#endif
+#if DEBUG_KEEPS_SPECULAR
         t.specular += alpha_s * pow(max(dot(u_r, u_v), 0.0), material_shininess) * c_l;
+#endif
     }
 #endif
     return t;

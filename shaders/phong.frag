@@ -29,7 +29,7 @@ void main()
 #if NORMAL_MAPPING
     n = mappedNormal(uv, tbn);
 #endif
-#if DEBUG_VIEW != DEBUG_VIEW_SHADED
+#if DEBUG_VIEW != DEBUG_VIEW_SHADED && !DEBUG_TERM_VIEW
     FragColor = vec4(debugColor(n, uv, v_world_position, tbn[0]), 1.0);
 #else
 #if USE_VERTEX_COLOR
@@ -38,7 +38,6 @@ void main()
     vec3 c_o = surfaceColor(uv, material_color);
 #endif
     LightTerms lit = phongTerms(v_world_position, n, material_specular * specularScale(uv));
-    vec3 c = environment(lit.ambient_diffuse * c_o + lit.specular, n, v_world_position);
-    FragColor = vec4(finishColor(c, v_world_position), 1.0);
+    FragColor = vec4(shadedColor(lit.ambient_diffuse * c_o + lit.specular, n, v_world_position), 1.0);
 #endif
 }

@@ -36,6 +36,19 @@ vec3 finishColor(vec3 lit, vec3 p)
     return fog(toon(lit), p);
 }
 
+#ifdef TEXTURES_INCLUDED
+// The lit colour C to the framebuffer's: environment, toon, fog; a term view shows C itself.
+// n: the unit normal, p: the world position.
+vec3 shadedColor(vec3 c, vec3 n, vec3 p)
+{
+#if DEBUG_TERM_VIEW
+    return c;
+#else
+    return finishColor(environment(c, n, p), p);
+#endif
+}
+#endif
+
 #if DEBUG_VIEW == DEBUG_VIEW_UV
 uniform ivec2 texture_wrap;        // wrap_s, wrap_t: WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER
 uniform vec4 texture_border_color;

@@ -6,6 +6,7 @@
 //   ENVIRONMENT    ENVIRONMENT_NONE, _BACKGROUND (its colour), _SKYBOX (the cube map)
 // Texture units: 0 diffuse, 1 normal, 2 height, 3 specular, 4 environment, 5 mip levels.
 // Needs lighting.glsl (camera_position) first.
+#define TEXTURES_INCLUDED 1  // surface.glsl's shadedColor uses environment()
 
 uniform sampler2D diffuse_map;
 uniform sampler2D normal_map;

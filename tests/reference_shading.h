@@ -22,9 +22,14 @@ struct RefMaterial {
     float ambient = 0.1f, diffuse = 0.7f, specular = 0.5f, shininess = 64.0f;
 };
 
+// Which terms phong() sums (the term views of debug.view keep one).
+struct RefTerms {
+    bool ambient = true, diffuse = true, specular = true;
+};
+
 // C = sum_i alpha_a C_li C_o + alpha_d (n.u_li)+ C_li C_o + alpha_s (u_ri.u_v)+^s C_li
 inline glm::vec3 phong(const glm::vec3& p, const glm::vec3& n, const glm::vec3& eye,
-                       const std::vector<RefLight>& lights, const RefMaterial& m) {
+                       const std::vector<RefLight>& lights, const RefMaterial& m, RefTerms terms = {}) {
     glm::vec3 c(0.0f);
     glm::vec3 u_v = glm::normalize(eye - p);
     for (const RefLight& l : lights) {
@@ -34,8 +39,9 @@ inline glm::vec3 phong(const glm::vec3& p, const glm::vec3& n, const glm::vec3& 
         if (l.attenuation_distance > 0.0f)
             c_l *= 1.0f - std::min(glm::length(to_light) / l.attenuation_distance, 1.0f);
         glm::vec3 u_r = glm::reflect(-u_l, n);
-        c += m.ambient * c_l * m.color + m.diffuse * std::max(glm::dot(n, u_l), 0.0f) * c_l * m.color +
-             m.specular * std::pow(std::max(glm::dot(u_r, u_v), 0.0f), m.shininess) * c_l;
+        if (terms.ambient) c += m.ambient * c_l * m.color;
+        if (terms.diffuse) c += m.diffuse * std::max(glm::dot(n, u_l), 0.0f) * c_l * m.color;
+        if (terms.specular) c += m.specular * std::pow(std::max(glm::dot(u_r, u_v), 0.0f), m.shininess) * c_l;
     }
     return c;
 }

@@ -100,6 +100,55 @@ color = [0.0, 0.0, 1.0]
     EXPECT_GT(right.b, right.r + 0.2f);
 }
 
+// debug.view ambient / diffuse / specular / light_N: each term or light alone, as the formula's
+// parts, with neither toon nor fog applied to them (both are on in this preset).
+TEST(Shading, TermViewsShowEachTermAndEachLightAlone) {
+    const std::string preset = std::string(kSpherePreset) + R"(
+[material]
+color = [0.2, 0.6, 0.9]
+ambient = 0.3
+diffuse = 0.5
+specular = 0.8
+shininess = 12
+[shading]
+toon_levels = 3
+[fog]
+enabled = true
+distance = 4
+[[lights]]
+position = [-3.0, 1.0, 2.5]
+color = [1.0, 0.5, 0.2]
+[[lights]]
+position = [0.0, 0.0, 5.0]
+color = [0.4, 0.4, 0.4]
+enabled = false
+[[lights]]
+position = [3.0, 2.0, 2.0]
+color = [0.2, 0.4, 1.0]
+)";
+    RefCamera cam;
+    RefMaterial m{{0.2f, 0.6f, 0.9f}, 0.3f, 0.5f, 0.8f, 12.0f};
+    const RefLight a{{-3.0f, 1.0f, 2.5f}, {1.0f, 0.5f, 0.2f}}, b{{3.0f, 2.0f, 2.0f}, {0.2f, 0.4f, 1.0f}};
+    struct Case {
+        const char* view;
+        std::vector<RefLight> lights;
+        RefTerms terms;
+    };
+    const Case cases[] = {{"ambient", {a, b}, {true, false, false}},
+                          {"diffuse", {a, b}, {false, true, false}},
+                          {"specular", {a, b}, {false, false, true}},
+                          {"light_0", {a}, {}},
+                          {"light_1", {}, {}},  // disabled: black
+                          {"light_2", {b}, {}},
+                          {"light_7", {}, {}}};  // no such light: black
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.view);
+        Image img = render(std::string("term_view_") + c.view, preset, {"--set", std::string("debug.view=") + c.view});
+        expectSpherePixels(img, cam,
+                           [&](glm::vec3 p, glm::vec3 n) { return phong(p, n, cam.position, c.lights, m, c.terms); });
+    }
+}
+
 TEST(Shading, DisabledLightsDoNotContribute) {
     std::string preset = std::string(kSpherePreset) + R"(
 [[lights]]

@@ -28,6 +28,7 @@ std::vector<std::string> ProgramVariant::defines() const {
         "#define ENVIRONMENT_SKYBOX 2",
         "#define ENVIRONMENT " + std::to_string(environment),
         "#define INSTANCED " + std::to_string(instanced ? 1 : 0),
+        "#define DEBUG_LIGHT " + std::to_string(debug_light),
     };
     for (const auto& list : {S.debug_views.defines(int(debug)), S.parallax_modes.defines(int(parallax))})
         d.insert(d.end(), list.begin(), list.end());
@@ -83,6 +84,11 @@ ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const s
     v.toon_levels = shading.toon_levels;
     v.fog = scene.fog.enabled;
     v.debug = scene.debug.view;
+    // light_N names the preset's light N; the shader counts only the enabled ones.
+    if (const int n = debugViewLight(v.debug); n >= 0 && size_t(n) < scene.lights.size() && scene.lights[size_t(n)].enabled) {
+        v.debug_light = 0;
+        for (int i = 0; i < n; ++i) v.debug_light += scene.lights[size_t(i)].enabled ? 1 : 0;
+    }
     v.diffuse_map = bound.diffuse;
     v.specular_map = bound.specular;
     const bool per_fragment = v.kind == ProgramKind::Phong || v.kind == ProgramKind::Custom;

@@ -33,6 +33,7 @@ struct ProgramVariant {
     int toon_levels = 0;
     bool fog = false;
     DebugView debug = DebugView::Shaded;
+    int debug_light = -1;     // a light_N view: light N's index among the enabled lights; -1 none
     bool diffuse_map = false;
     bool specular_map = false;
     bool normal_mapping = false;

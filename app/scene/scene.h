@@ -21,7 +21,18 @@ using Vec4 = std::array<float, 4>;
 // that the schema can read and write any of them.
 enum class Projection : int { Perspective, Orthographic };
 enum class ShadingModel : int { Flat, Gouraud, Phong, Custom };
-enum class DebugView : int { Shaded, Normals, Depth, Uv, MipLevels, Tangents, DepthBuffer };
+// Ambient, Diffuse, Specular: one Phong term alone, summed over the lights; LightN: light N's
+// ambient + diffuse + specular (N indexes `lights` as the preset lists them).
+enum class DebugView : int {
+    Shaded, Normals, Depth, Uv, MipLevels, Tangents, DepthBuffer, Ambient, Diffuse, Specular,
+    Light0, Light1, Light2, Light3, Light4, Light5, Light6, Light7
+};
+// The light a DebugView::LightN shows (N), or -1 for the other views.
+inline int debugViewLight(DebugView v) {
+    return int(v) >= int(DebugView::Light0) ? int(v) - int(DebugView::Light0) : -1;
+}
+// Whether the view shows Phong terms (no environment, toon or fog on them).
+inline bool isTermView(DebugView v) { return int(v) >= int(DebugView::Ambient); }
 // The GL filter and wrap names, in the order of the preset's strings.
 enum class TextureFilter : int {
     Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear

@@ -221,7 +221,18 @@ void declareEnums(Schema& s) {
                       {"uv", int(DebugView::Uv)},
                       {"mip_levels", int(DebugView::MipLevels)},
                       {"tangents", int(DebugView::Tangents)},
-                      {"depth_buffer", int(DebugView::DepthBuffer)}}};
+                      {"depth_buffer", int(DebugView::DepthBuffer)},
+                      {"ambient", int(DebugView::Ambient)},
+                      {"diffuse", int(DebugView::Diffuse)},
+                      {"specular", int(DebugView::Specular)},
+                      {"light_0", int(DebugView::Light0)},
+                      {"light_1", int(DebugView::Light1)},
+                      {"light_2", int(DebugView::Light2)},
+                      {"light_3", int(DebugView::Light3)},
+                      {"light_4", int(DebugView::Light4)},
+                      {"light_5", int(DebugView::Light5)},
+                      {"light_6", int(DebugView::Light6)},
+                      {"light_7", int(DebugView::Light7)}}};
     s.mag_filters = {"", {{"nearest", int(TextureFilter::Nearest)}, {"linear", int(TextureFilter::Linear)}}};
     s.min_filters = {"",
                      {{"nearest", int(TextureFilter::Nearest)},
@@ -350,7 +361,11 @@ void declareSceneTables(Schema& s) {
                 "normals: 0.5 n + 0.5 (world space, after normal mapping); depth: 1 - (z_eye - near) / (far - near) "
                 "as grey, near = white; depth_buffer: 1 - d, d = (z_ndc + 1) / 2 the value the depth buffer holds; "
                 "uv: (u, v, 0) after `uv_scale`/`uv_offset`, folded into [0,1] by the wrap modes; mip_levels: the "
-                "level the sampler reads, as colours (below); tangents: 0.5 T + 0.5")
+                "level the sampler reads, as colours (below); tangents: 0.5 T + 0.5; ambient, diffuse, specular: that Phong term "
+                "alone, summed over the enabled lights (alpha_a C_l C_o; alpha_d (n . u_l)+ C_l C_o; alpha_s (u_r . u_v)+^s C_l), "
+                "as each shading model computes it (per vertex for Gouraud, per face for flat); light_N: light N's ambient + "
+                "diffuse + specular (N counts the lights as listed from 0; a disabled light is black). The term views show "
+                "the terms themselves: no environment, toon or fog")
         .boolean("show_lights", &DebugSettings::show_lights, "draw a small marker in each enabled light's colour at its position")
         .number("normal_lines", &DebugSettings::normal_lines, NumberRange{0.0, 1e6},
                 "every vertex normal of every visible object as a segment from p to p + length n (world space), "
