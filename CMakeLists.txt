@@ -73,7 +73,7 @@ target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
 add_library(sp_render STATIC
   app/render/transforms.cpp app/render/gpu_mesh.cpp app/render/program_cache.cpp
   app/render/offscreen_target.cpp app/render/renderer.cpp app/render/texture_set.cpp app/render/skybox.cpp
-  app/render/texture_previews.cpp)
+  app/render/texture_previews.cpp app/render/raster_state.cpp app/render/renderer_probe.cpp)
 target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
 
 # Sanitizer builds check for leaks while the GL driver is loaded (leak_check.h).
@@ -92,8 +92,14 @@ add_library(sp_ui STATIC
   app/ui/texture_panels.cpp app/ui/objects_panel.cpp app/ui/schema_widgets.cpp)
 target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
 
-add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mesh_info_json.cpp)
-target_link_libraries(sp_headless PUBLIC sp_scene PRIVATE sp_render sp_platform sp_io)
+# The pixel inspector's formulas and evaluation: no GL (the probe itself is the renderer's).
+add_library(sp_inspect STATIC app/inspect/formulas.cpp app/inspect/fragment_inspector.cpp)
+target_include_directories(sp_inspect PUBLIC app)
+target_link_libraries(sp_inspect PUBLIC sp_scene sp_render glm::glm)
+
+add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mesh_info_json.cpp
+  app/headless/json_text.cpp app/headless/inspection_json.cpp)
+target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect PRIVATE sp_render sp_platform sp_io)
 
 add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io

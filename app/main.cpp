@@ -67,6 +67,11 @@ int main(int argc, char** argv) {
                    "degenerate triangles, duplicated positions, what the file gave, load phases) as JSON on stdout, "
                    "for every object of --preset, or for the model file (or built-in) given here")
         ->expected(0, 1);
+    std::vector<std::string> probes;
+    app.add_option("--probe", probes,
+                   "headless: the pixel inspector at pixel X,Y of the image (origin top-left, as in the PNG): every "
+                   "quantity of the fragment there and each formula with its numbers, as a JSON array on stdout, one "
+                   "object per probe (repeatable; --out is still written when given; implies --headless)");
     bool reference = false;
     app.add_flag("--print-preset-reference", reference,
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
@@ -89,6 +94,21 @@ int main(int argc, char** argv) {
         return sp::kExitBadInput;
     }
     if (frames > 0) opt.frames = frames;
+    for (const auto& p : probes) {
+        std::optional<std::pair<int, int>> xy = sp::parsePixel(p);
+        if (!xy) {
+            std::cerr << "playground: --probe " << p << ": expected X,Y in pixels, such as --probe 320,240\n";
+            return sp::kExitBadInput;
+        }
+        opt.probes.push_back(*xy);
+    }
+    if (!opt.probes.empty()) {
+        headless = true;
+        if (opt.preset.empty() || !opt.all_dir.empty()) {
+            std::cerr << "playground: --probe needs --preset FILE (one preset, not --all)\n";
+            return sp::kExitBadInput;
+        }
+    }
     opt.mesh_info = app.count("--mesh-info") > 0;
     if (opt.mesh_info) headless = true;  // a headless report, whichever front end was asked for
     if (opt.mesh_info && opt.preset.empty() && opt.mesh_info_source.empty()) {
@@ -132,6 +152,8 @@ int main(int argc, char** argv) {
         return sp::runWindow(w, dirs);
     }
     if (opt.mesh_info && opt.all_dir.empty() && opt.out_dir.empty() && opt.save_preset.empty())
+        return sp::runHeadless(opt, dirs);
+    if (!opt.probes.empty() && opt.all_dir.empty() && opt.out_dir.empty() && opt.save_preset.empty())
         return sp::runHeadless(opt, dirs);
     const bool single = !opt.preset.empty() || !opt.out.empty();
     const bool all = !opt.all_dir.empty() || !opt.out_dir.empty();

@@ -12,6 +12,10 @@ in vec3 v_normal[];
 in vec2 v_uv[];
 in vec3 v_color[];
 in vec3 v_tangent[];
+#if PROBE > 0
+flat in int v_instance[];
+flat out int g_instance;
+#endif
 
 uniform vec3 material_color;  // C_o
 
@@ -44,6 +48,10 @@ void main()
         g_ambient_diffuse = lit.ambient_diffuse * c_o;
         g_specular = lit.specular;
         gl_Position = gl_in[i].gl_Position;
+#if PROBE > 0
+        gl_PrimitiveID = gl_PrimitiveIDIn;  // the pixel inspector's triangle number
+        g_instance = v_instance[0];
+#endif
         EmitVertex();
     }
     EndPrimitive();

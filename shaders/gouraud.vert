@@ -27,6 +27,10 @@ out vec3 v_tangent;
 out vec3 v_ambient_diffuse;  // already times the material or vertex colour
 out vec3 v_specular;
 
+#if PROBE > 0
+flat out int v_instance;  // the pixel inspector's: which copy of an instanced object
+#endif
+
 void main()
 {
     vec4 world = model * vec4(position, 1.0) + vec4(instanceOffset(), 0.0);
@@ -44,4 +48,7 @@ void main()
     v_tangent = normalize(mat3(model) * tangent.xyz);
     v_uv = uv * uv_scale + uv_offset;
     gl_Position = projection * view * world;
+#if PROBE > 0
+    v_instance = gl_InstanceID;
+#endif
 }

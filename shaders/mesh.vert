@@ -29,6 +29,10 @@ out vec3 v_color;
 out vec3 v_tangent;
 out float v_handedness;
 
+#if PROBE > 0
+flat out int v_instance;  // the pixel inspector's: which copy of an instanced object
+#endif
+
 void main()
 {
     vec4 world = model * vec4(position, 1.0) + vec4(instanceOffset(), 0.0);
@@ -41,4 +45,7 @@ void main()
     v_uv = uv * uv_scale + uv_offset;
     v_color = color;
     gl_Position = projection * view * world;
+#if PROBE > 0
+    v_instance = gl_InstanceID;
+#endif
 }

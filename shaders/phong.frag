@@ -5,6 +5,7 @@
 #include "lighting.glsl"
 #include "textures.glsl"
 #include "surface.glsl"
+#include "probe.glsl"
 
 in vec3 v_world_position;
 in vec3 v_normal;
@@ -12,6 +13,9 @@ in vec2 v_uv;
 in vec3 v_color;
 in vec3 v_tangent;
 in float v_handedness;
+#if PROBE > 0
+flat in int v_instance;
+#endif
 
 uniform vec3 material_color;  // C_o
 
@@ -20,6 +24,7 @@ layout(location = 0) out vec4 FragColor;
 void main()
 {
     vec3 n = normalize(v_normal);  // interpolation shortens normals
+    vec3 n_interp = n;
     vec2 uv = v_uv;
     mat3 tbn = tangentFrame(n, normalize(v_tangent), v_handedness >= 0.0 ? 1.0 : -1.0);
 #if PARALLAX_MODE != PARALLAX_MODE_OFF
@@ -39,5 +44,10 @@ void main()
 #endif
     LightTerms lit = phongTerms(v_world_position, n, material_specular * specularScale(uv));
     FragColor = vec4(shadedColor(lit.ambient_diffuse * c_o + lit.specular, n, v_world_position), 1.0);
+#endif
+#if USE_VERTEX_COLOR
+    PROBE_WRITE(v_world_position, n_interp, n, v_uv, uv, v_color, tbn[0], v_handedness >= 0.0 ? 1.0 : -1.0, v_instance);
+#else
+    PROBE_WRITE(v_world_position, n_interp, n, v_uv, uv, material_color, tbn[0], v_handedness >= 0.0 ? 1.0 : -1.0, v_instance);
 #endif
 }

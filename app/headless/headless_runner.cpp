@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <memory>
+#include "headless/inspection_json.h"
 #include "headless/mesh_info_json.h"
+#include "inspect/fragment_inspector.h"
 
 #include <algorithm>
 #include <chrono>
@@ -138,6 +140,10 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         std::cout << meshInfoJson(entries) << std::flush;
         if (out_path.empty()) return;
     }
+    for (const auto& [px, py] : opt.probes)
+        if (px >= scene.output.width || py >= scene.output.height)
+            throw BadInput("--probe " + std::to_string(px) + "," + std::to_string(py) + ": outside the " +
+                           std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
     OffscreenTarget target(scene.output.width, scene.output.height, scene.output.msaa);
     if (scene.output.msaa && target.samples() != scene.output.msaa)
         std::cerr << preset_path << ": warning: output.msaa " << scene.output.msaa << " exceeds this driver's "
@@ -155,6 +161,19 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
     GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error 0x" + std::to_string(err) + " while rendering");
     std::vector<uint8_t> rgb = target.readRgb();
+    if (!opt.probes.empty()) {
+        std::vector<Inspection> inspections;
+        for (const auto& [px, py] : opt.probes) {
+            const int gl_y = scene.output.height - 1 - py;  // the PNG's rows run top-down, GL's bottom-up
+            const size_t at = (size_t(py) * size_t(scene.output.width) + size_t(px)) * 3;
+            std::optional<ProbeSample> sample =
+                renderer.probe(scene, frame, px, gl_y, std::array<int, 3>{rgb[at], rgb[at + 1], rgb[at + 2]});
+            if (!sample) continue;
+            inspections.push_back(inspectFragment(scene, *sample, scene.output.width, scene.output.height));
+        }
+        std::cout << inspectionsJson(inspections) << std::flush;
+        if (out_path.empty()) return;
+    }
     try {
         writePng(out_path, scene.output.width, scene.output.height, rgb);
     } catch (const std::exception& e) {
@@ -163,6 +182,22 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
 }
 
 }  // namespace
+
+std::optional<std::pair<int, int>> parsePixel(const std::string& text) {
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 >= text.size() || text.size() > 32) return std::nullopt;
+    auto integer = [](const std::string& s) -> std::optional<int> {
+        int v = 0;
+        for (char c : s) {
+            if (c < '0' || c > '9' || v > 100000000) return std::nullopt;
+            v = v * 10 + (c - '0');
+        }
+        return v;
+    };
+    auto x = integer(text.substr(0, comma)), y = integer(text.substr(comma + 1));
+    if (!x || !y) return std::nullopt;
+    return std::make_pair(*x, *y);
+}
 
 int printGlInfo() {
     try {

@@ -4,7 +4,9 @@
 // argument, a render past --timeout), 1 environment or internal failure.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/model_loader.h"
@@ -32,7 +34,12 @@ struct HeadlessOptions {
     // scene holding SOURCE, a model file or built-in); with --out it renders too.
     bool mesh_info = false;
     std::string mesh_info_source;
+    // --probe X,Y: the pixel inspector's JSON of these pixels (image coordinates, origin top-left) on stdout.
+    std::vector<std::pair<int, int>> probes;
 };
+
+// "X,Y" as two non-negative pixel coordinates; nullopt when it is not that.
+std::optional<std::pair<int, int>> parsePixel(const std::string& text);
 
 enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2 };
 

@@ -4,32 +4,15 @@
 #include <cstdio>
 #include <sstream>
 
-#include "scene/schema.h"
+#include "headless/json_text.h"
 
 namespace sp {
 
 namespace {
 
-std::string quoted(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += char(c);
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += char(c);
-        }
-    }
-    return out + "\"";
-}
-
-std::string number(double v) { return std::isfinite(v) ? schema::formatFloat(v) : "null"; }
-
-std::string vec3(const glm::vec3& v) { return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]"; }
+using json::number;
+using json::quoted;
+using json::vec3;
 
 std::string seconds(double s) { return number(std::round(s * 1e6) / 1e6); }
 

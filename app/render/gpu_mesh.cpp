@@ -129,4 +129,23 @@ void GpuMesh::drawVertices(int instances) const {
     glDrawArraysInstanced(GL_POINTS, 0, GLsizei(vertices_), instances);
 }
 
+bool GpuMesh::readTriangle(size_t t, std::array<uint32_t, 3>& indices, std::array<Vertex, 3>& vertices) const {
+    if (t >= triangles_ / 3) return false;
+    // GL_COPY_READ_BUFFER: no vertex array's bindings are touched.
+    glBindBuffer(GL_COPY_READ_BUFFER, index_buffer_.id());
+    glGetBufferSubData(GL_COPY_READ_BUFFER, GLintptr(t * 3 * sizeof(uint32_t)), GLsizeiptr(3 * sizeof(uint32_t)),
+                       indices.data());
+    glBindBuffer(GL_COPY_READ_BUFFER, vertex_buffer_.id());
+    for (int k = 0; k < 3; ++k) {
+        if (indices[size_t(k)] >= vertices_) {
+            glBindBuffer(GL_COPY_READ_BUFFER, 0);
+            return false;
+        }
+        glGetBufferSubData(GL_COPY_READ_BUFFER, GLintptr(size_t(indices[size_t(k)]) * sizeof(Vertex)),
+                           GLsizeiptr(sizeof(Vertex)), &vertices[size_t(k)]);
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    return true;
+}
+
 }  // namespace sp

@@ -4,6 +4,8 @@
 // 4 colour.
 #pragma once
 
+#include <array>
+
 #include "geometry/mesh_data.h"
 #include "gl/gl_objects.h"
 
@@ -36,6 +38,10 @@ public:
     // Every vertex as a point ([debug] normal_lines draws a segment per vertex from it).
     void drawVertices(int instances = 1) const;
     void drawPoints(int instances = 1) const;
+
+    // Triangle `t`'s vertex indices and vertices, read back from the buffers (the pixel inspector);
+    // false when there is no such triangle.
+    bool readTriangle(size_t t, std::array<uint32_t, 3>& indices, std::array<Vertex, 3>& vertices) const;
 
     size_t triangleCount() const { return triangles_ / 3; }
     size_t vertexCount() const { return vertices_; }

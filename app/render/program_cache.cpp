@@ -29,6 +29,7 @@ std::vector<std::string> ProgramVariant::defines() const {
         "#define ENVIRONMENT " + std::to_string(environment),
         "#define INSTANCED " + std::to_string(instanced ? 1 : 0),
         "#define DEBUG_LIGHT " + std::to_string(debug_light),
+        "#define PROBE " + std::to_string(probe),
     };
     for (const auto& list : {S.debug_views.defines(int(debug)), S.parallax_modes.defines(int(parallax))})
         d.insert(d.end(), list.begin(), list.end());
@@ -50,7 +51,8 @@ std::string ProgramVariant::name() const {
            (diffuse_map ? ", diffuse map" : "") + (specular_map ? ", specular map" : "") +
            (normal_mapping ? ", normal map" : "") +
            (parallax != ParallaxMode::Off ? std::string(", parallax ") + toString(parallax) : "") +
-           (environment ? ", environment" : "") + (instanced ? ", instanced" : "") + ")";
+           (environment ? ", environment" : "") + (instanced ? ", instanced" : "") +
+           (probe ? ", probe " + std::to_string(probe) : "") + ")";
 }
 
 std::string ProgramVariant::key() const {

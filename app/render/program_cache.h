@@ -40,6 +40,7 @@ struct ProgramVariant {
     ParallaxMode parallax = ParallaxMode::Off;
     int environment = 0;      // 0 none, 1 background colour, 2 skybox
     bool instanced = false;   // [objects.instances]: offsets from gl_InstanceID
+    int probe = 0;            // the pixel inspector's passes 1 and 2 (shaders/probe.glsl); 0 in every frame
     std::string vertex_path, fragment_path;  // Custom only, resolved
     std::string preset_dir;                  // Custom only: a folder its includes may come from
 

@@ -20,6 +20,7 @@
 
 #include "geometry/mesh_analysis.h"
 #include "gl/shader_program.h"
+#include "inspect/probe_sample.h"
 #include "io/asset_error.h"
 #include "io/load_progress.h"
 #include "io/model_loader.h"
@@ -133,6 +134,15 @@ public:
     // The object (or light marker) drawn at pixel (x, y), counted from the
     // bottom-left: an ID buffer of the frame, read at that one pixel.
     PickResult pick(const Scene& scene, const FrameInput& frame, int x, int y);
+
+    // The pixel inspector's probe of pixel (x, y), counted from the bottom-left, in a frame drawn as
+    // draw() draws it: the fragment that won the pixel, with its quantities, from the probe variants
+    // of the objects' programs (render/renderer_probe.cpp); nullopt outside the frame. Binds its own
+    // target and restores the caller's framebuffer and viewport. `framebuffer`: the frame's pixel there
+    // (0..255), when the caller has it; if the probe's own colour differs from it, the probe is drawn
+    // again the slow exact way (renderer_probe.cpp says why).
+    std::optional<ProbeSample> probe(const Scene& scene, const FrameInput& frame, int x, int y,
+                                     std::optional<std::array<int, 3>> framebuffer = std::nullopt);
 
     RenderStats stats(size_t object = 0) const;
     // The mesh inspector's figures of an object's mesh; null before it loaded. Counting edges and

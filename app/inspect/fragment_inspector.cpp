@@ -1,0 +1,397 @@
+#include "inspect/fragment_inspector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "inspect/formulas.h"
+#include "render/transforms.h"
+
+namespace sp {
+
+namespace f = formulas;
+
+std::string formatNumber(float v) {
+    if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", double(v));
+    std::string s = buf;
+    return s == "-0" ? "0" : s;
+}
+
+std::string formatVector(const glm::vec3& v) {
+    return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ")";
+}
+
+namespace {
+
+std::array<int, 3> to255(const glm::vec3& c) {
+    const glm::vec3 s = glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
+    return {int(std::lround(s.x * 255.0f)), int(std::lround(s.y * 255.0f)), int(std::lround(s.z * 255.0f))};
+}
+
+// One light's three terms at one point, with what went into them.
+struct PointTerms {
+    glm::vec3 u_l{0.0f}, u_r{0.0f}, c_l{0.0f};
+    float distance = 0.0f, attenuation = 1.0f, n_dot_l = 0.0f, r_dot_v = 0.0f;
+    glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
+};
+
+PointTerms lightAt(const Light& light, const glm::vec3& p, const glm::vec3& n, const glm::vec3& eye,
+                   const MaterialSettings& m, float alpha_s, const glm::vec3& c_o) {
+    PointTerms t;
+    const glm::vec3 p_l = toGlm(light.position);
+    t.u_l = f::unitToLight(p, p_l);
+    t.distance = glm::length(p_l - p);
+    t.attenuation = f::attenuationFactor(t.distance, light.attenuation_distance);
+    t.c_l = toGlm(light.color) * t.attenuation;
+    t.u_r = f::reflectedLight(t.u_l, n);
+    const glm::vec3 u_v = f::unitToEye(p, eye);
+    t.n_dot_l = glm::dot(n, t.u_l);
+    t.r_dot_v = glm::dot(t.u_r, u_v);
+    t.ambient = f::ambientTerm(m.ambient, t.c_l, c_o);
+    t.diffuse = f::diffuseTerm(m.diffuse, n, t.u_l, t.c_l, c_o);
+    t.specular = f::specularTerm(alpha_s, t.u_r, u_v, m.shininess, t.c_l);
+    return t;
+}
+
+std::string ambientFormula(float alpha_a, const glm::vec3& c_l, const glm::vec3& c_o, const glm::vec3& v) {
+    return "alpha_a C_l C_o = " + formatNumber(alpha_a) + " x " + formatVector(c_l) + " x " + formatVector(c_o) +
+           " = " + formatVector(v);
+}
+std::string diffuseFormula(float alpha_d, float n_dot_l, const glm::vec3& c_l, const glm::vec3& c_o,
+                           const glm::vec3& v) {
+    return "alpha_d (n . u_l)+ C_l C_o = " + formatNumber(alpha_d) + " x " + formatNumber(std::max(n_dot_l, 0.0f)) +
+           " x " + formatVector(c_l) + " x " + formatVector(c_o) + " = " + formatVector(v);
+}
+std::string specularFormula(float alpha_s, float r_dot_v, float s, const glm::vec3& c_l, const glm::vec3& v) {
+    return "alpha_s (u_r . u_v)+^s C_l = " + formatNumber(alpha_s) + " x " + formatNumber(std::max(r_dot_v, 0.0f)) +
+           "^" + formatNumber(s) + " x " + formatVector(c_l) + " = " + formatVector(v);
+}
+
+// A wrap mode folding a texture coordinate into [0, 1] (surface.glsl's wrapCoordinate).
+float wrapCoordinate(float x, WrapMode mode) {
+    if (mode == WrapMode::Repeat) return x - std::floor(x);
+    if (mode == WrapMode::MirroredRepeat) {
+        const float m = x - 2.0f * std::floor(x / 2.0f);
+        return m > 1.0f ? 2.0f - m : m;
+    }
+    return std::clamp(x, 0.0f, 1.0f);
+}
+
+MipInspection mipOf(const ProbeSample& s) {
+    MipInspection mip;
+    const ProbeTexture& t = s.diffuse_texture;
+    if (!s.program.diffuse_map || t.width <= 0) return mip;
+    const TextureSettings& ts = s.surface.texture;
+    mip.sampled = true;
+    mip.lambda = f::mipLambda(s.uv_derivatives, t.width, t.height, ts.lod_bias, ts.min_lod, ts.max_lod);
+    const int top = std::max(0, t.levels - 1);
+    const std::string size = std::to_string(t.width) + "x" + std::to_string(t.height);
+    const std::string rho = "lambda = log2(rho) + bias = " + formatNumber(mip.lambda) + " (texture " + size + ", " +
+                            std::to_string(t.levels) + " level" + (t.levels == 1 ? "" : "s") + ")";
+    if (mip.lambda <= 0.0f) {
+        mip.how = rho + ": magnified, mag_filter " + toString(ts.mag_filter) + " reads level 0";
+        return mip;
+    }
+    if (!usesMipmaps(ts.min_filter) || top == 0) {
+        mip.how = rho + ": minified, min_filter " + std::string(toString(ts.min_filter)) + " reads level 0";
+        return mip;
+    }
+    if (ts.min_filter == TextureFilter::NearestMipmapNearest || ts.min_filter == TextureFilter::LinearMipmapNearest) {
+        // GL 4.6 (8.15): d = 0 for lambda <= 1/2, else ceil(lambda + 1/2) - 1, at most q.
+        const float d = mip.lambda <= 0.5f ? 0.0f : std::ceil(mip.lambda + 0.5f) - 1.0f;
+        mip.level = std::min(d, float(top));
+        mip.how = rho + ": the nearest level, " + formatNumber(mip.level);
+    } else {
+        mip.level = std::min(mip.lambda, float(top));
+        const float lo = std::floor(mip.level);
+        mip.how = rho + ": levels " + formatNumber(lo) + " and " + formatNumber(std::min(lo + 1.0f, float(top))) +
+                  " blended, " + formatNumber(100.0f * (mip.level - lo)) + "% of the second";
+    }
+    if (ts.anisotropy > 1.0f) mip.how += "; anisotropic filtering picks its level from the shorter axis instead";
+    return mip;
+}
+
+}  // namespace
+
+Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_width, int frame_height) {
+    Inspection r;
+    r.x = s.x;
+    r.y = frame_height - 1 - s.y;
+    r.framebuffer = s.framebuffer;
+    r.debug_view = toString(scene.debug.view);
+    r.probe_255 = to255(s.probe_color);
+    if (s.exact)
+        r.notes.push_back("probed again at the frame's size: the fast probe's fragment differed from the frame's "
+                          "(a depth tie such as z-fighting, decided by the last bits of the vertices' positions)");
+    if (s.hit == ProbeSample::Hit::LightMarker) {
+        r.hit = "light_marker";
+        r.object = s.light_marker;
+        r.object_label = "lights." + std::to_string(s.light_marker);
+        r.evaluated = false;
+        r.notes.push_back("a light marker ([debug] show_lights): drawn unlit in the light's colour");
+        if (s.light_marker >= 0 && size_t(s.light_marker) < scene.lights.size()) {
+            const Light& l = scene.lights[size_t(s.light_marker)];
+            const float peak = std::max({l.color[0], l.color[1], l.color[2], 1.0f});
+            r.final_color = l.enabled ? toGlm(l.color) / peak : glm::vec3(0.25f);
+            r.evaluated = true;
+        }
+        r.final_255 = to255(r.final_color);
+        return r;
+    }
+    if (s.hit == ProbeSample::Hit::Background || s.object < 0 || size_t(s.object) >= scene.objects.size()) {
+        r.hit = "background";
+        r.final_color = toGlm(scene.background.color);
+        if (!scene.skybox.source.empty()) {
+            r.evaluated = false;
+            r.notes.push_back("the skybox: its texel in the view direction");
+            r.final_color = s.probe_color;
+        }
+        r.final_255 = to255(r.final_color);
+        return r;
+    }
+
+    const SceneObject& obj = scene.objects[size_t(s.object)];
+    const ProbeProgram& prog = s.program;
+    const MaterialSettings& m = s.surface.material;
+    r.hit = "object";
+    r.object = s.object;
+    r.object_label = objectLabel(obj, size_t(s.object));
+    r.material = s.part_material;
+    r.triangle = s.triangle;
+    r.instance = s.instance;
+    r.indices = s.indices;
+    r.shading_model = toString(prog.model);
+    r.p = s.p;
+    r.n_interp = s.n_interp;
+    r.n = s.n;
+    r.uv_in = s.uv_in;
+    r.uv = s.uv;
+    r.texel = s.texel;
+    r.specular_scale = s.specular_scale;
+    r.frag_z = s.frag_z;
+    r.mip = mipOf(s);
+
+    const glm::vec3 eye = toGlm(scene.camera.position);
+    r.u_v = f::unitToEye(s.p, eye);
+    // The triangle in world space: the vertices as mesh.vert moves them.
+    const glm::mat4 model = modelMatrix(obj.transform);
+    const glm::mat3 normal_matrix = normalMatrix(model);
+    const glm::vec3 offset = obj.instances.total() > 1
+                                 ? f::instanceOffset(s.instance, obj.instances.count, toGlm(obj.instances.spacing))
+                                 : glm::vec3(0.0f);
+    std::array<glm::vec3, 3> pw, nw;
+    for (int k = 0; k < 3; ++k) {
+        pw[size_t(k)] = glm::vec3(model * glm::vec4(s.vertices[size_t(k)].position, 1.0f)) + offset;
+        nw[size_t(k)] = glm::normalize(normal_matrix * s.vertices[size_t(k)].normal);
+    }
+    r.barycentric = f::barycentric(s.p, pw);
+
+    // Depth: z_eye, z_ndc = z_clip / w_clip, d = (z_ndc + 1) / 2.
+    const float aspect = float(frame_width) / float(std::max(frame_height, 1));
+    const glm::vec4 eye_p = viewMatrix(scene.camera) * glm::vec4(s.p, 1.0f);
+    const glm::vec4 clip = projectionMatrix(scene.camera, aspect) * eye_p;
+    r.z_eye = eye_p.z;
+    r.z_ndc = clip.z / clip.w;
+    r.depth = f::depthBufferValue(r.z_ndc);
+    r.depth_bits = f::depthBufferBits(r.depth);
+
+    const DebugView view = scene.debug.view;
+    const int only_light = debugViewLight(view);
+    const glm::vec3 b = r.barycentric;
+    // The lights' terms as they enter this fragment's colour.
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        LightInspection li;
+        li.index = int(i);
+        li.enabled = light.enabled;
+        if (!light.enabled || (only_light >= 0 && only_light != int(i))) {
+            li.enabled = false;
+            if (light.enabled) li.ambient.formula = "not in the light_" + std::to_string(only_light) + " view";
+            r.lights.push_back(li);
+            continue;
+        }
+        if (prog.model == ShadingModel::Gouraud) {
+            // Lit at each vertex with its own normal and colour, then interpolated: T = alpha T0 + beta T1 + gamma T2.
+            std::array<PointTerms, 3> at;
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 c_o = prog.vertex_color ? s.vertices[size_t(k)].color : toGlm(m.color);
+                at[size_t(k)] = lightAt(light, pw[size_t(k)], nw[size_t(k)], eye, m, m.specular, c_o);
+            }
+            const PointTerms here = lightAt(light, s.p, s.n, eye, m, m.specular, toGlm(m.color));
+            li.u_l = here.u_l;
+            li.u_r = here.u_r;
+            li.distance = here.distance;
+            li.attenuation = here.attenuation;
+            li.c_l = here.c_l;
+            li.n_dot_l = here.n_dot_l;
+            li.r_dot_v = here.r_dot_v;
+            auto mix3 = [&](glm::vec3 PointTerms::*term) {
+                return b.x * (at[0].*term) + b.y * (at[1].*term) + b.z * (at[2].*term);
+            };
+            auto describe = [&](const char* what, glm::vec3 PointTerms::*term, const glm::vec3& factor,
+                                const char* factor_name, const glm::vec3& v) {
+                return std::string(what) + " at the vertices " + formatVector(at[0].*term) + ", " +
+                       formatVector(at[1].*term) + ", " + formatVector(at[2].*term) + "; interpolated with " +
+                       formatVector(b) + ", times " + factor_name + " " + formatVector(factor) + " = " +
+                       formatVector(v);
+            };
+            const glm::vec3 scale(s.specular_scale);
+            li.ambient.value = s.texel * mix3(&PointTerms::ambient);
+            li.diffuse.value = s.texel * mix3(&PointTerms::diffuse);
+            li.specular.value = scale * mix3(&PointTerms::specular);
+            li.ambient.formula = describe("alpha_a C_l C_o", &PointTerms::ambient, s.texel, "the texel", li.ambient.value);
+            li.diffuse.formula =
+                describe("alpha_d (n_k . u_l)+ C_l C_o", &PointTerms::diffuse, s.texel, "the texel", li.diffuse.value);
+            li.specular.formula = describe("alpha_s (u_r . u_v)+^s C_l", &PointTerms::specular, scale,
+                                           "the specular map", li.specular.value);
+        } else {
+            // Phong at the fragment; flat once for the face, at its centroid with its geometric normal.
+            glm::vec3 p = s.p, n = s.n, c_o = s.texel * s.base;
+            float alpha_s = m.specular * s.specular_scale;
+            if (prog.model == ShadingModel::Flat) {
+                p = (pw[0] + pw[1] + pw[2]) / 3.0f;
+                n = f::faceNormal(pw, nw);
+                c_o = prog.vertex_color ? (s.vertices[0].color + s.vertices[1].color + s.vertices[2].color) / 3.0f
+                                        : toGlm(m.color);
+                alpha_s = m.specular;
+            }
+            const PointTerms t = lightAt(light, p, n, eye, m, alpha_s, c_o);
+            li.u_l = t.u_l;
+            li.u_r = t.u_r;
+            li.distance = t.distance;
+            li.attenuation = t.attenuation;
+            li.c_l = t.c_l;
+            li.n_dot_l = t.n_dot_l;
+            li.r_dot_v = t.r_dot_v;
+            li.ambient.value = t.ambient;
+            li.diffuse.value = t.diffuse;
+            li.specular.value = t.specular;
+            li.ambient.formula = ambientFormula(m.ambient, t.c_l, c_o, t.ambient);
+            li.diffuse.formula = diffuseFormula(m.diffuse, t.n_dot_l, t.c_l, c_o, t.diffuse);
+            li.specular.formula = specularFormula(alpha_s, t.r_dot_v, m.shininess, t.c_l, t.specular);
+            if (prog.model == ShadingModel::Flat) {
+                // The face's lighting, then this fragment's texel and specular map (flat.frag).
+                li.ambient.value *= s.texel;
+                li.diffuse.value *= s.texel;
+                li.specular.value *= s.specular_scale;
+                li.ambient.formula += ", times the texel " + formatVector(s.texel) + " = " + formatVector(li.ambient.value);
+                li.diffuse.formula += ", times the texel " + formatVector(s.texel) + " = " + formatVector(li.diffuse.value);
+                if (prog.specular_map)
+                    li.specular.formula += ", times the specular map " + formatNumber(s.specular_scale) + " = " +
+                                           formatVector(li.specular.value);
+            }
+        }
+        r.lights.push_back(li);
+    }
+    switch (prog.model) {
+        case ShadingModel::Gouraud:
+            r.evaluated_at = "vertices";
+            r.c_o = s.texel * (prog.vertex_color ? b.x * s.vertices[0].color + b.y * s.vertices[1].color +
+                                                       b.z * s.vertices[2].color
+                                                 : toGlm(m.color));
+            r.notes.push_back("Gouraud: each term is computed at the triangle's three vertices, with their normals, and "
+                              "interpolated with the barycentric coordinates; u_l, u_r and d are shown at the fragment");
+            break;
+        case ShadingModel::Flat:
+            r.evaluated_at = "face";
+            r.c_o = s.texel * (prog.vertex_color ? (s.vertices[0].color + s.vertices[1].color + s.vertices[2].color) / 3.0f
+                                                 : toGlm(m.color));
+            r.notes.push_back("flat: the face is lit once, at its centroid with its geometric normal n = normalize((p1 - "
+                              "p0) x (p2 - p0)); the texel and specular map are this fragment's");
+            break;
+        default:
+            r.evaluated_at = "fragment";
+            r.c_o = s.texel * s.base;
+            break;
+    }
+
+    glm::vec3 a(0.0f), d(0.0f), sp(0.0f);
+    for (const LightInspection& li : r.lights) {
+        if (!li.enabled) continue;
+        a += li.ambient.value;
+        d += li.diffuse.value;
+        sp += li.specular.value;
+    }
+    r.ambient = {a, "sum over the lights = " + formatVector(a)};
+    r.diffuse = {d, "sum over the lights = " + formatVector(d)};
+    r.specular = {sp, "sum over the lights = " + formatVector(sp)};
+    const glm::vec3 lit = a + d + sp;
+    r.lit = {lit, "ambient + diffuse + specular = " + formatVector(a) + " + " + formatVector(d) + " + " +
+                      formatVector(sp) + " = " + formatVector(lit)};
+
+    glm::vec3 c = lit;
+    if (prog.model == ShadingModel::Custom) {
+        r.evaluated = false;
+        r.notes.push_back("a custom shader: the numbers above are the built-in Phong model's at this fragment; the "
+                          "colour is the shader's own");
+        c = s.probe_color;
+    } else if (isTermView(view)) {
+        if (view == DebugView::Ambient) c = a;
+        else if (view == DebugView::Diffuse) c = d;
+        else if (view == DebugView::Specular) c = sp;
+        r.notes.push_back(std::string("debug view ") + toString(view) +
+                          ": the term itself, with no environment, toon or fog");
+    } else if (view == DebugView::Shaded) {
+        if (prog.environment) {
+            r.environment = true;
+            r.k = scene.environment.reflect;
+            r.reflected = f::reflectedView(r.u_v, s.n);
+            r.sky = s.sky;
+            const glm::vec3 before = c;
+            c = f::environmentMix(c, s.sky, r.k);
+            r.after_environment = {c, "(1 - k) C + k sky(R) = " + formatNumber(1.0f - r.k) + " x " +
+                                          formatVector(before) + " + " + formatNumber(r.k) + " x " +
+                                          formatVector(s.sky) + " = " + formatVector(c)};
+        }
+        if (prog.toon_levels > 0) {
+            r.toon_levels = prog.toon_levels;
+            const glm::vec3 before = c;
+            c = f::toonQuantize(c, prog.toon_levels);
+            r.after_toon = {c, "floor(C N) / N = floor(" + formatVector(before) + " x " +
+                                   std::to_string(prog.toon_levels) + ") / " + std::to_string(prog.toon_levels) + " = " +
+                                   formatVector(c)};
+        }
+        if (prog.fog) {
+            r.fog = true;
+            r.g = f::fogFactor(s.p, eye, scene.fog.distance);
+            const glm::vec3 before = c;
+            c = f::applyFog(c, r.g, toGlm(scene.fog.color));
+            r.after_fog = {c, "g = min(|p - p_eye| / d_fog, 1) = " + formatNumber(r.g) + "; (1 - g) C + g C_fog = " +
+                                  formatNumber(1.0f - r.g) + " x " + formatVector(before) + " + " + formatNumber(r.g) +
+                                  " x " + formatVector(toGlm(scene.fog.color)) + " = " + formatVector(c)};
+        }
+    } else if (view == DebugView::Normals) {
+        c = 0.5f * s.n + 0.5f;
+        r.notes.push_back("debug view normals: 0.5 n + 0.5");
+    } else if (view == DebugView::Tangents) {
+        c = 0.5f * s.tangent + 0.5f;
+        r.notes.push_back("debug view tangents: 0.5 T + 0.5");
+    } else if (view == DebugView::Uv) {
+        const TextureSettings& ts = s.surface.texture;
+        const bool border = (ts.wrap_s == WrapMode::ClampToBorder && (s.uv.x < 0.0f || s.uv.x > 1.0f)) ||
+                            (ts.wrap_t == WrapMode::ClampToBorder && (s.uv.y < 0.0f || s.uv.y > 1.0f));
+        c = border ? glm::vec3(ts.border_color[0], ts.border_color[1], ts.border_color[2])
+                   : glm::vec3(wrapCoordinate(s.uv.x, ts.wrap_s), wrapCoordinate(s.uv.y, ts.wrap_t), 0.0f);
+        r.notes.push_back("debug view uv: (u, v, 0) folded by the wrap modes");
+    } else if (view == DebugView::Depth) {
+        const float z = -r.z_eye, near = scene.camera.near, far = scene.camera.far;
+        c = glm::vec3(1.0f - std::clamp((z - near) / (far - near), 0.0f, 1.0f));
+        r.notes.push_back("debug view depth: 1 - (z_eye - near) / (far - near)");
+    } else if (view == DebugView::DepthBuffer) {
+        c = glm::vec3(1.0f - s.frag_z);
+        r.notes.push_back("debug view depth_buffer: 1 - d");
+    } else {
+        r.evaluated = false;
+        r.notes.push_back(std::string("debug view ") + toString(view) + ": not evaluated here; the colour is the probe's");
+        c = s.probe_color;
+    }
+    if (scene.debug.normal_lines > 0.0f)
+        r.notes.push_back("[debug] normal_lines is drawn over the frame: the framebuffer may show a line here");
+    r.final_color = glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
+    r.final_255 = to255(c);
+    return r;
+}
+
+}  // namespace sp

@@ -1,0 +1,233 @@
+// Renderer::probe: the pixel inspector's GPU half (renderer.h).
+//
+// The scene is drawn again as draw() draws it, object by object with the same
+// raster state, but with each program's probe variants (shaders/probe.glsl)
+// into a 2x2 target that sits over the probed pixel: the viewport is the
+// frame's, moved by (-ox, -oy) with ox, oy the pixel's coordinates rounded
+// down to even numbers, so every fragment lands where it lands in the frame
+// and the 2x2 quads that derivatives are taken over are the frame's quads.
+// Two passes, since one has only seven outputs beside the colour. The winning
+// fragment's quantities are read back, with its triangle from the mesh.
+#include <algorithm>
+#include <array>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/raster_state.h"
+#include "render/renderer.h"
+#include "render/transforms.h"
+
+namespace sp {
+
+namespace {
+
+constexpr int kProbeOutputs = 7;
+
+// The 2x2 target: the colour (RGBA8, as the frame's), seven RGBA32F outputs, depth and stencil.
+struct ProbeTarget {
+    gl::Framebuffer fbo = gl::makeFramebuffer("probe");
+    gl::Renderbuffer color = gl::makeRenderbuffer("probe colour"), depth = gl::makeRenderbuffer("probe depth");
+    std::array<gl::Renderbuffer, kProbeOutputs> outputs{
+        gl::makeRenderbuffer("probe 1"), gl::makeRenderbuffer("probe 2"), gl::makeRenderbuffer("probe 3"),
+        gl::makeRenderbuffer("probe 4"), gl::makeRenderbuffer("probe 5"), gl::makeRenderbuffer("probe 6"),
+        gl::makeRenderbuffer("probe 7")};
+
+    ProbeTarget(int width, int height) {
+        auto storage = [&](const gl::Renderbuffer& rb, GLenum format) {
+            glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
+            glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+        };
+        storage(color, GL_RGBA8);
+        storage(depth, GL_DEPTH24_STENCIL8);
+        for (const auto& o : outputs) storage(o, GL_RGBA32F);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
+        for (int i = 0; i < kProbeOutputs; ++i)
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT1 + i), GL_RENDERBUFFER,
+                                      outputs[size_t(i)].id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth.id());
+        GLenum buffers[kProbeOutputs + 1];
+        for (int i = 0; i <= kProbeOutputs; ++i) buffers[i] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+        glDrawBuffers(kProbeOutputs + 1, buffers);
+    }
+    void clear(const Vec3& background) const {
+        const float bg[4] = {background[0], background[1], background[2], 1.0f};
+        glClearBufferfv(GL_COLOR, 0, bg);
+        const float none[4] = {0.0f, 0.0f, 0.0f, -1.0f};  // probe1.w = gl_FragCoord.z >= 0 where drawn
+        for (int i = 1; i <= kProbeOutputs; ++i) glClearBufferfv(GL_COLOR, i, none);
+        glDepthMask(GL_TRUE);
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    }
+    glm::vec4 read(int output, int px, int py) const {
+        glm::vec4 v(0.0f);
+        glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + output));
+        glReadPixels(px, py, 1, 1, GL_RGBA, GL_FLOAT, glm::value_ptr(v));
+        return v;
+    }
+};
+
+ProbeProgram probeProgramOf(const ProgramVariant& v, ShadingModel model) {
+    ProbeProgram p;
+    p.model = model;
+    p.vertex_color = v.vertex_color;
+    p.diffuse_map = v.diffuse_map;
+    p.specular_map = v.specular_map;
+    p.normal_mapping = v.normal_mapping;
+    p.parallax = v.parallax;
+    p.environment = v.environment;
+    p.toon_levels = v.toon_levels;
+    p.fog = v.fog;
+    return p;
+}
+
+// The variant's probe twin for `pass`; a custom program is probed as Phong (its geometry only).
+ProgramVariant probeVariant(ProgramVariant v, int pass) {
+    if (v.kind == ProgramKind::Custom) {
+        v.kind = ProgramKind::Phong;
+        v.vertex_path.clear();
+        v.fragment_path.clear();
+        v.preset_dir.clear();
+    }
+    v.probe = pass;
+    return v;
+}
+
+}  // namespace
+
+std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput& frame, int x, int y,
+                                          std::optional<std::array<int, 3>> framebuffer) {
+    if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return std::nullopt;
+    ProbeSample sample;
+    sample.x = x;
+    sample.y = y;
+    // A light marker in front of everything at the pixel: the picking buffer says so.
+    if (scene.debug.show_lights) {
+        const PickResult picked = pick(scene, frame, x, y);
+        if (picked.light >= 0) {
+            sample.hit = ProbeSample::Hit::LightMarker;
+            sample.light_marker = picked.light;
+            return sample;
+        }
+    }
+    GLint previous_fbo = 0, previous_viewport[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    glGetIntegerv(GL_VIEWPORT, previous_viewport);
+    std::array<glm::vec4, kProbeOutputs> pass1{}, pass2{};
+    // exact = false: the 2x2 target under a moved viewport (fast). exact = true: a target the frame's
+    // size, scissored to the pixel's quad, for when the fast one disagrees with the frame: moving the
+    // viewport rounds the vertices' window coordinates differently in their last bits, which decides
+    // a depth tie (z-fighting) the other way. The full-size target costs about 250 ms at 1280x720.
+    auto run = [&](bool exact) {
+        const int ox = x & ~1, oy = y & ~1;
+        ProbeTarget target(exact ? frame.width : 2, exact ? frame.height : 2);
+        const int px = exact ? x : x - ox, py = exact ? y : y - oy;
+        if (exact) {
+            glViewport(0, 0, frame.width, frame.height);
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(ox, oy, 2, 2);
+        } else {
+            glViewport(-ox, -oy, frame.width, frame.height);
+            glDisable(GL_SCISSOR_TEST);
+        }
+        glDisable(GL_BLEND);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        skybox_.bind();
+        for (int pass = 1; pass <= 2; ++pass) {
+            target.clear(scene.background.color);
+            for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
+                const SceneObject& obj = scene.objects[i];
+                const ObjectGpu& og = objects_[i];
+                if (!obj.visible || !og.mesh || !og.variant || !programs_.find(og.program_key)) continue;
+                const int copies = obj.instances.total();
+                applyRasterState(effectiveShading(scene, obj), effectiveDepth(scene, obj));
+                auto drawWith = [&](const ProgramVariant& variant, const Surface* surface, int part, size_t first,
+                                    size_t count) {
+                    const CachedProgram* p = programs_.get(probeVariant(variant, pass));
+                    if (!p) return;
+                    glUseProgram(p->id());
+                    setUniforms(*p, scene, obj, frame, surface);
+                    glUniform1f(p->location("probe_object"), float(i));
+                    glUniform1f(p->location("probe_part"), float(part));
+                    if (part < 0) og.mesh->drawTriangles(copies);
+                    else og.mesh->drawTriangleRange(first, count, copies);
+                };
+                if (og.parts.empty()) {
+                    og.textures->bind(obj.texture);
+                    drawWith(*og.variant, nullptr, -1, 0, 0);
+                }
+                for (size_t k = 0; k < og.parts.size(); ++k) {
+                    const PartGpu& part = og.parts[k];
+                    const bool own = part.variant && programs_.find(part.program_key);
+                    part.textures->bind(part.surface.texture);
+                    drawWith(own ? *part.variant : *og.variant, &part.surface, int(k), part.range.first,
+                             part.range.count);
+                }
+                og.textures->unbind();
+            }
+            auto& out = pass == 1 ? pass1 : pass2;
+            for (int o = 0; o < kProbeOutputs; ++o) out[size_t(o)] = target.read(o + 1, px, py);
+            if (pass == 1) sample.probe_color = glm::vec3(target.read(0, px, py));
+        }
+        restoreRasterState();
+        glDisable(GL_SCISSOR_TEST);
+        skybox_.unbind();
+        glReadBuffer(GL_BACK);
+        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
+        glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
+    };
+    run(false);
+    if (framebuffer) {
+        const glm::ivec3 c = glm::ivec3(glm::round(glm::clamp(sample.probe_color, 0.0f, 1.0f) * 255.0f));
+        const glm::ivec3 fb((*framebuffer)[0], (*framebuffer)[1], (*framebuffer)[2]);
+        const glm::ivec3 d = glm::abs(c - fb);
+        if (std::max({d.x, d.y, d.z}) > 1) {
+            run(true);
+            sample.exact = true;
+        }
+        sample.framebuffer = framebuffer;
+    }
+
+    if (pass1[0].w < 0.0f) return sample;  // nothing drawn there: the background
+    const int object = int(pass2[3].z + 0.5f), part = int(std::lround(pass2[3].w));
+    if (object < 0 || size_t(object) >= scene.objects.size() || size_t(object) >= objects_.size()) return sample;
+    const SceneObject& obj = scene.objects[size_t(object)];
+    const ObjectGpu& og = objects_[size_t(object)];
+    sample.hit = ProbeSample::Hit::Object;
+    sample.object = object;
+    sample.p = glm::vec3(pass1[0]);
+    sample.frag_z = pass1[0].w;
+    sample.n_interp = glm::vec3(pass1[1]);
+    sample.n = glm::vec3(pass1[2]);
+    sample.instance = int(std::lround(pass1[2].w));
+    sample.uv_in = glm::vec2(pass1[3].x, pass1[3].y);
+    sample.uv = glm::vec2(pass1[3].z, pass1[3].w);
+    sample.texel = glm::vec3(pass1[4]);
+    sample.specular_scale = pass1[4].w;
+    sample.base = glm::vec3(pass1[5]);
+    sample.front_facing = pass1[5].w > 0.0f;
+    sample.uv_derivatives = pass1[6];
+    sample.sky = glm::vec3(pass2[0]);
+    sample.normal_texel = glm::vec3(pass2[1]);
+    sample.height = pass2[1].w;
+    sample.tangent = glm::vec3(pass2[2]);
+    sample.handedness = pass2[2].w;
+
+    const ShadingModel model = effectiveShading(scene, obj).model;
+    const PartGpu* drawn_part = part >= 0 && size_t(part) < og.parts.size() ? &og.parts[size_t(part)] : nullptr;
+    const bool own_program = drawn_part && drawn_part->variant && programs_.find(drawn_part->program_key);
+    sample.program = probeProgramOf(own_program ? *drawn_part->variant : *og.variant, model);
+    sample.surface = drawn_part ? drawn_part->surface : presetSurface(obj);
+    const size_t first_triangle = drawn_part ? drawn_part->range.first / 3 : 0;
+    if (drawn_part) {
+        sample.part = part;
+        sample.part_material = drawn_part->material;
+    }
+    sample.triangle = uint32_t(first_triangle + size_t(std::max(0.0f, pass1[1].w) + 0.5f));
+    og.mesh->readTriangle(sample.triangle, sample.indices, sample.vertices);
+    const TextureSet* textures = drawn_part ? drawn_part->textures.get() : og.textures.get();
+    if (const GpuTexture* t = textures ? textures->slot(TextureRole::Diffuse) : nullptr)
+        sample.diffuse_texture = {t->width, t->height, t->levels};
+    return sample;
+}
+
+}  // namespace sp

@@ -1,0 +1,186 @@
+// The pixel inspector (--probe): its numbers are trustworthy only if the colour it evaluates from
+// them is the colour the frame shows. For every shipped preset, 20 random pixels are probed and
+// the inspector's final colour is compared with the framebuffer's, within 1/255 per channel.
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "reference_shading.h"
+#include "test_support.h"
+
+namespace sp::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The few fields of one --probe entry these tests read, scanned from the JSON text.
+struct Probe {
+    std::string hit, shading_model, evaluated_at, text;
+    bool evaluated = false;
+    std::vector<double> final_255, framebuffer, barycentric, p, n, sum;
+};
+
+std::vector<double> numbersAfter(const std::string& entry, const std::string& key) {
+    std::vector<double> out;
+    size_t at = entry.find("\"" + key + "\": ");
+    if (at == std::string::npos) return out;
+    at += key.size() + 4;
+    if (entry.compare(at, 4, "null") == 0) return out;
+    if (entry[at] == '{') {  // a term: its "value"
+        at = entry.find("\"value\": ", at);
+        if (at == std::string::npos) return out;
+        at += 9;
+    }
+    if (entry[at] != '[') return {std::strtod(entry.c_str() + at, nullptr)};
+    const size_t end = entry.find(']', at);
+    std::string list = entry.substr(at + 1, end - at - 1);
+    for (size_t i = 0; i < list.size();) {
+        char* stop = nullptr;
+        out.push_back(std::strtod(list.c_str() + i, &stop));
+        i = size_t(stop - list.c_str());
+        while (i < list.size() && (list[i] == ',' || list[i] == ' ')) ++i;
+    }
+    return out;
+}
+
+std::string stringAfter(const std::string& entry, const std::string& key) {
+    size_t at = entry.find("\"" + key + "\": \"");
+    if (at == std::string::npos) return {};
+    at += key.size() + 5;
+    return entry.substr(at, entry.find('"', at) - at);
+}
+
+std::vector<Probe> parseProbes(const std::string& json) {
+    std::vector<Probe> out;
+    // Entries are "  {\n ... \n  }" at the top level of the array.
+    for (size_t at = json.find("\n  {\n"); at != std::string::npos; at = json.find("\n  {\n", at + 1)) {
+        const size_t end = json.find("\n  }", at);
+        Probe p;
+        p.text = json.substr(at, end - at);
+        p.hit = stringAfter(p.text, "hit");
+        p.shading_model = stringAfter(p.text, "shading_model");
+        p.evaluated_at = stringAfter(p.text, "evaluated_at");
+        p.evaluated = p.text.find("\"evaluated\": true") != std::string::npos;
+        p.final_255 = numbersAfter(p.text, "final_255");
+        p.framebuffer = numbersAfter(p.text, "framebuffer");
+        p.barycentric = numbersAfter(p.text, "barycentric");
+        p.p = numbersAfter(p.text, "p");
+        p.n = numbersAfter(p.text, "n");
+        p.sum = numbersAfter(p.text, "sum");
+        out.push_back(p);
+    }
+    return out;
+}
+
+std::vector<Probe> probe(const std::string& preset, const std::vector<std::pair<int, int>>& pixels,
+                         const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"--headless", "--preset", preset};
+    args.insert(args.end(), extra.begin(), extra.end());
+    for (auto [x, y] : pixels) args.insert(args.end(), {"--probe", std::to_string(x) + "," + std::to_string(y)});
+    RunResult r = runPlayground(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return parseProbes(r.out);
+}
+
+std::vector<std::string> shippedPresets() {
+    std::vector<std::string> names;
+    for (auto& e : fs::directory_iterator(sourceDir() + "/presets"))
+        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+class EveryPreset : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPreset, InspectorColourEqualsTheFramebuffer) {
+    const std::string preset = sourceDir() + "/presets/" + GetParam() + ".toml";
+    const int w = 320, h = 180;
+    std::mt19937 rng(uint32_t(std::hash<std::string>{}(GetParam())));
+    std::vector<std::pair<int, int>> pixels;
+    for (int i = 0; i < 20; ++i) pixels.push_back({int(rng() % w), int(rng() % h)});
+    const std::vector<Probe> probes =
+        probe(preset, pixels, {"--width", std::to_string(w), "--height", std::to_string(h)});
+    ASSERT_EQ(probes.size(), pixels.size());
+    int compared = 0;
+    for (size_t i = 0; i < probes.size(); ++i) {
+        const Probe& p = probes[i];
+        SCOPED_TRACE("pixel " + std::to_string(pixels[i].first) + "," + std::to_string(pixels[i].second) + p.text);
+        ASSERT_EQ(p.framebuffer.size(), 3u);
+        ASSERT_EQ(p.final_255.size(), 3u);
+        if (!p.evaluated) continue;  // a custom shader's or the mip_levels view's colour is not the formulas'
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.final_255[size_t(c)], p.framebuffer[size_t(c)], 1.0);
+        ++compared;
+    }
+    ::testing::Test::RecordProperty("compared", compared);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, EveryPreset, ::testing::ValuesIn(shippedPresets()),
+                         [](const auto& info) { return info.param; });
+
+// The numbers themselves against the course's formulas, computed here independently (reference_shading.h):
+// a sphere lit by one light, probed at its centre, where p and n are known.
+TEST(Inspector, NumbersAtTheSphereCentreAreTheFormulas) {
+    const std::string dir = scratchDir("inspector_centre");
+    const std::string preset = writeFile(dir, "s.toml", R"(
+[mesh]
+source = "sphere"
+resolution = 128
+[output]
+width = 321
+height = 241
+[[lights]]
+position = [0.5, 1.0, 4.0]
+color = [1.0, 0.9, 0.8]
+)");
+    for (const char* model : {"phong", "gouraud", "flat"}) {
+        SCOPED_TRACE(model);
+        const std::vector<Probe> probes = probe(preset, {{160, 120}}, {"--set", std::string("shading.model=") + model});
+        ASSERT_EQ(probes.size(), 1u);
+        const Probe& p = probes[0];
+        EXPECT_EQ(p.hit, "object");
+        EXPECT_EQ(p.shading_model, model);
+        EXPECT_EQ(p.evaluated_at, std::string(model) == "phong" ? "fragment"
+                                  : std::string(model) == "gouraud" ? "vertices" : "face");
+        ASSERT_EQ(p.p.size(), 3u);
+        EXPECT_NEAR(p.p[2], 1.0, 2e-3);  // the sphere's front pole
+        ASSERT_EQ(p.barycentric.size(), 3u);
+        EXPECT_NEAR(p.barycentric[0] + p.barycentric[1] + p.barycentric[2], 1.0, 1e-4);
+        for (double b : p.barycentric) EXPECT_GE(b, -1e-3);
+        EXPECT_NEAR(p.final_255[0], p.framebuffer[0], 1.0);
+        if (std::string(model) == "phong") {
+            RefMaterial m;
+            const glm::vec3 want = phong({0, 0, 1}, {0, 0, 1}, {0, 0, 3}, {{{0.5f, 1.0f, 4.0f}, {1.0f, 0.9f, 0.8f}}}, m);
+            ASSERT_EQ(p.sum.size(), 3u);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.sum[size_t(c)], want[c], 5e-3);
+        }
+    }
+}
+
+// Pixels outside the image, and malformed coordinates, are bad input.
+TEST(Inspector, ProbeArgumentsAreChecked) {
+    const std::string preset = sourceDir() + "/presets/default.toml";
+    RunResult outside = runPlayground({"--headless", "--preset", preset, "--width", "64", "--height", "32", "--probe", "64,0"});
+    EXPECT_EQ(outside.exit_code, 2);
+    EXPECT_NE(outside.err.find("--probe 64,0: outside the 64x32 image"), std::string::npos) << outside.err;
+    RunResult bad = runPlayground({"--headless", "--preset", preset, "--probe", "12;4"});
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("expected X,Y"), std::string::npos) << bad.err;
+    // With --out the image is still written, and its pixel is the one reported.
+    const std::string out = scratchDir("inspector_out") + "/o.png";
+    RunResult both = runPlayground({"--headless", "--preset", preset, "--width", "64", "--height", "32", "--probe",
+                                    "32,16", "--out", out});
+    ASSERT_EQ(both.exit_code, 0) << both.err;
+    const Image img = loadPng(out);
+    ASSERT_FALSE(img.empty());
+    const std::vector<Probe> probes = parseProbes(both.out);
+    ASSERT_EQ(probes.size(), 1u);
+    const glm::vec3 c = img.at(32, 16);
+    EXPECT_NEAR(probes[0].framebuffer[0], c.r * 255.0f, 0.5);
+    EXPECT_NEAR(probes[0].framebuffer[1], c.g * 255.0f, 0.5);
+}
+
+}  // namespace
+}  // namespace sp::test
