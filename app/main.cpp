@@ -72,6 +72,15 @@ int main(int argc, char** argv) {
                    "headless: the pixel inspector at pixel X,Y of the image (origin top-left, as in the PNG): every "
                    "quantity of the fragment there and each formula with its numbers, as a JSON array on stdout, one "
                    "object per probe (repeatable; --out is still written when given; implies --headless)");
+    std::vector<std::string> splits;
+    app.add_option("--split", splits,
+                   "headless: render the left half as the preset and the right half with KEY=VALUE on top (repeatable), "
+                   "with a divider and a label on each half naming the difference");
+    std::string split_mode = "split";
+    app.add_option("--split-mode", split_mode,
+                   "with --split: split (one image, two halves; default) or side-by-side (two whole images, twice "
+                   "the width)")
+        ->check(CLI::IsMember({"split", "side-by-side"}));
     bool reference = false;
     app.add_flag("--print-preset-reference", reference,
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
@@ -101,6 +110,17 @@ int main(int argc, char** argv) {
             return sp::kExitBadInput;
         }
         opt.probes.push_back(*xy);
+    }
+    try {
+        for (const auto& s : splits) opt.split.push_back(sp::parseOverride(s));
+    } catch (const sp::PresetError& e) {
+        std::cerr << e.what() << "\n";
+        return sp::kExitBadInput;
+    }
+    opt.side_by_side = split_mode == "side-by-side";
+    if (!opt.split.empty() && (!headless || opt.preset.empty() || !opt.all_dir.empty() || !opt.probes.empty())) {
+        std::cerr << "playground: --split needs --headless and one --preset FILE (not --all, not --probe)\n";
+        return sp::kExitBadInput;
     }
     if (!opt.probes.empty()) {
         headless = true;

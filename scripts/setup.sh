@@ -15,6 +15,8 @@ PACKAGES=(
   libegl1 libegl-mesa0 libgl1-mesa-dri libgl-dev libegl-dev
   assimp-testmodels
   xvfb xauth xdotool imagemagick x11-utils time
+  # split-view labels and the UI font: DejaVu Sans (Greek letters, sharp at 2x)
+  fonts-dejavu-core
   # bench/model_bench.sh: tinyobjloader's parse beside ours and assimp's, and its arithmetic
   libtinyobjloader-dev bc
 )

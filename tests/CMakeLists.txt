@@ -38,7 +38,7 @@ add_test(NAME preset_reference_matches_docs
 add_executable(headless_tests
   shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp custom_shader_test.cpp texture_test.cpp
   hostile_input_test.cpp objects_test.cpp lesson_presets_test.cpp model_materials_test.cpp mesh_info_test.cpp
-  import_breadth_test.cpp inspector_test.cpp)
+  import_breadth_test.cpp inspector_test.cpp split_test.cpp)
 target_link_libraries(headless_tests PRIVATE sp_test_support sp_render sp_texture GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

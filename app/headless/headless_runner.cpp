@@ -24,6 +24,8 @@
 #include "platform/egl_context.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
+#include "ui/offscreen_imgui.h"
+#include "ui/split_overlay.h"
 
 namespace sp {
 
@@ -56,8 +58,11 @@ void checkOutputBudget(const HeadlessOptions& opt, const Scene& scene, const Pre
 }
 
 // The preset with the command line's --set, --width and --height on top.
-Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, PresetLocations* where = nullptr) {
-    Scene scene = loadPresetFile(preset_path, opt.overrides, where);
+Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, PresetLocations* where = nullptr,
+                const std::vector<Override>& extra = {}) {
+    std::vector<Override> overrides = opt.overrides;
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    Scene scene = loadPresetFile(preset_path, overrides, where);
     if (opt.width > 0) scene.output.width = opt.width;
     if (opt.height > 0) scene.output.height = opt.height;
     return scene;
@@ -96,6 +101,27 @@ private:
     std::shared_ptr<State> state_;
 };
 
+// Prints prepare()'s warnings; throws BadInput naming each error's preset key or shader line.
+void checkReport(const PrepareReport& report, const PresetLocations& where, const std::string& preset_path) {
+    for (const auto& w : report.warnings) std::cerr << attributedWarning(w, preset_path) << "\n";
+    if (report.ok()) return;
+    std::string msg;
+    for (const auto& e : report.asset_errors)
+        msg += (msg.empty() ? "" : "\n") + describeKeyProblem(where, preset_path, e.key, e.message);
+    for (const auto& d : report.shader_errors) {
+        msg += (msg.empty() ? "" : "\n") + d.format();
+        if (!d.source_line.empty()) msg += "\n    " + d.source_line;
+    }
+    throw BadInput(msg);
+}
+
+// A value as a label shows it: a string without its quotes.
+std::string labelValue(const std::optional<std::string>& text, const std::string& given) {
+    std::string v = text.value_or(given);
+    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
+    return v;
+}
+
 // Renders one preset to one PNG. Throws PresetError / BadInput for bad input.
 void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
                const std::string& out_path) {
@@ -106,7 +132,24 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
     if (bare) scene.objects.front().mesh.source = opt.mesh_info_source;
     else scene = loadScene(opt, preset_path, &where);
 
-    checkOutputBudget(opt, scene, where, preset_path);
+    const bool split = !opt.split.empty();
+    Scene right;  // --split: the right half's scene
+    PresetLocations right_where;
+    if (split) {
+        try {
+            right = loadScene(opt, preset_path, &right_where, opt.split);
+        } catch (const PresetError& e) {
+            // The split's overrides are read as --set's: name the option the user wrote.
+            const std::string what = e.what();
+            if (what.rfind("--set ", 0) == 0) throw BadInput("--split " + what.substr(6));
+            throw;
+        }
+        Scene both = scene;  // the output's budget: side by side is twice as wide
+        if (opt.side_by_side) both.output.width *= 2;
+        checkOutputBudget(opt, both, where, preset_path);
+    } else {
+        checkOutputBudget(opt, scene, where, preset_path);
+    }
     // Refuse a FIFO, device or folder as --out before spending a render on it.
     if (!out_path.empty()) {
         try {
@@ -121,18 +164,8 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
     renderer.setLoadObserver(LoadProgressLine(isatty(STDERR_FILENO) == 1));
     // The preset's absolute folder anchors its relative paths, however the preset path was written
     // ("x.toml", "./x.toml", "../presets/x.toml").
-    PrepareReport report = renderer.prepare(scene, bare ? fs::current_path().string() : presetFolder(preset_path));
-    for (const auto& w : report.warnings) std::cerr << attributedWarning(w, preset_path) << "\n";
-    if (!report.ok()) {
-        std::string msg;
-        for (const auto& e : report.asset_errors)
-            msg += (msg.empty() ? "" : "\n") + describeKeyProblem(where, preset_path, e.key, e.message);
-        for (const auto& d : report.shader_errors) {
-            msg += (msg.empty() ? "" : "\n") + d.format();
-            if (!d.source_line.empty()) msg += "\n    " + d.source_line;
-        }
-        throw BadInput(msg);
-    }
+    const std::string preset_dir = bare ? fs::current_path().string() : presetFolder(preset_path);
+    checkReport(renderer.prepare(scene, preset_dir), where, preset_path);
     if (opt.mesh_info) {
         std::vector<MeshInfoEntry> entries;
         for (size_t i = 0; i < scene.objects.size(); ++i)
@@ -144,7 +177,10 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         if (px >= scene.output.width || py >= scene.output.height)
             throw BadInput("--probe " + std::to_string(px) + "," + std::to_string(py) + ": outside the " +
                            std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
-    OffscreenTarget target(scene.output.width, scene.output.height, scene.output.msaa);
+    const int width = scene.output.width, height = scene.output.height;
+    const int out_width = split && opt.side_by_side ? 2 * width : width;
+    if (split) checkReport(renderer.prepare(right, preset_dir), right_where, preset_path);
+    OffscreenTarget target(out_width, height, scene.output.msaa);
     if (scene.output.msaa && target.samples() != scene.output.msaa)
         std::cerr << preset_path << ": warning: output.msaa " << scene.output.msaa << " exceeds this driver's "
                   << "maximum; using " << target.samples() << "\n";
@@ -154,9 +190,47 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         frame.frame_index = uint64_t(i);
         frame.time_seconds = double(i) / 60.0;
         target.bind();
-        renderer.draw(scene, frame);
+        if (!split) {
+            renderer.draw(scene, frame);
+        } else {
+            // Each half drawn by its own scene: scissored halves of one view, or two views side by side.
+            glEnable(GL_SCISSOR_TEST);
+            for (int side = 0; side < 2; ++side) {
+                const Scene& s = side ? right : scene;
+                renderer.prepare(s, preset_dir);  // this half's GPU state (shared meshes and textures stay loaded)
+                FrameInput f = frame;
+                if (opt.side_by_side) {
+                    f.origin_x = side * width;
+                    glScissor(f.origin_x, 0, width, height);
+                } else {
+                    glScissor(side ? width / 2 : 0, 0, side ? width - width / 2 : width / 2, height);
+                }
+                renderer.draw(s, f);
+            }
+            glDisable(GL_SCISSOR_TEST);
+        }
         // Submit the frame as a swap would; the readback below waits for the last one.
         glFlush();
+    }
+    if (split) {
+        // The divider and the labels: each half names its value of every key that differs.
+        std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
+        for (const Override& o : opt.split) {
+            left_keys.emplace_back(o.key, labelValue(presetValueText(scene, o.key), "(default)"));
+            right_keys.emplace_back(o.key, labelValue(presetValueText(right, o.key), o.value));
+        }
+        SplitDecorations d;
+        d.width = float(out_width);
+        d.height = float(height);
+        d.divider = opt.side_by_side ? -1.0f : float(width / 2) / float(width);
+        d.left_label = splitLabel(left_keys);
+        d.right_label = splitLabel(right_keys);
+        target.bind();
+        glViewport(0, 0, out_width, height);
+        OffscreenImGui overlay(std::max(13.0f, std::round(float(height) / 40.0f)));
+        overlay.draw(out_width, height, [&](ImDrawList* list, ImFont* font, float size) {
+            drawSplitDecorations(list, d, font, size);
+        });
     }
     GLenum err = glGetError();
     if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error 0x" + std::to_string(err) + " while rendering");
@@ -175,7 +249,7 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         if (out_path.empty()) return;
     }
     try {
-        writePng(out_path, scene.output.width, scene.output.height, rgb);
+        writePng(out_path, out_width, height, rgb);
     } catch (const std::exception& e) {
         throw BadInput(e.what());
     }

@@ -36,6 +36,10 @@ struct HeadlessOptions {
     std::string mesh_info_source;
     // --probe X,Y: the pixel inspector's JSON of these pixels (image coordinates, origin top-left) on stdout.
     std::vector<std::pair<int, int>> probes;
+    // --split KEY=VALUE: the left half as the preset, the right half with these on top, a divider and labels;
+    // --split-mode side-by-side: two whole images next to each other instead (twice the width).
+    std::vector<Override> split;
+    bool side_by_side = false;
 };
 
 // "X,Y" as two non-negative pixel coordinates; nullopt when it is not that.

@@ -586,7 +586,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
 }
 
 void Renderer::draw(const Scene& scene, const FrameInput& frame) {
-    glViewport(0, 0, frame.width, frame.height);
+    glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
     const Vec3& bg = scene.background.color;
     glClearColor(bg[0], bg[1], bg[2], 1.0f);
     glClearDepth(1.0);

@@ -46,6 +46,8 @@ struct FrameInput {
     double time_seconds = 0.0;
     uint64_t frame_index = 0;
     int selected_object = -1;  // outlined (the window's selection); -1 none
+    // Where the frame's viewport starts in the bound framebuffer (a split view's right image).
+    int origin_x = 0, origin_y = 0;
 };
 
 // What prepare() found wrong or worth saying. On any error, the previous

@@ -728,6 +728,45 @@ void writeObjectTable(std::ostringstream& out, const std::string& header, const 
 
 }  // namespace
 
+std::optional<std::string> presetValueText(const Scene& scene, const std::string& key) {
+    const schema::Schema& S = schema::presetSchema();
+    std::vector<std::string> parts;
+    for (size_t start = 0;;) {
+        const size_t dot = key.find('.', start);
+        parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+    }
+    auto inSection = [](const schema::SectionSpec& spec, const void* section, const std::string& name) {
+        const schema::KeySpec* k = spec.find(name);
+        return k ? std::optional<std::string>(k->valueText(section)) : std::nullopt;
+    };
+    auto inObject = [&](const SceneObject& o, size_t at) -> std::optional<std::string> {
+        if (parts.size() == at + 1) return inSection(S.object, &o, parts[at]);
+        if (parts.size() != at + 2) return std::nullopt;
+        if (parts[at] == S.instances.name) return inSection(S.instances, &o.instances, parts[at + 1]);
+        for (const schema::ObjectTable& t : S.object_tables)
+            if (t.spec->name == parts[at]) return inSection(*t.spec, t.in_const(o), parts[at + 1]);
+        return std::nullopt;
+    };
+    if (parts.size() == 1) return inSection(S.top, &scene, parts[0]);
+    if ((parts[0] == "objects" || parts[0] == "lights") && parts.size() >= 3) {
+        size_t index = scene.objects.size();
+        if (isIndex(parts[1])) index = size_t(std::stoul(parts[1].substr(0, 9)));
+        if (parts[0] == "lights")
+            return parts.size() == 3 && index < scene.lights.size() ? inSection(S.light, &scene.lights[index], parts[2])
+                                                                    : std::nullopt;
+        if (index >= scene.objects.size())
+            for (size_t i = 0; i < scene.objects.size(); ++i)
+                if (scene.objects[i].name == parts[1]) index = i;
+        return index < scene.objects.size() ? inObject(scene.objects[index], 2) : std::nullopt;
+    }
+    if (parts.size() == 2)
+        for (const schema::SceneTable& t : S.scene_tables)
+            if (t.spec->name == parts[0]) return inSection(*t.spec, t.in_const(scene), parts[1]);
+    return scene.objects.empty() ? std::nullopt : inObject(scene.objects.front(), 0);
+}
+
 bool savesAsTopLevelObject(const Scene& scene) {
     if (scene.objects.size() != 1) return false;
     const SceneObject& o = scene.objects.front();

@@ -8,6 +8,7 @@
 
 #include <map>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,12 @@ bool savesAsTopLevelObject(const Scene& scene);
 // The key path of object `index`'s keys in messages: "" for a scene saved
 // without [[objects]] ("mesh.source"), else "objects.INDEX." .
 std::string objectKeyPrefix(const Scene& scene, size_t index);
+
+// The value of one dotted key path ("shading.model", "objects.1.material.color",
+// "objects.floor.mesh.source", "lights.0.color") as a preset writes it ("\"phong\"",
+// "[0.8, 0.5, 0.3]"); nullopt when the scene has no such key. `material.color` on a
+// scene of several objects is the first object's.
+std::optional<std::string> presetValueText(const Scene& scene, const std::string& key);
 
 // Writes every key of the scene as a preset that loads back to the same scene.
 std::string savePresetToString(const Scene& scene);
