@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "reference_shading.h"
 #include "test_support.h"
 
@@ -157,6 +159,74 @@ color = [1.0, 0.9, 0.8]
             for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.sum[size_t(c)], want[c], 5e-3);
         }
     }
+}
+
+// A matrix of the probe's "matrices", by rows.
+glm::mat4 matrixAfter(const std::string& text, const std::string& key) {
+    glm::mat4 m(0.0f);
+    size_t at = text.find("\"" + key + "\": [[");
+    if (at == std::string::npos) return m;
+    at += key.size() + 4;
+    for (int i = 0; i < 16; ++i) {
+        while (at < text.size() && (text[at] == '[' || text[at] == ']' || text[at] == ',' || text[at] == ' ')) ++at;
+        char* stop = nullptr;
+        m[i % 4][i / 4] = std::strtof(text.c_str() + at, &stop);  // row i / 4, column i % 4
+        at = size_t(stop - text.c_str());
+    }
+    return m;
+}
+
+// The transformation chain the probe reports is GLM's: Model = T R S, look-at, perspective, their product,
+// and each vertex through it to the window.
+TEST(Inspector, MatricesAreTheCoursesAndGlms) {
+    const std::string dir = scratchDir("inspector_matrices");
+    const std::string preset = writeFile(dir, "m.toml", R"(
+[mesh]
+source = "cube"
+[transform]
+translate = [0.2, -0.1, 0.3]
+rotate = [20, 35, 10]
+scale = [1.2, 0.8, 1.0]
+[camera]
+position = [1.0, 1.5, 4.0]
+target = [0.1, 0.0, 0.0]
+fov_y = 40
+near = 0.5
+far = 50
+[output]
+width = 300
+height = 200
+)");
+    const std::vector<Probe> probes = probe(preset, {{150, 100}});
+    ASSERT_EQ(probes.size(), 1u);
+    ASSERT_EQ(probes[0].hit, "object");
+    const std::string& t = probes[0].text;
+    const glm::mat4 model = glm::translate(glm::mat4(1.0f), {0.2f, -0.1f, 0.3f}) *
+                            glm::rotate(glm::mat4(1.0f), glm::radians(10.0f), {0, 0, 1}) *
+                            glm::rotate(glm::mat4(1.0f), glm::radians(35.0f), {0, 1, 0}) *
+                            glm::rotate(glm::mat4(1.0f), glm::radians(20.0f), {1, 0, 0}) *
+                            glm::scale(glm::mat4(1.0f), {1.2f, 0.8f, 1.0f});
+    const glm::mat4 view = glm::lookAt(glm::vec3(1.0f, 1.5f, 4.0f), glm::vec3(0.1f, 0.0f, 0.0f), glm::vec3(0, 1, 0));
+    const glm::mat4 projection = glm::perspective(glm::radians(40.0f), 300.0f / 200.0f, 0.5f, 50.0f);
+    const std::pair<const char*, glm::mat4> want[] = {
+        {"model", model}, {"view", view}, {"projection", projection}, {"mvp", projection * view * model}};
+    for (const auto& [key, m] : want) {
+        const glm::mat4 got = matrixAfter(t, key);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], m[c][r], 1e-5) << key << " row " << r << " column " << c;
+    }
+    // The first vertex's window position, by GLM, against the trace.
+    const size_t v = t.find("\"vertices\": [");
+    ASSERT_NE(v, std::string::npos);
+    const std::string first = t.substr(v, t.find('}', v) - v);
+    const std::vector<double> local = numbersAfter(first, "local"), window = numbersAfter(first, "window");
+    ASSERT_EQ(local.size(), 3u);
+    ASSERT_EQ(window.size(), 3u);
+    const glm::vec3 projected =
+        glm::project(glm::vec3(local[0], local[1], local[2]), view * model, projection, glm::vec4(0, 0, 300, 200));
+    EXPECT_NEAR(window[0], projected.x, 1e-3);
+    EXPECT_NEAR(window[1], projected.y, 1e-3);
+    EXPECT_NEAR(window[2], projected.z, 1e-5);
 }
 
 // Pixels outside the image, and malformed coordinates, are bad input.

@@ -17,6 +17,21 @@ std::string rgb255(const std::array<int, 3>& c) {
     return "[" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) + "]";
 }
 
+// A matrix as its rows: [[m00, m01, m02, m03], ...] (glm stores columns: m[column][row]).
+std::string rows(const glm::mat4& m) {
+    std::string out = "[";
+    for (int r = 0; r < 4; ++r) {
+        out += r ? ", [" : "[";
+        for (int c = 0; c < 4; ++c) out += (c ? ", " : "") + number(m[c][r]);
+        out += "]";
+    }
+    return out + "]";
+}
+
+std::string vec4(const glm::vec4& v) {
+    return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + ", " + number(v.w) + "]";
+}
+
 std::string term(const TermValue& t) { return "{\"value\": " + vec3(t.value) + ", \"formula\": " + quoted(t.formula) + "}"; }
 
 // One probe's object; `pad` indents its fields.
@@ -80,6 +95,21 @@ std::string entry(const Inspection& r) {
                                              term(r.after_toon) + "}"
                                        : "null");
         line("fog", r.fog ? "{\"g\": " + number(r.g) + ", \"result\": " + term(r.after_fog) + "}" : "null");
+        const MatrixChain& m = r.matrices;
+        line("matrices", "{\n" + pad + "  \"model\": " + rows(m.model) + ",\n" + pad + "  \"view\": " + rows(m.view) +
+                             ",\n" + pad + "  \"projection\": " + rows(m.projection) + ",\n" + pad +
+                             "  \"mvp\": " + rows(m.mvp) + ",\n" + pad + "  \"model_formula\": " +
+                             quoted(m.model_formula) + ",\n" + pad + "  \"view_formula\": " + quoted(m.view_formula) +
+                             ",\n" + pad + "  \"projection_formula\": " + quoted(m.projection_formula) + "}");
+        std::string trace = "[";
+        for (size_t k = 0; k < 3; ++k) {
+            const VertexTrace& v = r.trace[k];
+            trace += std::string(k ? "," : "") + "\n" + pad + "  {\"index\": " + std::to_string(v.index) +
+                     ", \"local\": " + vec3(v.local) + ", \"world\": " + vec3(v.world) + ", \"eye\": " +
+                     vec4(v.eye) + ", \"clip\": " + vec4(v.clip) + ", \"ndc\": " + vec3(v.ndc) +
+                     ", \"window\": " + vec3(v.window) + "}";
+        }
+        line("vertices", trace + "\n" + pad + "]");
         line("z_eye", number(r.z_eye));
         line("z_ndc", number(r.z_ndc));
         line("depth_buffer", "{\"value\": " + number(r.depth) + ", \"bits24\": " + std::to_string(r.depth_bits) +

@@ -115,6 +115,45 @@ MipInspection mipOf(const ProbeSample& s) {
 
 }  // namespace
 
+MatrixChain matrixChain(const Scene& scene, size_t object, int frame_width, int frame_height) {
+    MatrixChain m;
+    const CameraSettings& c = scene.camera;
+    const float aspect = float(frame_width) / float(std::max(frame_height, 1));
+    if (object < scene.objects.size()) {
+        const TransformSettings& t = scene.objects[object].transform;
+        m.model = modelMatrix(t);
+        m.model_formula = "Model = T R S, T = translate " + formatVector(toGlm(t.translate)) +
+                          ", R = Rz Ry Rx of " + formatVector(toGlm(t.rotate)) + " degrees, S = scale " +
+                          formatVector(toGlm(t.scale));
+    }
+    m.view = viewMatrix(c);
+    m.view_formula = "View = look-at(eye " + formatVector(toGlm(c.position)) + ", target " + formatVector(toGlm(c.target)) +
+                     ", up " + formatVector(toGlm(c.up)) + ")";
+    m.projection = projectionMatrix(c, aspect);
+    m.projection_formula =
+        c.projection == Projection::Perspective
+            ? "perspective(fov_y " + formatNumber(c.fov_y) + " degrees, aspect " + formatNumber(aspect) + ", near " +
+                  formatNumber(c.near) + ", far " + formatNumber(c.far) + ")"
+            : "orthographic(height " + formatNumber(c.ortho_height) + ", width " +
+                  formatNumber(c.ortho_height * aspect) + ", near " + formatNumber(c.near) + ", far " +
+                  formatNumber(c.far) + ")";
+    m.mvp = m.projection * m.view * m.model;
+    return m;
+}
+
+VertexTrace traceVertex(const MatrixChain& m, const glm::vec3& local, const glm::vec3& instance_offset, int frame_width,
+                        int frame_height) {
+    VertexTrace v;
+    v.local = local;
+    v.world = glm::vec3(m.model * glm::vec4(local, 1.0f)) + instance_offset;
+    v.eye = m.view * glm::vec4(v.world, 1.0f);
+    v.clip = m.projection * v.eye;
+    v.ndc = glm::vec3(v.clip) / v.clip.w;
+    v.window = {(v.ndc.x + 1.0f) * 0.5f * float(frame_width), (v.ndc.y + 1.0f) * 0.5f * float(frame_height),
+                0.5f * v.ndc.z + 0.5f};
+    return v;
+}
+
 Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_width, int frame_height) {
     Inspection r;
     r.x = s.x;
@@ -187,6 +226,11 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
         nw[size_t(k)] = glm::normalize(normal_matrix * s.vertices[size_t(k)].normal);
     }
     r.barycentric = f::barycentric(s.p, pw);
+    r.matrices = matrixChain(scene, size_t(s.object), frame_width, frame_height);
+    for (int k = 0; k < 3; ++k) {
+        r.trace[size_t(k)] = traceVertex(r.matrices, s.vertices[size_t(k)].position, offset, frame_width, frame_height);
+        r.trace[size_t(k)].index = s.indices[size_t(k)];
+    }
 
     // Depth: z_eye, z_ndc = z_clip / w_clip, d = (z_ndc + 1) / 2.
     const float aspect = float(frame_width) / float(std::max(frame_height, 1));

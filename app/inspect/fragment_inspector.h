@@ -41,6 +41,22 @@ struct LightInspection {
     TermValue ambient, diffuse, specular;  // as they enter the fragment's colour
 };
 
+// One vertex through the transformation chain: local -> world (Model) -> eye (View) -> clip
+// (Projection) -> NDC (/ w) -> window (the viewport: x_w = (x_ndc + 1) W / 2, y_w = (y_ndc + 1) H / 2,
+// z_w = (z_ndc + 1) / 2; origin bottom-left as GL counts).
+struct VertexTrace {
+    uint32_t index = 0;
+    glm::vec3 local{0.0f}, world{0.0f};
+    glm::vec4 eye{0.0f}, clip{0.0f};
+    glm::vec3 ndc{0.0f}, window{0.0f};
+};
+
+// The matrices the frame was drawn with, and what each comes from.
+struct MatrixChain {
+    glm::mat4 model{1.0f}, view{1.0f}, projection{1.0f}, mvp{1.0f};
+    std::string model_formula, view_formula, projection_formula;
+};
+
 struct MipInspection {
     bool sampled = false;  // a diffuse texture is read
     float lambda = 0.0f;   // after bias and clamps
@@ -85,6 +101,9 @@ struct Inspection {
     std::string debug_view = "shaded";
     bool evaluated = true;  // false: a view or shader the inspector does not evaluate (mip_levels, custom)
 
+    MatrixChain matrices;
+    std::array<VertexTrace, 3> trace;  // the triangle's vertices through the chain
+
     float z_eye = 0.0f, z_ndc = 0.0f, depth = 0.0f, frag_z = 0.0f;
     uint32_t depth_bits = 0;
 
@@ -96,6 +115,12 @@ struct Inspection {
 
 // `frame_width`, `frame_height`: the frame's size (the projection's aspect; the flipped y).
 Inspection inspectFragment(const Scene& scene, const ProbeSample& sample, int frame_width, int frame_height);
+
+// The matrices of object `object` in a frame of that size (Model = T R S, View = look-at, the projection).
+MatrixChain matrixChain(const Scene& scene, size_t object, int frame_width, int frame_height);
+// A point of the object's mesh (object space) through the chain, for a frame of that size.
+VertexTrace traceVertex(const MatrixChain& m, const glm::vec3& local, const glm::vec3& instance_offset, int frame_width,
+                        int frame_height);
 
 // Numbers as the panel and the formulas print them: 3 significant digits, "(a, b, c)" for vectors.
 std::string formatNumber(float v);
