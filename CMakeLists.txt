@@ -90,8 +90,8 @@ target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE
 add_library(sp_ui STATIC
   app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp
   app/ui/texture_panels.cpp app/ui/objects_panel.cpp app/ui/schema_widgets.cpp
-  app/ui/split_overlay.cpp app/ui/offscreen_imgui.cpp)
-target_link_libraries(sp_ui PUBLIC sp_scene glm::glm PkgConfig::IMGUI)
+  app/ui/split_overlay.cpp app/ui/offscreen_imgui.cpp app/ui/inspector_panel.cpp)
+target_link_libraries(sp_ui PUBLIC sp_scene sp_inspect glm::glm PkgConfig::IMGUI)
 
 # The pixel inspector's formulas and evaluation: no GL (the probe itself is the renderer's).
 add_library(sp_inspect STATIC app/inspect/formulas.cpp app/inspect/fragment_inspector.cpp)
@@ -102,7 +102,7 @@ add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mes
   app/headless/json_text.cpp app/headless/inspection_json.cpp)
 target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect PRIVATE sp_render sp_platform sp_io sp_ui)
 
-add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp)
+add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
   PkgConfig::IMGUI PkgConfig::GLFW)
 

@@ -31,7 +31,9 @@
 #include "render/transforms.h"
 #include "scene/file_material.h"
 #include "ui/orbit_camera.h"
+#include "ui/inspector_panel.h"
 #include "ui/panels.h"
+#include "window/inspector_tool.h"
 #include "window/ui_layer.h"
 
 namespace sp {
@@ -87,6 +89,10 @@ struct WindowState {
     int selected_light = -1;                   // the light a marker click chose
     bool outline = false;                      // the selection is outlined: after a pick or a choice in Objects
     size_t textures_of = ~size_t(0);           // the object the Textures view was filled from
+    InspectorTool inspector;                   // I, then a click: the pixel inspector (inspector_tool.h)
+    bool show_matrices = false;                // M: the Matrices panel of the selected object
+    int fb_w = 0, fb_h = 0;                    // the frame's size, for the panels that show its numbers
+    float fb_scale = 1.0f;                     // framebuffer pixels per window unit
     struct {
         bool down = false;                     // the left button was pressed over the view, not a panel
         double x = 0, y = 0;                   // where it was pressed (window coordinates)
@@ -164,6 +170,8 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_F: s.scene.fog.enabled = !s.scene.fog.enabled; break;
             case GLFW_KEY_R: s.scene.camera = s.loaded.camera; break;
             case GLFW_KEY_H: s.show_ui = !s.show_ui; continue;
+            case GLFW_KEY_I: s.inspector.toggleArmed(); continue;
+            case GLFW_KEY_M: s.show_matrices = !s.show_matrices; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;
             case GLFW_KEY_ESCAPE: window.requestClose(); continue;
@@ -345,6 +353,37 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
         if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);
     }
     ImGui::End();
+
+    // The pixel inspector, low on the left, while armed or pinned; its marker on the pinned pixel.
+    if (s.inspector.armed() || s.inspector.pinned()) {
+        // Beside the Scene controls, low: its height changes as its sections open, the bottom stays.
+        ImGui::SetNextWindowPos(ImVec2(440, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(560, max_height));
+        bool open = true;
+        if (ImGui::Begin("Inspector", &open, panel)) {
+            const InspectorAction a =
+                drawInspectorPanel(InspectorView{s.inspector.armed(), s.inspector.result(), s.fb_w, s.fb_h});
+            if (a.arm) s.inspector.arm();
+            if (a.unpin) s.inspector.unpin();
+        }
+        ImGui::End();
+        if (!open) {
+            s.inspector.unpin();
+            if (s.inspector.armed()) s.inspector.toggleArmed();
+        }
+        if (auto at = s.inspector.pinned())
+            drawProbeMarker(ImGui::GetForegroundDrawList(), (float(at->first) + 0.5f) / s.fb_scale,
+                            (float(s.fb_h - 1 - at->second) + 0.5f) / s.fb_scale);
+    }
+    if (s.show_matrices) {
+        ImGui::SetNextWindowPos(ImVec2(440, 10), ImGuiCond_FirstUseEver);
+        if (ImGui::Begin("Matrices", &s.show_matrices, panel)) {
+            const size_t i = size_t(std::max(s.selected, 0));
+            drawMatricesPanel(matrixChain(s.scene, i, std::max(s.fb_w, 1), std::max(s.fb_h, 1)),
+                              i < s.scene.objects.size() ? objectLabel(s.scene.objects[i], i) : "no object");
+        }
+        ImGui::End();
+    }
     s.dirty |= changed;
 }
 
@@ -524,6 +563,16 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     s.dirty = true;
                 }
             }
+            s.fb_w = fb_w;
+            s.fb_h = fb_h;
+            s.fb_scale = window->framebufferScale();
+            if (clicked && fb_w > 0 && fb_h > 0 && s.inspector.armed()) {
+                // An armed inspector takes the click: the probe is pinned there instead of a selection.
+                const float scale = window->framebufferScale();
+                s.inspector.pin(int(s.click.x * scale), fb_h - 1 - int(s.click.y * scale));
+                clicked = false;
+                active_until = window->time() + 1.0;
+            }
             if (clicked && fb_w > 0 && fb_h > 0) {
                 // The ID buffer at the click: framebuffer pixels, counted from the bottom.
                 const float scale = window->framebufferScale();
@@ -666,6 +715,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 renderer.draw(s.scene, input_frame);
                 s.live.draw_calls = renderer.drawCalls();
                 if (target) target->present(0);
+                if (s.inspector.update(renderer, s.scene, input_frame)) ui_layer->invalidate();
                 // The 3D frame without the UI, for screenshots.
                 auto pixels = [&] {
                     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

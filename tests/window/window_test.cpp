@@ -284,5 +284,46 @@ specular = 0
     EXPECT_EQ(w.close(), 0) << w.readLog();
 }
 
+// I, then a click on the view, pins the pixel inspector there: its panel shows the fragment's numbers,
+// the log says the pixel, what was hit and the evaluated colour beside the frame's, and a click while
+// armed does not select (no outline).
+TEST(Window, TheInspectorPinsAProbeWhereClicked) {
+    const std::string preset = presetFile("inspect.toml", R"(
+[mesh]
+source = "sphere"
+resolution = 64
+[[lights]]
+position = [2, 2, 3]
+color = [1.0, 0.9, 0.8]
+)");
+    PlaygroundWindow w({"--preset", preset});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    settle();
+    const Image before = w.photograph();
+    w.key("i");
+    settle(0.3);
+    w.click(700, 330);  // on the sphere, up and right of its centre
+    settle(1.0);
+    const std::string log = w.readLog();
+    const size_t at = log.find("inspector: pixel 700,330: objects.0, final ");
+    ASSERT_NE(at, std::string::npos) << log;
+    int f[3] = {0, 0, 0}, b[3] = {0, 0, 0};
+    ASSERT_EQ(std::sscanf(log.c_str() + at, "inspector: pixel 700,330: objects.0, final %d,%d,%d, framebuffer %d,%d,%d",
+                          &f[0], &f[1], &f[2], &b[0], &b[1], &b[2]),
+              6)
+        << log;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(f[c], b[c], 1) << c;
+    // The frame's pixel is the one the photograph shows there (before the panel covered anything).
+    const glm::vec3 seen = before.at(700, 330);
+    EXPECT_NEAR(b[0], seen.r * 255.0f, 2.0f);
+    // The panel opened: the photograph differs where it sits (bottom, right of the scene controls).
+    const Image after = w.photograph();
+    int changed = 0;
+    for (int y = 600; y < 700; ++y)
+        for (int x = 450; x < 900; ++x) changed += glm::length(after.at(x, y) - before.at(x, y)) > 0.1f;
+    EXPECT_GT(changed, 1000);
+    EXPECT_EQ(w.close(), 0);
+}
+
 }  // namespace
 }  // namespace sp::test

@@ -1,0 +1,158 @@
+#include "ui/inspector_panel.h"
+
+#include <imgui.h>
+
+namespace sp {
+
+namespace {
+
+void row(const char* label, const std::string& value) {
+    ImGui::TextDisabled("%s", label);
+    ImGui::SameLine(110.0f);
+    ImGui::TextUnformatted(value.c_str());
+}
+
+std::string vec2Text(const glm::vec2& v) { return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ")"; }
+
+void swatch(const char* id, const std::array<int, 3>& c) {
+    ImGui::ColorButton(id, ImVec4(float(c[0]) / 255.0f, float(c[1]) / 255.0f, float(c[2]) / 255.0f, 1.0f),
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(18, 18));
+}
+
+std::string rgbText(const std::array<int, 3>& c) {
+    return std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]);
+}
+
+void term(const char* name, const TermValue& t) {
+    ImGui::TextDisabled("%s", name);
+    ImGui::SameLine(80.0f);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 440.0f);
+    ImGui::TextWrapped("%s", t.formula.c_str());
+    ImGui::PopTextWrapPos();
+}
+
+void matrix(const char* name, const glm::mat4& m, const std::string& formula) {
+    ImGui::TextUnformatted(name);
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", formula.c_str());
+    if (ImGui::BeginTable(name, 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+        for (int r = 0; r < 4; ++r) {
+            ImGui::TableNextRow();
+            for (int c = 0; c < 4; ++c) {
+                ImGui::TableSetColumnIndex(c);
+                ImGui::Text("%9.4f", double(m[c][r]));  // glm is column-major: m[column][row]
+            }
+        }
+        ImGui::EndTable();
+    }
+}
+
+}  // namespace
+
+InspectorAction drawInspectorPanel(const InspectorView& view) {
+    InspectorAction action;
+    if (view.armed) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "Click a pixel of the view to inspect it (I)");
+    else if (ImGui::Button("Pick a pixel (I)")) action.arm = true;
+    if (view.result) {
+        ImGui::SameLine();
+        if (ImGui::Button("Unpin")) action.unpin = true;
+    }
+    if (!view.result) {
+        ImGui::TextWrapped("Pin a probe to see every number of the fragment there: its triangle, p, n, uv, each "
+                           "light's terms with the formula filled in, toon, fog, depth, and the final colour.");
+        return action;
+    }
+    const Inspection& r = *view.result;
+    row("pixel", std::to_string(r.x) + ", " + std::to_string(r.y) + " (from the top-left)");
+    if (r.hit != "object") {
+        row("hit", r.hit == "background" ? "the background" : "light marker " + std::to_string(r.object));
+    } else {
+        row("object", r.object_label + (r.material.empty() ? "" : ", material " + r.material) +
+                          (r.instance ? ", instance " + std::to_string(r.instance) : ""));
+        row("triangle", std::to_string(r.triangle) + ", vertices " + std::to_string(r.indices[0]) + ", " +
+                            std::to_string(r.indices[1]) + ", " + std::to_string(r.indices[2]));
+        row("barycentric", "(alpha, beta, gamma) = " + formatVector(r.barycentric));
+        row("shading", r.shading_model + ", lit at the " + r.evaluated_at);
+        if (ImGui::CollapsingHeader("Geometry")) {
+            row("p (world)", formatVector(r.p));
+            row("n interpolated", formatVector(r.n_interp));
+            row("n", formatVector(r.n));
+            row("u_v", formatVector(r.u_v));
+            row("uv", vec2Text(r.uv_in) + (r.uv != r.uv_in ? " -> " + vec2Text(r.uv) + " (parallax)" : ""));
+            row("texel", formatVector(r.texel) + (r.specular_scale != 1.0f ? ", specular map " + formatNumber(r.specular_scale) : ""));
+            if (r.mip.sampled) {
+                ImGui::TextDisabled("mip");
+                ImGui::SameLine(110.0f);
+                ImGui::TextWrapped("%s", r.mip.how.c_str());
+            }
+            row("C_o", formatVector(r.c_o));
+        }
+        for (const LightInspection& l : r.lights) {
+            const std::string header = "Light " + std::to_string(l.index) + (l.enabled ? "" : " (off)") + "###light" +
+                                       std::to_string(l.index);
+            if (!ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen) || !l.enabled) continue;
+            row("u_l", formatVector(l.u_l));
+            row("u_r", formatVector(l.u_r));
+            row("d, attenuation", formatNumber(l.distance) + ", " + formatNumber(l.attenuation) + " -> C_l = " +
+                                      formatVector(l.c_l));
+            term("ambient", l.ambient);
+            term("diffuse", l.diffuse);
+            term("specular", l.specular);
+        }
+        if (ImGui::CollapsingHeader("Sum and after", ImGuiTreeNodeFlags_DefaultOpen)) {
+            term("sum", r.lit);
+            if (r.environment) term("environment", r.after_environment);
+            if (r.toon_levels) term("toon", r.after_toon);
+            if (r.fog) term("fog", r.after_fog);
+        }
+        if (ImGui::CollapsingHeader("Depth")) {
+            row("z_eye", formatNumber(r.z_eye));
+            row("z_ndc", formatNumber(r.z_ndc));
+            row("depth buffer", "d = (z_ndc + 1) / 2 = " + formatNumber(r.depth) + " = " + std::to_string(r.depth_bits) +
+                                    " / (2^24 - 1)");
+        }
+        if (ImGui::CollapsingHeader("Transformation chain")) {
+            for (const VertexTrace& v : r.trace) {
+                ImGui::Text("vertex %u", v.index);
+                row("  local", formatVector(v.local));
+                row("  world", formatVector(v.world));
+                row("  eye", formatVector(glm::vec3(v.eye)));
+                row("  clip", formatVector(glm::vec3(v.clip)) + ", w " + formatNumber(v.clip.w));
+                row("  NDC", formatVector(v.ndc));
+                row("  window", formatVector(v.window));
+            }
+        }
+    }
+    ImGui::Separator();
+    swatch("##final", r.final_255);
+    ImGui::SameLine();
+    ImGui::Text("final %s", rgbText(r.final_255).c_str());
+    if (r.framebuffer) {
+        ImGui::SameLine();
+        swatch("##fb", *r.framebuffer);
+        ImGui::SameLine();
+        ImGui::Text("framebuffer %s", rgbText(*r.framebuffer).c_str());
+    }
+    for (const std::string& n : r.notes) ImGui::TextWrapped("%s", n.c_str());
+    return action;
+}
+
+void drawProbeMarker(ImDrawList* list, float x, float y) {
+    const ImU32 dark = IM_COL32(0, 0, 0, 220), light = IM_COL32(255, 220, 60, 255);
+    for (const auto& [colour, width] : {std::pair{dark, 3.0f}, std::pair{light, 1.0f}}) {
+        list->AddLine(ImVec2(x - 12, y), ImVec2(x - 3, y), colour, width);
+        list->AddLine(ImVec2(x + 3, y), ImVec2(x + 12, y), colour, width);
+        list->AddLine(ImVec2(x, y - 12), ImVec2(x, y - 3), colour, width);
+        list->AddLine(ImVec2(x, y + 3), ImVec2(x, y + 12), colour, width);
+    }
+}
+
+void drawMatricesPanel(const MatrixChain& chain, const std::string& object_label) {
+    ImGui::TextDisabled("of %s; p_clip = Projection View Model p", object_label.c_str());
+    matrix("Model", chain.model, chain.model_formula);
+    matrix("View", chain.view, chain.view_formula);
+    matrix("Projection", chain.projection, chain.projection_formula);
+    matrix("Projection View Model", chain.mvp, "");
+}
+
+}  // namespace sp

@@ -1,0 +1,58 @@
+#include "window/inspector_tool.h"
+
+#include <iostream>
+
+#include <epoxy/gl.h>
+
+namespace sp {
+
+void InspectorTool::pin(int x, int y) {
+    pinned_ = {x, y};
+    armed_ = false;
+    stale_ = true;
+}
+
+void InspectorTool::unpin() {
+    pinned_.reset();
+    result_.reset();
+    probed_scene_.reset();
+}
+
+bool InspectorTool::update(Renderer& renderer, const Scene& scene, const FrameInput& frame) {
+    if (!pinned_) return false;
+    if (!stale_ && probed_scene_ && *probed_scene_ == scene && probed_w_ == frame.width && probed_h_ == frame.height)
+        return false;
+    const auto [x, y] = *pinned_;
+    if (x >= frame.width || y >= frame.height) {
+        unpin();
+        return true;
+    }
+    // The frame's own pixel, as presented (resolved when multisampled).
+    GLint previous = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    unsigned char px[4] = {0, 0, 0, 0};
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
+    std::optional<ProbeSample> sample = renderer.probe(scene, frame, x, y, std::array<int, 3>{px[0], px[1], px[2]});
+    if (!sample) return false;
+    result_ = inspectFragment(scene, *sample, frame.width, frame.height);
+    probed_scene_ = scene;
+    probed_w_ = frame.width;
+    probed_h_ = frame.height;
+    if (stale_) {
+        // Said on the terminal too: what the panel shows, in one line (and for the window tests).
+        const Inspection& r = *result_;
+        std::cerr << "inspector: pixel " << r.x << "," << r.y << ": " << (r.hit == "object" ? r.object_label : r.hit)
+                  << ", final " << r.final_255[0] << "," << r.final_255[1] << "," << r.final_255[2];
+        if (r.framebuffer)
+            std::cerr << ", framebuffer " << (*r.framebuffer)[0] << "," << (*r.framebuffer)[1] << "," << (*r.framebuffer)[2];
+        std::cerr << std::endl;
+    }
+    stale_ = false;
+    return true;
+}
+
+}  // namespace sp

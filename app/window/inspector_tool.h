@@ -1,0 +1,41 @@
+// The window's pixel inspector: I arms it, the next click on the view pins a
+// probe there, and while pinned the probe is taken again whenever the scene,
+// the camera or the frame size changes (Renderer::probe after the frame is
+// drawn, with the frame's own pixel beside it). Its state is its own; the
+// panel (ui/inspector_panel.h) shows it.
+#pragma once
+
+#include <optional>
+#include <utility>
+
+#include "inspect/fragment_inspector.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace sp {
+
+class InspectorTool {
+public:
+    bool armed() const { return armed_; }
+    void toggleArmed() { armed_ = !armed_; }
+    void arm() { armed_ = true; }
+    // Pins the probe at framebuffer pixel (x, y), counted from the bottom-left.
+    void pin(int x, int y);
+    void unpin();
+    std::optional<std::pair<int, int>> pinned() const { return pinned_; }
+    const std::optional<Inspection>& result() const { return result_; }
+
+    // After the frame is drawn and presented to the default framebuffer's back buffer: probes again if
+    // anything it shows may have changed. Returns whether the result changed.
+    bool update(Renderer& renderer, const Scene& scene, const FrameInput& frame);
+
+private:
+    bool armed_ = false;
+    std::optional<std::pair<int, int>> pinned_;
+    std::optional<Inspection> result_;
+    std::optional<Scene> probed_scene_;  // what result_ was taken of
+    int probed_w_ = 0, probed_h_ = 0;
+    bool stale_ = false;
+};
+
+}  // namespace sp
