@@ -31,3 +31,6 @@ if(TINYOBJ_INCLUDE_DIR AND TINYOBJ_LIBRARY)
   target_include_directories(tinyobj_bare PRIVATE ${TINYOBJ_INCLUDE_DIR})
   target_link_libraries(tinyobj_bare PRIVATE ${TINYOBJ_LIBRARY})
 endif()
+
+add_executable(inspector_bench inspector_bench.cpp)
+target_link_libraries(inspector_bench PRIVATE sp_render sp_platform sp_scene sp_io benchmark::benchmark)

@@ -162,7 +162,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     r.debug_view = toString(scene.debug.view);
     r.probe_255 = to255(s.probe_color);
     if (s.exact)
-        r.notes.push_back("probed again at the frame's size: the fast probe's fragment differed from the frame's "
+        r.notes.push_back("probed again with the frame's own viewport: the fast probe's fragment differed from the frame's "
                           "(a depth tie such as z-fighting, decided by the last bits of the vertices' positions)");
     if (s.hit == ProbeSample::Hit::LightMarker) {
         r.hit = "light_marker";

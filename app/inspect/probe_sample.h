@@ -70,7 +70,7 @@ struct ProbeSample {
     glm::vec3 probe_color{0.0f};  // what the probe's own colour output holds (single-sampled)
     // What the caller's framebuffer holds at the pixel (0..255), when it read it.
     std::optional<std::array<int, 3>> framebuffer;
-    bool exact = false;  // drawn again at the frame's size: the fast probe disagreed with the frame
+    bool exact = false;  // drawn again with the frame's own viewport: the fast probe disagreed with the frame
 };
 
 }  // namespace sp

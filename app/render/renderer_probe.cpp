@@ -116,10 +116,13 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
     // exact = false: the 2x2 target under a moved viewport (fast). exact = true: a target the frame's
     // size, scissored to the pixel's quad, for when the fast one disagrees with the frame: moving the
     // viewport rounds the vertices' window coordinates differently in their last bits, which decides
-    // a depth tie (z-fighting) the other way. The full-size target costs about 250 ms at 1280x720.
+    // a depth tie (z-fighting) the other way. The exact target is larger (up to the frame's size) and
+    // costs llvmpipe its allocation: 364 ms at the centre of a 1280x720 frame (bench/inspector_bench.sh).
     auto run = [&](bool exact) {
         const int ox = x & ~1, oy = y & ~1;
-        ProbeTarget target(exact ? frame.width : 2, exact ? frame.height : 2);
+        // The exact target reaches only as far as the pixel's quad: the viewport stays the frame's, and what
+        // falls outside the target is not drawn.
+        ProbeTarget target(exact ? ox + 2 : 2, exact ? oy + 2 : 2);
         const int px = exact ? x : x - ox, py = exact ? y : y - oy;
         if (exact) {
             glViewport(0, 0, frame.width, frame.height);
