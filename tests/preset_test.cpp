@@ -282,4 +282,31 @@ TEST(Preset, MissingFileIsAnError) {
 }
 
 }  // namespace
+// [compare] right = { KEY = VALUE }: key paths as --set takes them, each checked as --set checks it,
+// written back as they were read.
+TEST(PresetCompare, RightKeysAreReadCheckedAndSaved) {
+    const Scene s = loadPresetFromString(R"(
+[compare]
+mode = "side_by_side"
+divider = 0.3
+right = { "shading.model" = "gouraud", "material.color" = [0.1, 0.2, 0.3], "lights.0.enabled" = false }
+)", "c.toml");
+    EXPECT_EQ(s.compare.mode, CompareMode::SideBySide);
+    EXPECT_FLOAT_EQ(s.compare.divider, 0.3f);
+    ASSERT_EQ(s.compare.right.size(), 3u);
+    const Scene back = loadPresetFromString(savePresetToString(s), "back.toml");
+    EXPECT_EQ(back.compare, s.compare);
+    EXPECT_EQ(presetValueText(s, "shading.model").value_or(""), "\"phong\"");
+    try {
+        loadPresetFromString("[compare]\nright = { \"shading.model\" = \"gouraudd\" }\n", "bad.toml");
+        FAIL();
+    } catch (const PresetError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.toml:2:29: compare.right.\"shading.model\": expected one of"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(loadPresetFromString("[compare]\nright = 3\n", "bad.toml"), PresetError);
+    EXPECT_THROW(loadPresetFromString("[compare]\ndivider = 1.5\n", "bad.toml"), PresetError);
+}
+
 }  // namespace sp

@@ -132,12 +132,19 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
     if (bare) scene.objects.front().mesh.source = opt.mesh_info_source;
     else scene = loadScene(opt, preset_path, &where);
 
-    const bool split = !opt.split.empty();
+    // --split, else the preset's own [compare] (not under --probe, which inspects the preset's scene).
+    std::vector<Override> split_keys = opt.split;
+    bool side_by_side = opt.side_by_side;
+    if (split_keys.empty() && opt.probes.empty() && !scene.compare.right.empty()) {
+        for (const auto& [k, v] : scene.compare.right) split_keys.push_back(Override{k, v});
+        side_by_side = scene.compare.mode == CompareMode::SideBySide;
+    }
+    const bool split = !split_keys.empty();
     Scene right;  // --split: the right half's scene
     PresetLocations right_where;
     if (split) {
         try {
-            right = loadScene(opt, preset_path, &right_where, opt.split);
+            right = loadScene(opt, preset_path, &right_where, split_keys);
         } catch (const PresetError& e) {
             // The split's overrides are read as --set's: name the option the user wrote.
             const std::string what = e.what();
@@ -145,7 +152,7 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
             throw;
         }
         Scene both = scene;  // the output's budget: side by side is twice as wide
-        if (opt.side_by_side) both.output.width *= 2;
+        if (side_by_side) both.output.width *= 2;
         checkOutputBudget(opt, both, where, preset_path);
     } else {
         checkOutputBudget(opt, scene, where, preset_path);
@@ -178,7 +185,9 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
             throw BadInput("--probe " + std::to_string(px) + "," + std::to_string(py) + ": outside the " +
                            std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
     const int width = scene.output.width, height = scene.output.height;
-    const int out_width = split && opt.side_by_side ? 2 * width : width;
+    const int out_width = split && side_by_side ? 2 * width : width;
+    // Where the halves of a split meet: the preset's [compare] divider, on a whole pixel.
+    const int split_x = std::clamp(int(std::lround(scene.compare.divider * float(width))), 1, std::max(1, width - 1));
     if (split) checkReport(renderer.prepare(right, preset_dir), right_where, preset_path);
     OffscreenTarget target(out_width, height, scene.output.msaa);
     if (scene.output.msaa && target.samples() != scene.output.msaa)
@@ -199,11 +208,11 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
                 const Scene& s = side ? right : scene;
                 renderer.prepare(s, preset_dir);  // this half's GPU state (shared meshes and textures stay loaded)
                 FrameInput f = frame;
-                if (opt.side_by_side) {
+                if (side_by_side) {
                     f.origin_x = side * width;
                     glScissor(f.origin_x, 0, width, height);
                 } else {
-                    glScissor(side ? width / 2 : 0, 0, side ? width - width / 2 : width / 2, height);
+                    glScissor(side ? split_x : 0, 0, side ? width - split_x : split_x, height);
                 }
                 renderer.draw(s, f);
             }
@@ -215,14 +224,14 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
     if (split) {
         // The divider and the labels: each half names its value of every key that differs.
         std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
-        for (const Override& o : opt.split) {
+        for (const Override& o : split_keys) {
             left_keys.emplace_back(o.key, labelValue(presetValueText(scene, o.key), "(default)"));
             right_keys.emplace_back(o.key, labelValue(presetValueText(right, o.key), o.value));
         }
         SplitDecorations d;
         d.width = float(out_width);
         d.height = float(height);
-        d.divider = opt.side_by_side ? -1.0f : float(width / 2) / float(width);
+        d.divider = side_by_side ? -1.0f : float(split_x) / float(width);
         d.left_label = splitLabel(left_keys);
         d.right_label = splitLabel(right_keys);
         target.bind();

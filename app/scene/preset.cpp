@@ -95,6 +95,33 @@ std::string formatNumber(double v) {
 using Range = schema::NumberRange;
 
 constexpr double kHuge = 1e6;  // bound on uniform values, as on coordinates
+constexpr size_t kMaxCompareKeys = 64;  // [compare] right: each is a reload of the preset to check
+std::string stringText(const std::string& v);  // a TOML string, quoted and escaped (the writer's, below)
+
+// A TOML value as the writer writes it (floats the shortest way that reads back the same), for the
+// values of [compare] right; nested arrays and tables at most 8 deep.
+std::string valueText(const toml::node& n, int depth = 0) {
+    if (depth > 8) throw PresetError("", 0, 0, "compare.right", "values nested more than 8 deep", false);
+    if (const auto* s = n.as_string()) return stringText(s->get());
+    if (const auto* i = n.as_integer()) return std::to_string(i->get());
+    if (const auto* f = n.as_floating_point()) return schema::formatFloat(f->get());
+    if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+    if (const auto* a = n.as_array()) {
+        std::string out = "[";
+        for (size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + valueText(*a->get(i), depth + 1);
+        return out + "]";
+    }
+    if (const auto* t = n.as_table()) {
+        std::string out = "{";
+        bool first = true;
+        for (auto&& [k, v] : *t) {
+            out += std::string(first ? " " : ", ") + stringText(std::string(k.str())) + " = " + valueText(v, depth + 1);
+            first = false;
+        }
+        return out + " }";
+    }
+    return "\"\"";  // dates and times: no key of the schema takes one
+}
 
 // Reads one TOML table into struct fields, remembering which keys it used so
 // that whatever is left over is reported as unknown.
@@ -624,7 +651,44 @@ Scene loadPresetFromString(const std::string& toml_text, const std::string& file
         if (bare_word) o.value = "\"" + o.value + "\"";
         applyOverride(ctx, root, o);
     }
-    return readScene(ctx, root);
+    // [compare] right = { KEY = VALUE, ... }: taken out before the schema's reader sees the table (its
+    // keys are key paths, not keys of [compare]), then checked as --set overrides of the same preset.
+    struct CompareKey {
+        std::string key, value;
+        int line = 0, column = 0;
+    };
+    std::vector<CompareKey> right;
+    if (toml::table* compare = root["compare"].as_table()) {
+        if (toml::node* r = compare->get("right")) {
+            const toml::table* t = r->as_table();
+            const auto& src = r->source();
+            if (!t)
+                throw PresetError(file, int(src.begin.line), int(src.begin.column), "compare.right",
+                                  "expected an inline table of key paths and values, such as right = { "
+                                  "\"shading.model\" = \"gouraud\" }, got " + typeName(r->type()),
+                                  ctx.override_of.count(r) > 0);
+            if (t->size() > kMaxCompareKeys)
+                throw PresetError(file, int(src.begin.line), int(src.begin.column), "compare.right",
+                                  "at most " + std::to_string(kMaxCompareKeys) + " keys", false);
+            for (auto&& [k, v] : *t)
+                right.push_back({std::string(k.str()), valueText(v), int(v.source().begin.line), int(v.source().begin.column)});
+            compare->erase("right");
+        }
+    }
+    Scene scene = readScene(ctx, root);
+    for (const CompareKey& c : right) {
+        Context check;
+        check.file = file;
+        toml::table changed = root;
+        try {
+            applyOverride(check, changed, Override{c.key, c.value});
+            readScene(check, changed);
+        } catch (const PresetError& e) {
+            throw PresetError(file, c.line, c.column, "compare.right.\"" + c.key + "\"", e.message, false);
+        }
+        scene.compare.right.emplace_back(c.key, c.value);
+    }
+    return scene;
 }
 
 Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides, PresetLocations* locations) {
@@ -786,6 +850,13 @@ std::string savePresetToString(const Scene& s) {
     if (s.lights.empty()) out << "lights = []\n";
     if (s.objects.empty()) out << "objects = []\n";
     for (const schema::SceneTable& st : S.scene_tables) writeTable(out, st.spec->name, *st.spec, st.in_const(s));
+    // [compare] is the last scene table: its `right` follows its keys.
+    if (!s.compare.right.empty()) {
+        out << "right = {";
+        for (size_t i = 0; i < s.compare.right.size(); ++i)
+            out << (i ? ", " : " ") << stringText(s.compare.right[i].first) << " = " << s.compare.right[i].second;
+        out << " }\n";
+    }
     for (const Light& l : s.lights) {
         out << "\n[[lights]]\n";
         writeKeys(out, S.light, &l);

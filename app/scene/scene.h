@@ -8,6 +8,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sp {
@@ -178,6 +179,17 @@ struct EnvironmentSettings {
     bool operator==(const EnvironmentSettings&) const = default;
 };
 
+// [compare]: the scene twice, the right-hand side with some keys changed (the window's split view,
+// C toggles it; headless renders it as --split does).
+enum class CompareMode : int { Split, SideBySide };
+struct CompareSettings {
+    CompareMode mode = CompareMode::Split;  // halves of one view, or two whole views next to each other
+    float divider = 0.5f;                   // where the halves meet, as a share of the width
+    // The right-hand side's keys: a dotted key path and its value as TOML text ("\"gouraud\"", "[1, 0, 0]").
+    std::vector<std::pair<std::string, std::string>> right;
+    bool operator==(const CompareSettings&) const = default;
+};
+
 struct DebugSettings {
     DebugView view = DebugView::Shaded;
     bool show_lights = false;  // a small marker in each light's colour at its position
@@ -271,6 +283,7 @@ struct Scene {
     SkyboxSettings skybox;
     EnvironmentSettings environment;
     DepthSettings depth;
+    CompareSettings compare;
     // Drawn in this order. A preset without [[objects]] is one object made of
     // the top-level [mesh], [transform], [material], [texture], [normal_map]
     // and [parallax].

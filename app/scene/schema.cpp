@@ -261,6 +261,7 @@ void declareEnums(Schema& s) {
                       {"always", int(DepthFunc::Always)},
                       {"never", int(DepthFunc::Never)}}};
     s.mesh_materials = {"", {{"file", int(MeshMaterials::File)}, {"preset", int(MeshMaterials::Preset)}}};
+    s.compare_modes = {"", {{"split", int(CompareMode::Split)}, {"side_by_side", int(CompareMode::SideBySide)}}};
     s.mesh_normals = {"", {{"file", int(MeshNormals::File)}, {"smooth", int(MeshNormals::Smooth)}, {"flat", int(MeshNormals::Flat)}}};
 }
 
@@ -398,6 +399,19 @@ void declareSceneTables(Schema& s) {
         .overridable()
         .choice("func", &DepthSettings::func, s.depth_funcs, "the comparison of glDepthFunc; the buffer is cleared to 1 (far)")
         .overridable();
+
+    Builder<CompareSettings>(s.compare, "compare", "[compare]",
+                             "The scene twice, from the same camera: the left-hand side as the preset says, the "
+                             "right-hand side with the keys of `right` changed. The window shows it as a split view "
+                             "(C toggles it, the divider drags); headless renders it as `--split` does.")
+        .choice("mode", &CompareSettings::mode, s.compare_modes,
+                "split: one view, the left half the preset's and the right half the changed scene's, a divider "
+                "between; side_by_side: two whole views next to each other (headless: twice the width)")
+        .number("divider", &CompareSettings::divider, NumberRange{0.05, 0.95}, "where the halves of a split meet, as a share of the width")
+        .notes("`right` is an inline table of key paths, as `--set` takes them, and\n"
+               "their values: `right = { \"shading.model\" = \"gouraud\", \"material.shininess\" = 8 }`.\n"
+               "Each is checked as `--set` would check it; a label on each side names\n"
+               "its value of every key listed.");
 }
 
 void declareObjectTables(Schema& s) {
@@ -570,6 +584,8 @@ struct SchemaHolder {
             {&s.skybox, [](Scene& sc) -> void* { return &sc.skybox; }},
             {&s.environment, [](Scene& sc) -> void* { return &sc.environment; }},
             {&s.depth, [](Scene& sc) -> void* { return &sc.depth; }},
+            // Last: the writer puts `right` after its keys (preset.cpp).
+            {&s.compare, [](Scene& sc) -> void* { return &sc.compare; }},
         };
         s.object_tables = {
             {&s.mesh, [](SceneObject& o) -> void* { return &o.mesh; }},

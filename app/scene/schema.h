@@ -142,12 +142,12 @@ struct ObjectTable {
 
 struct Schema {
     SectionSpec top;  // title, description
-    SectionSpec camera, shading, light, fog, background, output, debug, skybox, environment, depth;
+    SectionSpec camera, shading, light, fog, background, output, debug, skybox, environment, depth, compare;
     SectionSpec mesh, transform, material, texture, normal_map, parallax;
     SectionSpec object;     // [[objects]]: name, visible
     SectionSpec instances;  // [objects.instances]
     EnumSpec projections, shading_models, debug_views, mag_filters, min_filters, wrap_modes, parallax_modes,
-        depth_funcs, mesh_normals, mesh_materials;
+        depth_funcs, mesh_normals, mesh_materials, compare_modes;
     std::vector<SceneTable> scene_tables;    // camera, shading, fog, ... depth: in file order
     std::vector<ObjectTable> object_tables;  // mesh, transform, material, texture, normal_map, parallax
 };

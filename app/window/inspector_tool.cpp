@@ -23,7 +23,11 @@ bool InspectorTool::update(Renderer& renderer, const Scene& scene, const FrameIn
     if (!stale_ && probed_scene_ && *probed_scene_ == scene && probed_w_ == frame.width && probed_h_ == frame.height)
         return false;
     const auto [x, y] = *pinned_;
-    if (x >= frame.width || y >= frame.height) {
+    // The pixel in the frame's own coordinates (a side-by-side view's right frame starts at origin_x).
+    const int local_x = x - frame.origin_x;
+    FrameInput local = frame;
+    local.origin_x = local.origin_y = 0;
+    if (local_x < 0 || local_x >= frame.width || y >= frame.height) {
         unpin();
         return true;
     }
@@ -36,9 +40,11 @@ bool InspectorTool::update(Renderer& renderer, const Scene& scene, const FrameIn
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous));
-    std::optional<ProbeSample> sample = renderer.probe(scene, frame, x, y, std::array<int, 3>{px[0], px[1], px[2]});
+    std::optional<ProbeSample> sample =
+        renderer.probe(scene, local, local_x, y, std::array<int, 3>{px[0], px[1], px[2]});
     if (!sample) return false;
     result_ = inspectFragment(scene, *sample, frame.width, frame.height);
+    result_->x += frame.origin_x;
     probed_scene_ = scene;
     probed_w_ = frame.width;
     probed_h_ = frame.height;

@@ -98,16 +98,21 @@ void UiLayer::draw(ImDrawData* data, int width, int height) {
             }
             if (x1 <= x0 || y1 <= y0) continue;
             Rect r{std::max(0, int(x0 * sx)), std::max(0, height - int(y1 * sy + 0.999f)),
-                   std::min(width, int(x1 * sx + 0.999f)), std::min(height, height - int(y0 * sy))};
+                   std::min(width, int(x1 * sx + 0.999f)), std::min(height, height - int(y0 * sy)),
+                   list == ImGui::GetForegroundDrawList()};
             if (r.x1 > r.x0 && r.y1 > r.y0) rects_.push_back(r);
         }
+        // Opaque rectangles first, then the blended ones over them.
+        std::stable_partition(rects_.begin(), rects_.end(), [](const Rect& r) { return !r.blend; });
         hash_ = hash;
         valid_ = true;
         ++rerenders_;
         // The quads change with the rectangles only: uploading them every
         // frame would make llvmpipe wait for the frame still using them.
         std::vector<float> v;
+        blended_vertices_ = 0;
         for (const Rect& r : rects_) {
+            if (r.blend) blended_vertices_ += 6;
             const float x0 = float(r.x0), y0 = float(r.y0), x1 = float(r.x1), y1 = float(r.y1);
             v.insert(v.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
         }
@@ -132,7 +137,14 @@ void UiLayer::draw(ImDrawData* data, int width, int height) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, texture_.id());
     glBindVertexArray(vao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, quad_vertices_);
+    glDrawArrays(GL_TRIANGLES, 0, quad_vertices_ - blended_vertices_);
+    if (blended_vertices_ > 0) {
+        // The layer holds premultiplied colour (ImGui's blending over transparent black).
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glDrawArrays(GL_TRIANGLES, quad_vertices_ - blended_vertices_, blended_vertices_);
+        glDisable(GL_BLEND);
+    }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
     glUseProgram(0);

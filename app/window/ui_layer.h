@@ -44,6 +44,7 @@ public:
 private:
     struct Rect {
         int x0, y0, x1, y1;  // framebuffer pixels, origin bottom left
+        bool blend = false;  // the foreground list (split labels, the probe marker): not opaque, blended
     };
     static uint64_t hashDrawData(const ImDrawData* data, int width, int height);
 
@@ -57,6 +58,7 @@ private:
     bool valid_ = false;
     std::vector<Rect> rects_;
     GLsizei quad_vertices_ = 0;
+    GLsizei blended_vertices_ = 0;  // the last ones of the quads: drawn with blending
     uint64_t rerenders_ = 0;
 };
 

@@ -32,6 +32,7 @@
 #include "scene/file_material.h"
 #include "ui/orbit_camera.h"
 #include "ui/inspector_panel.h"
+#include "ui/split_overlay.h"
 #include "ui/panels.h"
 #include "window/inspector_tool.h"
 #include "window/ui_layer.h"
@@ -93,6 +94,13 @@ struct WindowState {
     bool show_matrices = false;                // M: the Matrices panel of the selected object
     int fb_w = 0, fb_h = 0;                    // the frame's size, for the panels that show its numbers
     float fb_scale = 1.0f;                     // framebuffer pixels per window unit
+    // [compare]: the split view (C toggles it). The right-hand scene is the preset's with compare.right
+    // applied, made again whenever the scene changes.
+    bool compare_on = true;
+    std::optional<Scene> right;                // null: no split to draw (none asked for, or it is invalid)
+    std::optional<Scene> right_of;             // the scene `right` was made from
+    std::string compare_error;                 // why `right` could not be made
+    bool divider_drag = false;                 // the divider follows the mouse
     struct {
         bool down = false;                     // the left button was pressed over the view, not a panel
         double x = 0, y = 0;                   // where it was pressed (window coordinates)
@@ -172,6 +180,7 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_H: s.show_ui = !s.show_ui; continue;
             case GLFW_KEY_I: s.inspector.toggleArmed(); continue;
             case GLFW_KEY_M: s.show_matrices = !s.show_matrices; continue;
+            case GLFW_KEY_C: s.compare_on = !s.compare_on; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;
             case GLFW_KEY_ESCAPE: window.requestClose(); continue;
@@ -271,6 +280,90 @@ std::vector<std::pair<std::string, std::string>> inspectorRows(const MeshInfo* m
     return rows;
 }
 
+// The split view's right-hand scene, made again when the scene changed: the scene as a preset, read back
+// with compare.right on top (every key checked as --set checks it).
+void updateCompare(WindowState& s) {
+    if (!s.compare_on || s.scene.compare.right.empty()) {
+        s.right.reset();
+        s.right_of.reset();
+        s.compare_error.clear();
+        return;
+    }
+    if (s.right_of && *s.right_of == s.scene) return;
+    s.right_of = s.scene;
+    std::vector<Override> keys;
+    for (const auto& [k, v] : s.scene.compare.right) keys.push_back(Override{k, v});
+    try {
+        s.right = loadPresetFromString(savePresetToString(s.scene), s.preset_path.empty() ? "compare" : s.preset_path, keys);
+        s.right->compare = s.scene.compare;
+        s.compare_error.clear();
+    } catch (const PresetError& e) {
+        s.right.reset();
+        s.compare_error = std::string("compare: ") + (std::string(e.what()).rfind("--set ", 0) == 0
+                                                           ? std::string(e.what()).substr(6) : e.what());
+    }
+}
+
+// The split view's layout in framebuffer pixels: where the right side starts and each side's frame.
+struct SplitLayout {
+    bool side_by_side = false;
+    int split_x = 0;             // the first column of the right side
+    FrameInput left, right;
+};
+SplitLayout splitLayout(const Scene& scene, int fb_w, int fb_h, const FrameInput& base) {
+    SplitLayout l;
+    l.side_by_side = scene.compare.mode == CompareMode::SideBySide;
+    l.left = l.right = base;
+    if (l.side_by_side) {
+        l.split_x = fb_w / 2;
+        l.left.width = l.split_x;
+        l.right.width = fb_w - l.split_x;
+        l.right.origin_x = l.split_x;
+    } else {
+        l.split_x = std::clamp(int(std::lround(scene.compare.divider * float(fb_w))), 1, std::max(1, fb_w - 1));
+    }
+    l.left.height = l.right.height = fb_h;
+    return l;
+}
+
+// The Compare panel: the keys the right-hand side changes, each removable, and one to add.
+bool drawComparePanel(WindowState& s) {
+    bool changed = false;
+    CompareSettings& c = s.scene.compare;
+    ImGui::TextWrapped("The right-hand side of the view changes these keys (C shows or hides the split).");
+    for (size_t i = 0; i < c.right.size(); ++i) {
+        ImGui::PushID(int(i));
+        if (ImGui::SmallButton("x")) {
+            c.right.erase(c.right.begin() + std::ptrdiff_t(i));
+            changed = true;
+            ImGui::PopID();
+            break;
+        }
+        ImGui::SameLine();
+        ImGui::Text("%s = %s", c.right[i].first.c_str(), c.right[i].second.c_str());
+        ImGui::PopID();
+    }
+    static char key[128] = "shading.model", value[128] = "\"gouraud\"";
+    ImGui::SetNextItemWidth(140);
+    ImGui::InputText("##key", key, sizeof key);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(100);
+    ImGui::InputText("##value", value, sizeof value);
+    ImGui::SameLine();
+    if (ImGui::Button("Add") && key[0] && value[0]) {
+        c.right.emplace_back(key, value);
+        s.compare_on = true;
+        changed = true;
+    }
+    int mode = int(c.mode);
+    if (ImGui::RadioButton("split", &mode, 0)) changed = true;
+    ImGui::SameLine();
+    if (ImGui::RadioButton("side by side", &mode, 1)) changed = true;
+    c.mode = CompareMode(mode);
+    if (!s.compare_error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", s.compare_error.c_str());
+    return changed;
+}
+
 void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     // The panels fit their contents: on llvmpipe every pixel of a panel is
     // blended on the CPU, so empty panel area is frame time (docs/performance.md).
@@ -350,6 +443,8 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
                 saveTo(s, path);
             }
         }
+        if (ImGui::CollapsingHeader("Compare", s.scene.compare.right.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
+            changed |= drawComparePanel(s);
         if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);
     }
     ImGui::End();
@@ -534,6 +629,19 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     last_cursor_y = b.y;
                 }
                 if (b.button != GLFW_MOUSE_BUTTON_LEFT) continue;
+                if (b.pressed && s.right && s.scene.compare.mode == CompareMode::Split && !io.WantCaptureMouse &&
+                    std::fabs(b.x - double(s.scene.compare.divider) * double(s.fb_w) / double(s.fb_scale)) <= 6.0) {
+                    s.divider_drag = true;  // a press on the divider drags it, it neither orbits nor picks
+                    continue;
+                }
+                if (!b.pressed && s.divider_drag) {
+                    // Released: the divider stays where the button came up (a quick drag ends within one frame).
+                    if (s.fb_w > 0)
+                        s.scene.compare.divider = std::clamp(float(b.x) * s.fb_scale / float(s.fb_w), 0.05f, 0.95f);
+                    s.divider_drag = false;
+                    s.dirty = true;
+                    continue;
+                }
                 if (b.pressed) {
                     s.click = {!io.WantCaptureMouse, b.x, b.y};
                 } else if (s.click.down) {
@@ -548,7 +656,10 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             last_cursor_y = cy;
             int fb_w = 0, fb_h = 0;
             window->framebufferSize(fb_w, fb_h);
-            if (!io.WantCaptureMouse) {
+            if (s.divider_drag && s.fb_w > 0) {
+                s.scene.compare.divider = std::clamp(float(cx) * window->framebufferScale() / float(s.fb_w), 0.05f, 0.95f);
+                s.dirty = true;
+            } else if (!io.WantCaptureMouse) {
                 const float scale = window->framebufferScale();
                 if (window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) && (dx || dy)) {
                     orbitCamera(s.scene.camera, dx, dy);
@@ -619,7 +730,29 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             if (frame == 0) UiLayer::sampleFontNearest();  // the font texture exists from here
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
+            updateCompare(s);
             if (s.show_ui) drawUi(s, opt.overrides);
+            if (s.right && fb_w > 0) {
+                // The split's divider and labels, over the view (in screenshots of the window too, as --split draws them).
+                const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, FrameInput{fb_w, fb_h});
+                std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
+                for (const auto& [k, v] : s.scene.compare.right) {
+                    auto shown = [](std::optional<std::string> t) {
+                        std::string x = t.value_or("?");
+                        if (x.size() >= 2 && (x.front() == '"' || x.front() == '\'') && x.back() == x.front()) x = x.substr(1, x.size() - 2);
+                        return x;
+                    };
+                    left_keys.emplace_back(k, shown(presetValueText(s.scene, k)));
+                    right_keys.emplace_back(k, shown(presetValueText(*s.right, k)));
+                }
+                SplitDecorations d;
+                d.width = float(fb_w) / s.fb_scale;
+                d.height = float(fb_h) / s.fb_scale;
+                d.divider = l.side_by_side ? -1.0f : float(l.split_x) / float(fb_w);
+                d.left_label = splitLabel(left_keys);
+                d.right_label = splitLabel(right_keys);
+                drawSplitDecorations(ImGui::GetForegroundDrawList(), d);
+            }
             if (loading.active) {
                 LoadingView view{fs::path(loading.file).filename().string(), toString(loading.phase), loading.fraction,
                                  loading.seconds, loading.loads};
@@ -712,10 +845,37 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 FrameInput input_frame{fb_w, fb_h, now, frame};
                 // The selection is outlined only while the UI is shown: a screenshot is the scene alone.
                 input_frame.selected_object = s.show_ui && s.outline && opt.screenshot.empty() ? s.selected : -1;
-                renderer.draw(s.scene, input_frame);
+                updateCompare(s);
+                if (!s.right) {
+                    renderer.draw(s.scene, input_frame);
+                } else {
+                    // The split view: each side drawn by its own scene, scissored (the renderer is prepared
+                    // for one scene at a time; meshes and textures the two share stay loaded).
+                    const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, input_frame);
+                    glEnable(GL_SCISSOR_TEST);
+                    renderer.prepare(s.scene, presetDir(s));
+                    glScissor(0, 0, l.split_x, fb_h);
+                    renderer.draw(s.scene, l.left);
+                    renderer.prepare(*s.right, presetDir(s));
+                    glScissor(l.split_x, 0, fb_w - l.split_x, fb_h);
+                    FrameInput right_frame = l.right;
+                    right_frame.selected_object = -1;
+                    renderer.draw(*s.right, right_frame);
+                    glDisable(GL_SCISSOR_TEST);
+                }
                 s.live.draw_calls = renderer.drawCalls();
                 if (target) target->present(0);
-                if (s.inspector.update(renderer, s.scene, input_frame)) ui_layer->invalidate();
+                if (!s.right) {
+                    if (s.inspector.update(renderer, s.scene, input_frame)) ui_layer->invalidate();
+                } else if (auto pin = s.inspector.pinned()) {
+                    // A probe on the right-hand side inspects the right-hand scene (the renderer is prepared for it).
+                    const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, input_frame);
+                    const bool right_side = pin->first >= l.split_x;
+                    if (!right_side) renderer.prepare(s.scene, presetDir(s));
+                    if (s.inspector.update(renderer, right_side ? *s.right : s.scene, right_side ? l.right : l.left))
+                        ui_layer->invalidate();
+                    if (!right_side) renderer.prepare(*s.right, presetDir(s));
+                }
                 // The 3D frame without the UI, for screenshots.
                 auto pixels = [&] {
                     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

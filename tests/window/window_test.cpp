@@ -325,5 +325,44 @@ color = [1.0, 0.9, 0.8]
     EXPECT_EQ(w.close(), 0);
 }
 
+// [compare]: the window shows the scene twice, split at the preset's divider, the right-hand side with
+// the keys changed (here the colour), labels on both; C hides the split; a drag moves the divider.
+TEST(Window, CompareSplitsTheViewAndCTogglesIt) {
+    const std::string preset = presetFile("compare.toml", R"(
+[mesh]
+source = "quad"
+[transform]
+scale = [3, 3, 1]
+[material]
+color = [0.9, 0.1, 0.1]
+specular = 0
+ambient = 1
+diffuse = 0
+[compare]
+right = { "material.color" = [0.1, 0.1, 0.9] }
+divider = 0.5
+)");
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    settle();
+    const Image split = w.photograph();
+    auto red = [](glm::vec3 c) { return c.r > 0.6f && c.b < 0.3f; };
+    auto blue = [](glm::vec3 c) { return c.b > 0.6f && c.r < 0.3f; };
+    EXPECT_TRUE(red(split.at(560, 400))) << "left of the divider: the preset";
+    EXPECT_TRUE(blue(split.at(720, 400))) << "right of it: the changed colour";
+    EXPECT_GT(split.at(640, 400).g, 0.85f) << "the divider";
+    // The divider, dragged to three quarters: the right-hand colour starts there.
+    w.drag(640, 400, 320, 0);
+    settle();
+    const Image moved = w.photograph();
+    EXPECT_TRUE(red(moved.at(900, 400)));
+    EXPECT_TRUE(blue(moved.at(1000, 400)));
+    w.key("c");
+    settle();
+    const Image single = w.photograph();
+    EXPECT_TRUE(red(single.at(1000, 400))) << "C: the split is gone";
+    EXPECT_EQ(w.close(), 0);
+}
+
 }  // namespace
 }  // namespace sp::test
