@@ -66,7 +66,13 @@ LightTerms phongTerms(vec3 p, vec3 n, float alpha_s)
         t.ambient_diffuse += material_ambient * c_l;
 #endif
 #if DEBUG_KEEPS_DIFFUSE
-        t.ambient_diffuse += material_diffuse * max(dot(n, u_l), 0.0) * c_l;
+#if TOON_LEVELS > 0 && TOON_TARGET == TOON_TARGET_DIFFUSE
+        // Cel bands: the diffuse factor quantized, floor((n . u_l)+ N) / N, before it colours.
+        float lambert = floor(max(dot(n, u_l), 0.0) * float(TOON_LEVELS)) / float(TOON_LEVELS);
+#else
+        float lambert = max(dot(n, u_l), 0.0);
+#endif
+        t.ambient_diffuse += material_diffuse * lambert * c_l;
 #endif
 #if DEBUG_KEEPS_SPECULAR
         t.specular += alpha_s * pow(max(dot(u_r, u_v), 0.0), material_shininess) * c_l;

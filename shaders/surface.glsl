@@ -10,10 +10,11 @@ uniform float camera_far;
 uniform vec3 fog_color;     // C_fog
 uniform float fog_distance; // d_fog
 
-// Toon quantization: C = floor(C N) / N, on the lit colour, before fog.
+// Toon quantization: C = floor(C N) / N, on the lit colour, before fog (toon_target = color;
+// with toon_target = diffuse lighting.glsl quantizes the diffuse factor instead).
 vec3 toon(vec3 c)
 {
-#if TOON_LEVELS > 0
+#if TOON_LEVELS > 0 && TOON_TARGET == TOON_TARGET_COLOR
     return floor(c * float(TOON_LEVELS)) / float(TOON_LEVELS);
 #else
     return c;

@@ -149,6 +149,42 @@ color = [0.2, 0.4, 1.0]
     }
 }
 
+// toon_target = diffuse: the diffuse factor is quantized, alpha_d floor((n . u_l)+ N) / N C_l C_o, so a white
+// sphere without ambient or specular shows exactly N + 1 grey levels, k / N alpha_d, and toon_target = color
+// on the same sphere (the lit colour quantized per channel) gives the same levels only by chance: here its
+// orange splits into other hues.
+TEST(Shading, ToonTargetDiffuseQuantizesTheDiffuseFactor) {
+    const std::string preset = std::string(kSpherePreset) + R"(
+[material]
+color = [1, 1, 1]
+ambient = 0
+diffuse = 0.8
+specular = 0
+[shading]
+toon_levels = 4
+toon_target = "diffuse"
+)";
+    Image img = render("toon_diffuse", preset);
+    RefCamera cam;
+    std::set<int> levels;
+    int off = 0, checked = 0;
+    for (int y = 0; y < img.height; y += 3)
+        for (int x = 0; x < img.width; x += 3) {
+            if (!hitSphere(cam, x, y, glm::vec3(0.0f), 1.0f)) continue;
+            const glm::vec3 c = img.at(x, y);
+            const int v = int(std::lround(c.r * 255.0f));
+            bool on_level = false;
+            for (int k = 0; k <= 4; ++k) on_level |= std::abs(v - int(std::lround(255.0f * 0.8f * float(k) / 4.0f))) <= 1;
+            off += !on_level;
+            if (on_level) levels.insert(v);
+            EXPECT_NEAR(c.r, c.b, 1.0f / 255.0f);  // grey: the bands do not change hue
+            ++checked;
+        }
+    EXPECT_GT(checked, 1000);
+    EXPECT_LE(off, checked / 100) << "pixels between the levels (silhouette)";
+    EXPECT_GE(levels.size(), 4u);
+}
+
 TEST(Shading, DisabledLightsDoNotContribute) {
     std::string preset = std::string(kSpherePreset) + R"(
 [[lights]]

@@ -24,6 +24,14 @@ glm::vec3 specularTerm(float alpha_s, const glm::vec3& u_r, const glm::vec3& u_v
     return alpha_s * std::pow(std::max(glm::dot(u_r, u_v), 0.0f), s) * c_l;
 }
 
+float toonDiffuseFactor(float n_dot_l, int levels) {
+    return std::floor(std::max(n_dot_l, 0.0f) * float(levels)) / float(levels);
+}
+
+glm::vec3 diffuseTermOfFactor(float alpha_d, float factor, const glm::vec3& c_l, const glm::vec3& c_o) {
+    return alpha_d * factor * c_l * c_o;
+}
+
 glm::vec3 toonQuantize(const glm::vec3& c, int levels) {
     if (levels <= 0) return c;
     return glm::floor(c * float(levels)) / float(levels);

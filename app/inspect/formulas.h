@@ -27,6 +27,11 @@ glm::vec3 diffuseTerm(float alpha_d, const glm::vec3& n, const glm::vec3& u_l, c
 // alpha_s (u_r . u_v)+^s C_l.
 glm::vec3 specularTerm(float alpha_s, const glm::vec3& u_r, const glm::vec3& u_v, float s, const glm::vec3& c_l);
 
+// Cel bands (toon_target = diffuse): the diffuse factor floor((n . u_l)+ N) / N (lighting.glsl).
+float toonDiffuseFactor(float n_dot_l, int levels);
+// alpha_d f C_l C_o for a given diffuse factor f.
+glm::vec3 diffuseTermOfFactor(float alpha_d, float factor, const glm::vec3& c_l, const glm::vec3& c_o);
+
 // Toon: floor(C N) / N per channel (surface.glsl's toon).
 glm::vec3 toonQuantize(const glm::vec3& c, int levels);
 // Linear fog: g = min(|p - p_eye| / d_fog, 1) and C' = (1 - g) C + g C_fog.

@@ -37,8 +37,9 @@ struct PointTerms {
     glm::vec3 ambient{0.0f}, diffuse{0.0f}, specular{0.0f};
 };
 
+// `cel_levels` > 0: toon_target = diffuse, the diffuse factor quantized to that many levels.
 PointTerms lightAt(const Light& light, const glm::vec3& p, const glm::vec3& n, const glm::vec3& eye,
-                   const MaterialSettings& m, float alpha_s, const glm::vec3& c_o) {
+                   const MaterialSettings& m, float alpha_s, const glm::vec3& c_o, int cel_levels) {
     PointTerms t;
     const glm::vec3 p_l = toGlm(light.position);
     t.u_l = f::unitToLight(p, p_l);
@@ -50,7 +51,8 @@ PointTerms lightAt(const Light& light, const glm::vec3& p, const glm::vec3& n, c
     t.n_dot_l = glm::dot(n, t.u_l);
     t.r_dot_v = glm::dot(t.u_r, u_v);
     t.ambient = f::ambientTerm(m.ambient, t.c_l, c_o);
-    t.diffuse = f::diffuseTerm(m.diffuse, n, t.u_l, t.c_l, c_o);
+    t.diffuse = cel_levels > 0 ? f::diffuseTermOfFactor(m.diffuse, f::toonDiffuseFactor(t.n_dot_l, cel_levels), t.c_l, c_o)
+                               : f::diffuseTerm(m.diffuse, n, t.u_l, t.c_l, c_o);
     t.specular = f::specularTerm(alpha_s, t.u_r, u_v, m.shininess, t.c_l);
     return t;
 }
@@ -60,7 +62,11 @@ std::string ambientFormula(float alpha_a, const glm::vec3& c_l, const glm::vec3&
            " = " + formatVector(v);
 }
 std::string diffuseFormula(float alpha_d, float n_dot_l, const glm::vec3& c_l, const glm::vec3& c_o,
-                           const glm::vec3& v) {
+                           const glm::vec3& v, int cel_levels) {
+    if (cel_levels > 0)
+        return "alpha_d floor((n . u_l)+ N) / N C_l C_o = " + formatNumber(alpha_d) + " x floor(" +
+               formatNumber(std::max(n_dot_l, 0.0f)) + " x " + std::to_string(cel_levels) + ") / " +
+               std::to_string(cel_levels) + " x " + formatVector(c_l) + " x " + formatVector(c_o) + " = " + formatVector(v);
     return "alpha_d (n . u_l)+ C_l C_o = " + formatNumber(alpha_d) + " x " + formatNumber(std::max(n_dot_l, 0.0f)) +
            " x " + formatVector(c_l) + " x " + formatVector(c_o) + " = " + formatVector(v);
 }
@@ -244,6 +250,8 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     const DebugView view = scene.debug.view;
     const int only_light = debugViewLight(view);
     const glm::vec3 b = r.barycentric;
+    // toon_target = diffuse: the bands are in the diffuse factor (the term views show them too).
+    const int cel = prog.toon_diffuse ? prog.toon_levels : 0;
     // The lights' terms as they enter this fragment's colour.
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -261,9 +269,9 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
             std::array<PointTerms, 3> at;
             for (int k = 0; k < 3; ++k) {
                 const glm::vec3 c_o = prog.vertex_color ? s.vertices[size_t(k)].color : toGlm(m.color);
-                at[size_t(k)] = lightAt(light, pw[size_t(k)], nw[size_t(k)], eye, m, m.specular, c_o);
+                at[size_t(k)] = lightAt(light, pw[size_t(k)], nw[size_t(k)], eye, m, m.specular, c_o, cel);
             }
-            const PointTerms here = lightAt(light, s.p, s.n, eye, m, m.specular, toGlm(m.color));
+            const PointTerms here = lightAt(light, s.p, s.n, eye, m, m.specular, toGlm(m.color), cel);
             li.u_l = here.u_l;
             li.u_r = here.u_r;
             li.distance = here.distance;
@@ -301,7 +309,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
                                         : toGlm(m.color);
                 alpha_s = m.specular;
             }
-            const PointTerms t = lightAt(light, p, n, eye, m, alpha_s, c_o);
+            const PointTerms t = lightAt(light, p, n, eye, m, alpha_s, c_o, cel);
             li.u_l = t.u_l;
             li.u_r = t.u_r;
             li.distance = t.distance;
@@ -313,7 +321,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
             li.diffuse.value = t.diffuse;
             li.specular.value = t.specular;
             li.ambient.formula = ambientFormula(m.ambient, t.c_l, c_o, t.ambient);
-            li.diffuse.formula = diffuseFormula(m.diffuse, t.n_dot_l, t.c_l, c_o, t.diffuse);
+            li.diffuse.formula = diffuseFormula(m.diffuse, t.n_dot_l, t.c_l, c_o, t.diffuse, cel);
             li.specular.formula = specularFormula(alpha_s, t.r_dot_v, m.shininess, t.c_l, t.specular);
             if (prog.model == ShadingModel::Flat) {
                 // The face's lighting, then this fragment's texel and specular map (flat.frag).
@@ -389,7 +397,11 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
                                           formatVector(before) + " + " + formatNumber(r.k) + " x " +
                                           formatVector(s.sky) + " = " + formatVector(c)};
         }
-        if (prog.toon_levels > 0) {
+        if (prog.toon_levels > 0 && prog.toon_diffuse) {
+            r.toon_levels = prog.toon_levels;
+            r.after_toon = {c, "toon_target = diffuse: the diffuse factor was quantized, floor((n . u_l)+ N) / N with N = " +
+                                   std::to_string(prog.toon_levels) + "; the colour is not"};
+        } else if (prog.toon_levels > 0) {
             r.toon_levels = prog.toon_levels;
             const glm::vec3 before = c;
             c = f::toonQuantize(c, prog.toon_levels);

@@ -25,6 +25,7 @@ struct ProbeProgram {
     ParallaxMode parallax = ParallaxMode::Off;
     int environment = 0;  // 0 none, 1 the background colour, 2 the skybox
     int toon_levels = 0;
+    bool toon_diffuse = false;  // toon_target = diffuse: the diffuse factor is quantized, not the colour
     bool fog = false;
 };
 

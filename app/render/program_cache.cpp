@@ -31,7 +31,8 @@ std::vector<std::string> ProgramVariant::defines() const {
         "#define DEBUG_LIGHT " + std::to_string(debug_light),
         "#define PROBE " + std::to_string(probe),
     };
-    for (const auto& list : {S.debug_views.defines(int(debug)), S.parallax_modes.defines(int(parallax))})
+    for (const auto& list : {S.debug_views.defines(int(debug)), S.parallax_modes.defines(int(parallax)),
+                             S.toon_targets.defines(int(toon_target))})
         d.insert(d.end(), list.begin(), list.end());
     // The wrap modes are a uniform (texture_wrap), compared with their names.
     for (const auto& [name, value] : S.wrap_modes.values)
@@ -46,7 +47,7 @@ std::string ProgramVariant::name() const {
     if (kind == ProgramKind::Custom)
         n += " " + fs::path(vertex_path).filename().string() + " + " + fs::path(fragment_path).filename().string();
     return n + " (lights " + std::to_string(num_lights) + (vertex_color ? ", vertex colour" : "") +
-           (toon_levels ? ", toon " + std::to_string(toon_levels) : "") + (fog ? ", fog" : "") +
+           (toon_levels ? ", toon " + std::to_string(toon_levels) + (toon_target == ToonTarget::Diffuse ? " diffuse" : "") : "") + (fog ? ", fog" : "") +
            (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") +
            (diffuse_map ? ", diffuse map" : "") + (specular_map ? ", specular map" : "") +
            (normal_mapping ? ", normal map" : "") +
@@ -84,6 +85,7 @@ ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const s
     for (const Light& l : scene.lights) v.num_lights += l.enabled ? 1 : 0;
     v.vertex_color = object.material.use_vertex_color;
     v.toon_levels = shading.toon_levels;
+    v.toon_target = shading.toon_target;
     v.fog = scene.fog.enabled;
     v.debug = scene.debug.view;
     // light_N names the preset's light N; the shader counts only the enabled ones.

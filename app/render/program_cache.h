@@ -31,6 +31,7 @@ struct ProgramVariant {
     int num_lights = 1;
     bool vertex_color = false;
     int toon_levels = 0;
+    ToonTarget toon_target = ToonTarget::Color;
     bool fog = false;
     DebugView debug = DebugView::Shaded;
     int debug_light = -1;     // a light_N view: light N's index among the enabled lights; -1 none

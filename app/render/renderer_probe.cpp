@@ -76,6 +76,7 @@ ProbeProgram probeProgramOf(const ProgramVariant& v, ShadingModel model) {
     p.parallax = v.parallax;
     p.environment = v.environment;
     p.toon_levels = v.toon_levels;
+    p.toon_diffuse = v.toon_target == ToonTarget::Diffuse;
     p.fog = v.fog;
     return p;
 }

@@ -22,6 +22,9 @@ using Vec4 = std::array<float, 4>;
 // that the schema can read and write any of them.
 enum class Projection : int { Perspective, Orthographic };
 enum class ShadingModel : int { Flat, Gouraud, Phong, Custom };
+// What toon shading quantizes: the lit colour per channel (the course notes' formula), or the
+// diffuse factor (n . u_l)+ before it colours anything (the usual cel bands).
+enum class ToonTarget : int { Color, Diffuse };
 // Ambient, Diffuse, Specular: one Phong term alone, summed over the lights; LightN: light N's
 // ambient + diffuse + specular (N indexes `lights` as the preset lists them).
 enum class DebugView : int {
@@ -99,6 +102,7 @@ struct ShadingSettings {
     std::string vertex;             // custom model: vertex shader, relative to the preset
     std::string fragment;           // custom model: fragment shader, relative to the preset
     int toon_levels = 0;            // 0 = off, else N >= 2: C = floor(C N) / N
+    ToonTarget toon_target = ToonTarget::Color;
     bool cull_backfaces = true;
     bool wireframe = false;
     bool operator==(const ShadingSettings&) const = default;

@@ -261,6 +261,7 @@ void declareEnums(Schema& s) {
                       {"always", int(DepthFunc::Always)},
                       {"never", int(DepthFunc::Never)}}};
     s.mesh_materials = {"", {{"file", int(MeshMaterials::File)}, {"preset", int(MeshMaterials::Preset)}}};
+    s.toon_targets = {"TOON_TARGET", {{"color", int(ToonTarget::Color)}, {"diffuse", int(ToonTarget::Diffuse)}}};
     s.compare_modes = {"", {{"split", int(CompareMode::Split)}, {"side_by_side", int(CompareMode::SideBySide)}}};
     s.mesh_normals = {"", {{"file", int(MeshNormals::File)}, {"smooth", int(MeshNormals::Smooth)}, {"flat", int(MeshNormals::Flat)}}};
 }
@@ -298,7 +299,7 @@ void declareSceneTables(Schema& s) {
 
     Builder<ShadingSettings>(s.shading, "shading", "[shading]",
                              "The default of every object; an object's `[objects.shading]` may override `model`, "
-                             "`toon_levels`, `wireframe` and `cull_backfaces`.")
+                             "`toon_levels`, `toon_target`, `wireframe` and `cull_backfaces`.")
         .choice("model", &ShadingSettings::model, s.shading_models,
                 "where lighting is evaluated: per triangle, per vertex, per fragment; \"custom\": the preset's own "
                 "shaders ([custom_shaders.md](custom_shaders.md))")
@@ -306,7 +307,12 @@ void declareSceneTables(Schema& s) {
         .text("vertex", &ShadingSettings::vertex, "custom model: vertex shader file, relative to the preset")
         .text("fragment", &ShadingSettings::fragment, "custom model: fragment shader file, relative to the preset")
         .integer("toon_levels", &ShadingSettings::toon_levels, NumberRange{0, 256},
-                 "0 = off, else N >= 2: C = floor(C N) / N on the lit colour, before fog")
+                 "0 = off, else N >= 2 levels, of what `toon_target` says")
+        .overridable()
+        .choice("toon_target", &ShadingSettings::toon_target, s.toon_targets,
+                "color: C = floor(C N) / N per channel of the lit colour, before fog (the course notes' formula; an "
+                "orange turns into bands of other hues); diffuse: the diffuse factor quantized before it colours, "
+                "alpha_d floor((n . u_l)+ N) / N C_l C_o, the usual cel bands (specular and ambient unchanged)")
         .overridable()
         .boolean("cull_backfaces", &ShadingSettings::cull_backfaces, "discard triangles wound clockwise on screen")
         .overridable()

@@ -147,7 +147,7 @@ struct Schema {
     SectionSpec object;     // [[objects]]: name, visible
     SectionSpec instances;  // [objects.instances]
     EnumSpec projections, shading_models, debug_views, mag_filters, min_filters, wrap_modes, parallax_modes,
-        depth_funcs, mesh_normals, mesh_materials, compare_modes;
+        depth_funcs, mesh_normals, mesh_materials, compare_modes, toon_targets;
     std::vector<SceneTable> scene_tables;    // camera, shading, fog, ... depth: in file order
     std::vector<ObjectTable> object_tables;  // mesh, transform, material, texture, normal_map, parallax
 };

@@ -111,6 +111,7 @@ bool drawShadingPanel(ShadingSettings& s, DebugSettings& d, DepthSettings& depth
     }
     s.model = ShadingModel(model);
     c |= ui::keyWidget(S.shading, "toon_levels", &s, "toon levels N", "Key: T");
+    if (s.toon_levels > 0) c |= ui::keyWidget(S.shading, "toon_target", &s, "toon quantizes");
     c |= ui::keyWidget(S.shading, "cull_backfaces", &s, "cull back faces");
     ImGui::SameLine();
     c |= ui::keyWidget(S.shading, "wireframe", &s, "wireframe", "Key: W");
