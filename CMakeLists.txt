@@ -102,7 +102,8 @@ add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mes
   app/headless/json_text.cpp app/headless/inspection_json.cpp)
 target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect PRIVATE sp_render sp_platform sp_io sp_ui)
 
-add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp)
+add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp
+  app/window/magnifier.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
   PkgConfig::IMGUI PkgConfig::GLFW)
 

@@ -198,6 +198,7 @@ struct DebugSettings {
     DebugView view = DebugView::Shaded;
     bool show_lights = false;  // a small marker in each light's colour at its position
     float normal_lines = 0.0f; // each vertex normal drawn as a segment this long (world units); 0 = off
+    int magnify = 0;           // the window's magnifier: an inset under the cursor, each pixel magnify x magnify; 0 = off
     bool operator==(const DebugSettings&) const = default;
 };
 

@@ -377,6 +377,14 @@ void declareSceneTables(Schema& s) {
         .number("normal_lines", &DebugSettings::normal_lines, NumberRange{0.0, 1e6},
                 "every vertex normal of every visible object as a segment from p to p + length n (world space), "
                 "coloured 0.5 n + 0.5; 0 = off", "world units")
+        .integer("magnify", &DebugSettings::magnify, NumberRange{0, 16},
+                 "the window's magnifier: a 240-pixel inset beside the cursor showing the pixels around it, each "
+                 "drawn magnify x magnify with no filtering (for aliasing, mip selection, parallax steps, texel "
+                 "filtering); 0 = off, 1 is refused; Z toggles 4. Headless renders ignore it")
+        .check([](const DebugSettings& d) -> std::optional<KeyProblem> {
+            if (d.magnify == 1) return KeyProblem{"magnify", "must be 0 (off) or at least 2, got 1"};
+            return std::nullopt;
+        })
         .notes("`mip_levels` samples, with the scene's sampler state, a texture of the\n"
                "diffuse texture's size (256^2 without one) whose every level is one colour:\n"
                "0 red, 1 yellow, 2 green, 3 cyan, 4 blue, 5 magenta, 6 white, 7 grey,\n"

@@ -35,6 +35,7 @@
 #include "ui/split_overlay.h"
 #include "ui/panels.h"
 #include "window/inspector_tool.h"
+#include "window/magnifier.h"
 #include "window/ui_layer.h"
 
 namespace sp {
@@ -181,6 +182,7 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_I: s.inspector.toggleArmed(); continue;
             case GLFW_KEY_M: s.show_matrices = !s.show_matrices; continue;
             case GLFW_KEY_C: s.compare_on = !s.compare_on; continue;
+            case GLFW_KEY_Z: s.scene.debug.magnify = s.scene.debug.magnify ? 0 : 4; break;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;
             case GLFW_KEY_ESCAPE: window.requestClose(); continue;
@@ -543,6 +545,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
         // A saved shader that loops forever must not replace the program drawing now.
         renderer.enableProgramTrials(2.0);
         std::unique_ptr<OffscreenTarget> target;
+        Magnifier magnifier;
         s.live.renderer = window->description();
         // Panels change rarely; the layer re-renders them only when they do.
         std::unique_ptr<UiLayer> ui_layer;
@@ -907,6 +910,12 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                     }
                 }
                 if (last) window->requestClose();
+                // The magnifier, after the screenshots (they are the 3D frame alone), before the panels.
+                if (s.scene.debug.magnify >= 2) {
+                    const float scale = window->framebufferScale();
+                    magnifier.draw(fb_w, fb_h, int(cx * scale), fb_h - 1 - int(cy * scale), s.scene.debug.magnify);
+                    active_until = window->time() + 1.0;  // it follows the cursor
+                }
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 glViewport(0, 0, fb_w, fb_h);
                 // A frame after a sleep says how long the sleep was, not what a frame costs.
