@@ -59,7 +59,7 @@ add_library(sp_texture STATIC app/texture/procedural_textures.cpp)
 target_link_libraries(sp_texture PUBLIC sp_core glm::glm)
 
 add_library(sp_io STATIC
-  app/io/glsl_include.cpp app/io/model_loader.cpp app/io/model_import_sandbox.cpp app/io/mesh_source.cpp
+  app/io/glsl_include.cpp app/io/lesson_list.cpp app/io/model_loader.cpp app/io/model_import_sandbox.cpp app/io/mesh_source.cpp
   app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
   app/io/file_listing.cpp app/io/image_loader.cpp app/io/obj_reader.cpp app/io/load_progress.cpp)
 target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE ${STB_LIBRARY} assimp::assimp)

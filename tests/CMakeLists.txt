@@ -15,7 +15,7 @@ add_dependencies(sp_test_support playground)
 add_executable(unit_tests
   preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp orbit_camera_test.cpp
   file_watcher_test.cpp texture_preset_test.cpp tangent_space_test.cpp procedural_textures_test.cpp
-  hardening_test.cpp scene_schema_test.cpp obj_reader_test.cpp)
+  hardening_test.cpp scene_schema_test.cpp obj_reader_test.cpp lesson_list_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${STB_INCLUDE_DIR})
 add_dependencies(unit_tests playground)

@@ -89,8 +89,10 @@ std::vector<Probe> probe(const std::string& preset, const std::vector<std::pair<
 
 std::vector<std::string> shippedPresets() {
     std::vector<std::string> names;
+    // Hidden files are other tests' temporaries (a preset copied beside the shipped ones while they run).
     for (auto& e : fs::directory_iterator(sourceDir() + "/presets"))
-        if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+        if (e.path().extension() == ".toml" && e.path().filename().string()[0] != '.')
+            names.push_back(e.path().stem().string());
     std::sort(names.begin(), names.end());
     return names;
 }
@@ -120,7 +122,12 @@ TEST_P(EveryPreset, InspectorColourEqualsTheFramebuffer) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryPreset, ::testing::ValuesIn(shippedPresets()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& info) {
+                             std::string name = info.param;  // gtest names: letters, digits and '_'
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
 
 // The numbers themselves against the course's formulas, computed here independently (reference_shading.h):
 // a sphere lit by one light, probed at its centre, where p and n are known.

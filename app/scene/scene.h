@@ -278,6 +278,7 @@ inline constexpr int kMaxObjects = 256;
 struct Scene {
     std::string title;
     std::string description;
+    std::string look_at;  // one line: where to look in the picture (the Info panel, the lessons)
     CameraSettings camera;
     ShadingSettings shading;             // the default of every object
     std::vector<Light> lights{Light{}};  // a preset that lists lights replaces this

@@ -269,7 +269,8 @@ void declareEnums(Schema& s) {
 void declareSceneTables(Schema& s) {
     Builder<Scene>(s.top, "", "Top level", "")
         .text("title", &Scene::title, "shown to the learner")
-        .text("description", &Scene::description, "shown to the learner: what the preset shows, its formula, what to look at");
+        .text("description", &Scene::description, "shown to the learner: what the preset shows, its formula, what to look at")
+        .text("look_at", &Scene::look_at, "one line shown under the description: where in the picture the effect is");
 
     Builder<CameraSettings>(s.camera, "camera", "[camera]", "")
         .choice("projection", &CameraSettings::projection, s.projections,

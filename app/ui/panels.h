@@ -63,8 +63,9 @@ bool drawSkyPanel(SkyboxSettings& skybox, EnvironmentSettings& environment, cons
 void setupRecedingPlane(Scene& scene, SceneObject& object);
 void setupMagnifiedQuad(Scene& scene, SceneObject& object);
 
-// The preset's title and description for the learner.
-void drawInfoPanel(const Scene& scene);
+// The preset's title, description and "look at" line for the learner; `lesson`: "Lesson 3 of 40:
+// Shading models" when the preset is one of the lessons (PgDn / PgUp), else "".
+void drawInfoPanel(const Scene& scene, const std::string& lesson = "");
 
 // What the Stats panel shows; filled by the front end.
 struct StatsView {

@@ -158,11 +158,18 @@ static std::string reflow(const std::string& text) {
     return out;
 }
 
-void drawInfoPanel(const Scene& scene) {
+void drawInfoPanel(const Scene& scene, const std::string& lesson) {
+    if (!lesson.empty()) ImGui::TextDisabled("%s  (PgDn next, PgUp previous)", lesson.c_str());
     ImGui::TextWrapped("%s", scene.title.empty() ? "(untitled preset)" : scene.title.c_str());
     if (!scene.description.empty()) {
         ImGui::Separator();
         ImGui::TextWrapped("%s", reflow(scene.description).c_str());
+    }
+    if (!scene.look_at.empty()) {
+        ImGui::Separator();
+        ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "Look at:");
+        ImGui::SameLine();
+        ImGui::TextWrapped("%s", scene.look_at.c_str());
     }
 }
 

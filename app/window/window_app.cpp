@@ -36,6 +36,7 @@
 #include "ui/panels.h"
 #include "window/inspector_tool.h"
 #include "window/magnifier.h"
+#include "io/lesson_list.h"
 #include "window/ui_layer.h"
 
 namespace sp {
@@ -102,6 +103,8 @@ struct WindowState {
     std::optional<Scene> right_of;             // the scene `right` was made from
     std::string compare_error;                 // why `right` could not be made
     bool divider_drag = false;                 // the divider follows the mouse
+    std::vector<Lesson> lessons;               // presets/lessons.txt: PgDn / PgUp walk it
+    int lesson_step = 0;                       // +1 / -1: go to the next / previous lesson this frame
     struct {
         bool down = false;                     // the left button was pressed over the view, not a panel
         double x = 0, y = 0;                   // where it was pressed (window coordinates)
@@ -183,6 +186,8 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_M: s.show_matrices = !s.show_matrices; continue;
             case GLFW_KEY_C: s.compare_on = !s.compare_on; continue;
             case GLFW_KEY_Z: s.scene.debug.magnify = s.scene.debug.magnify ? 0 : 4; break;
+            case GLFW_KEY_PAGE_DOWN: s.lesson_step = 1; continue;
+            case GLFW_KEY_PAGE_UP: s.lesson_step = -1; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;
             case GLFW_KEY_ESCAPE: window.requestClose(); continue;
@@ -425,7 +430,14 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, max_height));
     if (ImGui::Begin("Preset", nullptr, panel)) {
-        if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) drawInfoPanel(s.scene);
+        if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) {
+            std::string lesson;
+            for (size_t i = 0; i < s.lessons.size(); ++i)
+                if (s.lessons[i].preset == s.preset_path)
+                    lesson = "Lesson " + std::to_string(i + 1) + " of " + std::to_string(s.lessons.size()) +
+                             (s.lessons[i].chapter.empty() ? "" : ": " + s.lessons[i].chapter);
+            drawInfoPanel(s.scene, lesson);
+        }
         if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
             s.reload_all |= drawProblemsPanel(s.problems);
         if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -556,6 +568,17 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             return kExitBadInput;
         }
         s.presets.files = listFiles({dirs.presets, presetDir(s)}, {".toml"}, false);
+        {
+            const std::string list = (fs::path(dirs.presets) / "lessons.txt").string();
+            std::error_code ec;
+            if (fs::exists(list, ec)) {
+                try {
+                    s.lessons = readLessonList(list);
+                } catch (const std::exception& e) {
+                    std::cerr << "playground: " << e.what() << "\n";
+                }
+            }
+        }
         s.mesh_files = listFiles({dirs.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
         s.textures.image_files = listFiles({dirs.assets}, imageFileExtensions(), true);
         s.textures.skybox_dirs = skyboxFolders(dirs.assets);
@@ -720,6 +743,14 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 }
             }
             handleKeys(s, input.keys_pressed, io.WantCaptureKeyboard, *window, screenshot_requested);
+            if (s.lesson_step != 0) {
+                // PgDn / PgUp: the next or previous preset of presets/lessons.txt (the first from elsewhere).
+                if (auto i = nextLesson(s.lessons, s.preset_path, s.lesson_step)) {
+                    loadInto(s, s.lessons[*i].preset, opt.overrides);
+                    std::cerr << "lesson " << (*i + 1) << " of " << s.lessons.size() << ": " << s.lessons[*i].preset << "\n";
+                }
+                s.lesson_step = 0;
+            }
             // Input keeps the loop drawing for a second: ImGui's hover, tooltips and text cursor need frames.
             if (!input.keys_pressed.empty() || input.scroll != 0.0 || dx || dy || io.WantTextInput ||
                 window->mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) || window->mouseButtonDown(GLFW_MOUSE_BUTTON_RIGHT) ||

@@ -364,5 +364,20 @@ divider = 0.5
     EXPECT_EQ(w.close(), 0);
 }
 
+// PgDn / PgUp walk presets/lessons.txt: from default.toml (the first lesson) to the second and back.
+TEST(Window, PageDownAndUpWalkTheLessons) {
+    PlaygroundWindow w({"--preset", sourceDir() + "/presets/default.toml"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    settle();
+    w.key("Next");
+    settle();
+    EXPECT_NE(w.readLog().find("lesson 2 of "), std::string::npos) << w.readLog();
+    EXPECT_NE(w.readLog().find("presets/orthographic.toml"), std::string::npos) << w.readLog();
+    w.key("Prior");
+    settle();
+    EXPECT_NE(w.readLog().find("lesson 1 of "), std::string::npos) << w.readLog();
+    EXPECT_EQ(w.close(), 0);
+}
+
 }  // namespace
 }  // namespace sp::test
