@@ -126,6 +126,9 @@ struct UniformWidget {
     std::vector<float> defaults;
     bool color = false;
 };
+// F1: every shortcut of the window, in one table.
+void drawShortcutsWindow(bool* open);
+
 bool drawCustomUniformsPanel(const std::vector<UniformWidget>& widgets, std::map<std::string, UniformValue>& values);
 
 }  // namespace sp

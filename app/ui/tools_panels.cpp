@@ -156,4 +156,45 @@ bool drawCustomUniformsPanel(const std::vector<UniformWidget>& widgets, std::map
     return c;
 }
 
+void drawShortcutsWindow(bool* open) {
+    static const char* const kKeys[][2] = {
+        {"1 / 2 / 3", "flat / Gouraud / Phong shading"},
+        {"T", "toon shading on / off"},
+        {"W", "wireframe"},
+        {"F", "fog on / off"},
+        {"R", "reset the camera to the preset's"},
+        {"H", "hide / show the panels"},
+        {"I, then a click", "pin the pixel inspector on that pixel"},
+        {"M", "the Matrices panel"},
+        {"C", "the split view of the preset's [compare] on / off"},
+        {"Z", "the magnifier under the cursor"},
+        {"PgDn / PgUp", "next / previous lesson (presets/lessons.txt)"},
+        {"F5", "reload every shader, mesh and texture"},
+        {"F12", "screenshot of the 3D view"},
+        {"Ctrl+S", "save the open preset"},
+        {"Esc", "cancel a model load; else quit"},
+        {"F1", "this list"},
+        {"left drag", "orbit (on the split's divider: move it)"},
+        {"right / middle drag", "pan"},
+        {"wheel", "zoom"},
+        {"click", "select the object (or light marker) under the cursor"},
+    };
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
+                            ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Shortcuts", open, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+            for (const auto& k : kKeys) {
+                ImGui::TableNextRow();
+                ImGui::TableSetColumnIndex(0);
+                ImGui::TextUnformatted(k[0]);
+                ImGui::TableSetColumnIndex(1);
+                ImGui::TextUnformatted(k[1]);
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
 }  // namespace sp

@@ -105,6 +105,7 @@ struct WindowState {
     bool divider_drag = false;                 // the divider follows the mouse
     std::vector<Lesson> lessons;               // presets/lessons.txt: PgDn / PgUp walk it
     int lesson_step = 0;                       // +1 / -1: go to the next / previous lesson this frame
+    bool show_shortcuts = false;               // F1
     struct {
         bool down = false;                     // the left button was pressed over the view, not a panel
         double x = 0, y = 0;                   // where it was pressed (window coordinates)
@@ -187,6 +188,7 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_C: s.compare_on = !s.compare_on; continue;
             case GLFW_KEY_Z: s.scene.debug.magnify = s.scene.debug.magnify ? 0 : 4; break;
             case GLFW_KEY_PAGE_DOWN: s.lesson_step = 1; continue;
+            case GLFW_KEY_F1: s.show_shortcuts = !s.show_shortcuts; continue;
             case GLFW_KEY_PAGE_UP: s.lesson_step = -1; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;
@@ -766,6 +768,7 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
             ImGui::NewFrame();
             updateCompare(s);
             if (s.show_ui) drawUi(s, opt.overrides);
+            if (s.show_shortcuts) drawShortcutsWindow(&s.show_shortcuts);
             if (s.right && fb_w > 0) {
                 // The split's divider and labels, over the view (in screenshots of the window too, as --split draws them).
                 const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, FrameInput{fb_w, fb_h});
