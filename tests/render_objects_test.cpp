@@ -21,8 +21,11 @@ namespace fs = std::filesystem;
 
 struct RenderFixture : ::testing::Test {
     EglContext context;
+    // A folder per test: CTest runs these tests two at a time, and one shared folder was emptied by
+    // one test while the other read its files.
     std::string dir = [] {
-        std::string d = std::string(SP_TEST_OUTPUT_DIR) + "/render_objects";
+        std::string d = std::string(SP_TEST_OUTPUT_DIR) + "/render_objects/" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name();
         fs::remove_all(d);
         fs::create_directories(d);
         return d;
