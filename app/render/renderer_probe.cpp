@@ -118,7 +118,8 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
     // size, scissored to the pixel's quad, for when the fast one disagrees with the frame: moving the
     // viewport rounds the vertices' window coordinates differently in their last bits, which decides
     // a depth tie (z-fighting) the other way. The exact target is larger (up to the frame's size) and
-    // costs llvmpipe its allocation: 364 ms at the centre of a 1280x720 frame (bench/inspector_bench.sh).
+    // costs llvmpipe its allocation: 26 ms at the centre of a 1280x720 frame of the default preset, where
+    // the fast probe takes 1 ms (bench/inspector_bench.sh).
     auto run = [&](bool exact) {
         const int ox = x & ~1, oy = y & ~1;
         // The exact target reaches only as far as the pixel's quad: the viewport stays the frame's, and what
