@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
     app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
     app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing");
     app.add_flag("--hide-ui", hide_ui, "window: start with the panels hidden (H shows them)");
+    float ui_scale = 0.0f;
+    app.add_option("--ui-scale", ui_scale,
+                   "window: scale the panels and their font (2 for a projector); default: the monitor's content scale")
+        ->check(CLI::Range(0.5, 4.0));
     bool reload_timing = false;
     app.add_flag("--log-reload-timing", reload_timing,
                  "window: print when each reload was detected, built and first presented (for benchmarks)");
@@ -169,6 +173,7 @@ int main(int argc, char** argv) {
         w.log_reload_timing = reload_timing;
         w.log_frame_times = frame_times;
         w.model_limits = opt.model_limits;
+        w.ui_scale = ui_scale;
         return sp::runWindow(w, dirs);
     }
     if (opt.mesh_info && opt.all_dir.empty() && opt.out_dir.empty() && opt.save_preset.empty())

@@ -26,24 +26,27 @@ seconds() { /usr/bin/time -f "%e" -o "$OUT/t" "$@" >/dev/null 2>&1; cat "$OUT/t"
 window_ms() { "$BUILD/playground" --preset "$PRESET" --no-vsync --log-frame-times --frames "$N2" "$@" 2>/dev/null |
               awk '/frame-time-median-ms/ {print $2}'; }
 
-ui_runs=(); hidden_runs=(); headless_runs=()
+ui_runs=(); ui2_runs=(); hidden_runs=(); headless_runs=()
 for _ in $(seq "$RUNS"); do  # interleaved, so drifts of the machine hit all three alike
   ui_runs+=("$(window_ms)")
+  ui2_runs+=("$(window_ms --ui-scale 2)")  # classroom mode (issue #12): panels and font twice the size
   hidden_runs+=("$(window_ms --hide-ui)")
   a=$(seconds "$BUILD/playground" --headless --preset "$PRESET" --out "$OUT/h.png" --frames "$N1")
   b=$(seconds "$BUILD/playground" --headless --preset "$PRESET" --out "$OUT/h.png" --frames "$N2")
   headless_runs+=("$(awk -v a="$a" -v b="$b" -v n=$((N2 - N1)) 'BEGIN {print (b - a) / n * 1000}')")
 done
 ui=$(printf '%s\n' "${ui_runs[@]}" | median)
+ui2=$(printf '%s\n' "${ui2_runs[@]}" | median)
 hidden=$(printf '%s\n' "${hidden_runs[@]}" | median)
 headless=$(printf '%s\n' "${headless_runs[@]}" | median)
 
 echo "machine: $(bench_machine), Xvfb 1280x800x24"
 echo "renderer: $("$BUILD/playground" --headless --gl-info)"
 echo "window: median swap interval over $N2 frames (from frame 10); headless: (t($N2) - t($N1)) / $((N2 - N1)); $RUNS interleaved runs, medians; Mesa shader cache warm"
-awk -v ui="$ui" -v hid="$hidden" -v hl="$headless" 'BEGIN {
+awk -v ui="$ui" -v ui2="$ui2" -v hid="$hidden" -v hl="$headless" 'BEGIN {
   printf "  window, panels open : %.2f ms/frame\n", ui;
   printf "  window, --hide-ui   : %.2f ms/frame\n", hid;
   printf "  headless --frames   : %.2f ms/frame\n", hl;
   printf "  UI cost             : %.2f ms = %.1f%% of the frame with panels (goal <= 10%%)\n", ui - hid, (ui - hid) / ui * 100;
+  printf "  window, --ui-scale 2: %.2f ms/frame, UI cost %.2f ms = %.1f%% (goal <= 10%%)\n", ui2, ui2 - hid, (ui2 - hid) / ui2 * 100;
 }'

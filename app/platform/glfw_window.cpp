@@ -122,6 +122,12 @@ float GlfwWindow::framebufferScale() const {
     return ww > 0 ? float(fw) / float(ww) : 1.0f;
 }
 
+float GlfwWindow::contentScale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(window_, &x, &y);
+    return std::max(x, y);
+}
+
 double GlfwWindow::time() const { return glfwGetTime(); }
 
 }  // namespace sp

@@ -67,6 +67,8 @@ public:
     void framebufferSize(int& width, int& height) const;
     // Framebuffer pixels per screen unit (cursor positions are in screen units).
     float framebufferScale() const;
+    // The monitor's content scale (glfwGetWindowContentScale: 2 on a "200%" display), the larger axis.
+    float contentScale() const;
     double time() const;  // seconds since GLFW started; the front end passes it on as an input
 
     // An invisible 1x1 window whose context shares this one's objects (on this, the main thread);

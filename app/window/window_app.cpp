@@ -430,7 +430,9 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
 
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(340, 0), ImVec2(340, max_height));
+    // Widths fixed in pixels grow with the UI scale (--ui-scale): 13 px is ImGui's own font.
+    const float u = std::max(1.0f, ImGui::GetFontSize() / 13.0f);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(340 * u, 0), ImVec2(340 * u, max_height));
     if (ImGui::Begin("Preset", nullptr, panel)) {
         if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) {
             std::string lesson;
@@ -468,8 +470,8 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     // The pixel inspector, low on the left, while armed or pinned; its marker on the pinned pixel.
     if (s.inspector.armed() || s.inspector.pinned()) {
         // Beside the Scene controls, low: its height changes as its sections open, the bottom stays.
-        ImGui::SetNextWindowPos(ImVec2(440, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
-        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(560, max_height));
+        ImGui::SetNextWindowPos(ImVec2(440 * u, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(560 * u, max_height));
         bool open = true;
         if (ImGui::Begin("Inspector", &open, panel)) {
             const InspectorAction a =
@@ -487,7 +489,7 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
                             (float(s.fb_h - 1 - at->second) + 0.5f) / s.fb_scale);
     }
     if (s.show_matrices) {
-        ImGui::SetNextWindowPos(ImVec2(440, 10), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowPos(ImVec2(440 * u, 10), ImGuiCond_FirstUseEver);
         if (ImGui::Begin("Matrices", &s.show_matrices, panel)) {
             const size_t i = size_t(std::max(s.selected, 0));
             drawMatricesPanel(matrixChain(s.scene, i, std::max(s.fb_w, 1), std::max(s.fb_h, 1)),
@@ -538,6 +540,23 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
     ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
     ImGui::StyleColorsDark();
     UiLayer::setOpaqueStyle(ImGui::GetStyle());
+    {
+        // Classroom mode: --ui-scale S, else the monitor's content scale. Above 1 the font atlas is built
+        // at that size from DejaVu Sans (sharp, with Greek letters), not ImGui's 13-pixel bitmap font
+        // scaled up, and every size of the style grows with it.
+        const float scale = std::clamp(opt.ui_scale > 0.0f ? opt.ui_scale : window->contentScale(), 0.5f, 4.0f);
+        const char* dejavu = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+        std::error_code ec;
+        if (std::fabs(scale - 1.0f) > 0.01f && fs::is_regular_file(dejavu, ec)) {
+            static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2070, 0x209F, 0x2200, 0x22FF, 0};
+            ImGui::GetIO().Fonts->AddFontFromFileTTF(dejavu, std::round(14.0f * scale), nullptr, ranges);
+            ImGui::GetStyle().ScaleAllSizes(scale);
+            std::cerr << "ui scale " << scale << " (DejaVu Sans " << std::round(14.0f * scale) << " px)\n";
+        } else if (std::fabs(scale - 1.0f) > 0.01f) {
+            ImGui::GetIO().FontGlobalScale = scale;  // no DejaVu: ImGui's own font, scaled (blurred)
+            ImGui::GetStyle().ScaleAllSizes(scale);
+        }
+    }
     ImGui_ImplGlfw_InitForOpenGL(window->handle(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 

@@ -23,6 +23,7 @@ struct WindowAppOptions {
     bool log_reload_timing = false;  // one "reload-timing:" line per reload, for bench/reload_latency
     bool log_frame_times = false;    // on closing, the median interval between swaps (frames 10 on)
     ModelImportLimits model_limits;  // --model-memory-limit, --model-time-limit
+    float ui_scale = 0.0f;           // --ui-scale; 0: the monitor's content scale
 };
 
 // Exit codes as headless mode: 0 ok, 2 bad input or no display, 1 environment.
