@@ -115,13 +115,6 @@ void checkReport(const PrepareReport& report, const PresetLocations& where, cons
     throw BadInput(msg);
 }
 
-// A value as a label shows it: a string without its quotes.
-std::string labelValue(const std::optional<std::string>& text, const std::string& given) {
-    std::string v = text.value_or(given);
-    if (v.size() >= 2 && v.front() == '"' && v.back() == '"') v = v.substr(1, v.size() - 2);
-    return v;
-}
-
 // Renders one preset to one PNG. Throws PresetError / BadInput for bad input.
 void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
                const std::string& out_path) {
@@ -225,8 +218,8 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         // The divider and the labels: each half names its value of every key that differs.
         std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
         for (const Override& o : split_keys) {
-            left_keys.emplace_back(o.key, labelValue(presetValueText(scene, o.key), "(default)"));
-            right_keys.emplace_back(o.key, labelValue(presetValueText(right, o.key), o.value));
+            left_keys.emplace_back(o.key, presetValueLabel(scene, o.key, "(default)"));
+            right_keys.emplace_back(o.key, presetValueLabel(right, o.key, o.value));
         }
         SplitDecorations d;
         d.width = float(out_width);

@@ -831,6 +831,12 @@ std::optional<std::string> presetValueText(const Scene& scene, const std::string
     return scene.objects.empty() ? std::nullopt : inObject(scene.objects.front(), 0);
 }
 
+std::string presetValueLabel(const Scene& scene, const std::string& key, const std::string& fallback) {
+    std::string v = presetValueText(scene, key).value_or(fallback);
+    if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front()) v = v.substr(1, v.size() - 2);
+    return v;
+}
+
 bool savesAsTopLevelObject(const Scene& scene) {
     if (scene.objects.size() != 1) return false;
     const SceneObject& o = scene.objects.front();

@@ -75,6 +75,8 @@ std::string objectKeyPrefix(const Scene& scene, size_t index);
 // "[0.8, 0.5, 0.3]"); nullopt when the scene has no such key. `material.color` on a
 // scene of several objects is the first object's.
 std::optional<std::string> presetValueText(const Scene& scene, const std::string& key);
+// The same as a label shows it: a string without its quotes; `fallback` when there is no such key.
+std::string presetValueLabel(const Scene& scene, const std::string& key, const std::string& fallback);
 
 // Writes every key of the scene as a preset that loads back to the same scene.
 std::string savePresetToString(const Scene& scene);

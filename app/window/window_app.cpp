@@ -793,13 +793,8 @@ int runWindow(const WindowAppOptions& opt, const ResourceDirs& dirs) {
                 const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, FrameInput{fb_w, fb_h});
                 std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
                 for (const auto& [k, v] : s.scene.compare.right) {
-                    auto shown = [](std::optional<std::string> t) {
-                        std::string x = t.value_or("?");
-                        if (x.size() >= 2 && (x.front() == '"' || x.front() == '\'') && x.back() == x.front()) x = x.substr(1, x.size() - 2);
-                        return x;
-                    };
-                    left_keys.emplace_back(k, shown(presetValueText(s.scene, k)));
-                    right_keys.emplace_back(k, shown(presetValueText(*s.right, k)));
+                    left_keys.emplace_back(k, presetValueLabel(s.scene, k, "?"));
+                    right_keys.emplace_back(k, presetValueLabel(*s.right, k, "?"));
                 }
                 SplitDecorations d;
                 d.width = float(fb_w) / s.fb_scale;
