@@ -39,7 +39,7 @@ find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 # libstb first on every link line: assimp's libdraco bundles its own copy of stb_image and exports
 # its symbols, and the library loaded first wins. With draco ahead, every stbi_* call (libstb's own
 # included) went to draco's unpatched copy instead of Debian's (seen with LD_DEBUG=bindings;
-# tests/hardening_test.cpp checks where stbi_load_from_file comes from).
+# tests/unit/hardening_test.cpp checks where stbi_load_from_file comes from).
 link_libraries(-Wl,--push-state,--no-as-needed ${STB_LIBRARY} -Wl,--pop-state)
 
 # One library per concern; target_link_libraries states who may use whom.

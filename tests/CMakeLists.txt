@@ -2,9 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Helpers shared by the tests that run the real binary.
-add_library(sp_test_support STATIC test_support.cpp)
+add_library(sp_test_support STATIC support/test_support.cpp)
 target_link_libraries(sp_test_support PUBLIC GTest::gtest glm::glm PRIVATE ${STB_LIBRARY})
-target_include_directories(sp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR})
+target_include_directories(sp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support ${STB_INCLUDE_DIR})
 target_compile_definitions(sp_test_support PRIVATE
   PLAYGROUND_BIN="$<TARGET_FILE:playground>"
   SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -13,11 +13,11 @@ add_dependencies(sp_test_support playground)
 
 # Unit tests: no GL; the binary only as the model importer's spawned child (hardening_test.cpp).
 add_executable(unit_tests
-  preset_test.cpp transforms_test.cpp builtin_meshes_test.cpp glsl_include_test.cpp orbit_camera_test.cpp
-  file_watcher_test.cpp texture_preset_test.cpp tangent_space_test.cpp procedural_textures_test.cpp
-  hardening_test.cpp scene_schema_test.cpp obj_reader_test.cpp lesson_list_test.cpp)
+  unit/preset_test.cpp unit/transforms_test.cpp unit/builtin_meshes_test.cpp unit/glsl_include_test.cpp unit/orbit_camera_test.cpp
+  unit/file_watcher_test.cpp unit/texture_preset_test.cpp unit/tangent_space_test.cpp unit/procedural_textures_test.cpp
+  unit/hardening_test.cpp unit/scene_schema_test.cpp unit/obj_reader_test.cpp unit/lesson_list_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui GTest::gtest_main)
-target_include_directories(unit_tests PRIVATE ${STB_INCLUDE_DIR})
+target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${STB_INCLUDE_DIR})
 add_dependencies(unit_tests playground)
 target_compile_definitions(unit_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLAYGROUND_BIN="$<TARGET_FILE:playground>"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -36,9 +36,9 @@ add_test(NAME preset_reference_matches_docs
 
 # Tests of the headless program: pixels against the formulas, exit codes, messages.
 add_executable(headless_tests
-  shading_test.cpp cli_test.cpp models_test.cpp presets_test.cpp custom_shader_test.cpp texture_test.cpp
-  hostile_input_test.cpp objects_test.cpp lesson_presets_test.cpp model_materials_test.cpp mesh_info_test.cpp
-  import_breadth_test.cpp inspector_test.cpp split_test.cpp)
+  headless/shading_test.cpp headless/cli_test.cpp headless/models_test.cpp headless/presets_test.cpp headless/custom_shader_test.cpp headless/texture_test.cpp
+  headless/hostile_input_test.cpp headless/objects_test.cpp headless/lesson_presets_test.cpp headless/model_materials_test.cpp headless/mesh_info_test.cpp
+  headless/import_breadth_test.cpp headless/inspector_test.cpp headless/split_test.cpp)
 target_link_libraries(headless_tests PRIVATE sp_test_support sp_render sp_texture GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -55,7 +55,7 @@ add_test(NAME window_tests
 set_tests_properties(window_tests PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
 # The renderer against a real (EGL) context: sharing between objects, reload, picking.
-add_executable(render_tests render_objects_test.cpp)
+add_executable(render_tests headless/render_objects_test.cpp)
 target_link_libraries(render_tests PRIVATE sp_render sp_platform GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -65,7 +65,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 EN
 add_subdirectory(fuzz)
 
 # 1,000 program rebuilds against a real (EGL) context: memory and GL objects stay flat.
-add_executable(reload_soak_tests reload_soak_test.cpp)
+add_executable(reload_soak_tests headless/reload_soak_test.cpp)
 target_link_libraries(reload_soak_tests PRIVATE sp_render sp_platform GTest::gtest_main)
 target_compile_definitions(reload_soak_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

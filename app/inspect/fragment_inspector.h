@@ -2,7 +2,7 @@
 // scene evaluated again by the course's formulas (formulas.h), term by term,
 // with each formula written out with its numbers. The final colour is what
 // the shaders compute from the same inputs, so it can be checked against the
-// framebuffer (tests/inspector_test.cpp does, for every shipped preset).
+// framebuffer (tests/headless/inspector_test.cpp does, for every shipped preset).
 //
 // Where the numbers come from depends on the shading model, and the result
 // says so (`evaluated_at`): Phong lights the fragment itself; Gouraud lights
