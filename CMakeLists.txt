@@ -103,7 +103,9 @@ add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mes
 target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect PRIVATE sp_render sp_platform sp_io sp_ui)
 
 add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp
-  app/window/magnifier.cpp)
+  app/window/magnifier.cpp app/window/preset_session.cpp app/window/key_commands.cpp app/window/renderer_views.cpp
+  app/window/split_view.cpp app/window/window_panels.cpp app/window/mouse_input.cpp app/window/scene_sync.cpp
+  app/window/live_reload.cpp app/window/frame_timing.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
   PkgConfig::IMGUI PkgConfig::GLFW)
 

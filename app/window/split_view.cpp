@@ -1,0 +1,131 @@
+#include "window/split_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include "ui/split_overlay.h"
+
+namespace sp {
+
+void updateCompare(WindowState& s) {
+    if (!s.compare_on || s.scene.compare.right.empty()) {
+        s.right.reset();
+        s.right_of.reset();
+        s.compare_error.clear();
+        return;
+    }
+    if (s.right_of && *s.right_of == s.scene) return;
+    s.right_of = s.scene;
+    std::vector<Override> keys;
+    for (const auto& [k, v] : s.scene.compare.right) keys.push_back(Override{k, v});
+    try {
+        s.right = loadPresetFromString(savePresetToString(s.scene), s.preset_path.empty() ? "compare" : s.preset_path, keys);
+        s.right->compare = s.scene.compare;
+        s.compare_error.clear();
+    } catch (const PresetError& e) {
+        s.right.reset();
+        s.compare_error = std::string("compare: ") + (std::string(e.what()).rfind("--set ", 0) == 0
+                                                           ? std::string(e.what()).substr(6) : e.what());
+    }
+}
+
+SplitLayout splitLayout(const Scene& scene, int fb_w, int fb_h, const FrameInput& base) {
+    SplitLayout l;
+    l.side_by_side = scene.compare.mode == CompareMode::SideBySide;
+    l.left = l.right = base;
+    if (l.side_by_side) {
+        l.split_x = fb_w / 2;
+        l.left.width = l.split_x;
+        l.right.width = fb_w - l.split_x;
+        l.right.origin_x = base.origin_x + l.split_x;
+    } else {
+        l.split_x = std::clamp(int(std::lround(scene.compare.divider * float(fb_w))), 1, std::max(1, fb_w - 1));
+    }
+    l.left.height = l.right.height = fb_h;
+    return l;
+}
+
+bool drawComparePanel(WindowState& s) {
+    bool changed = false;
+    CompareSettings& c = s.scene.compare;
+    ImGui::TextWrapped("The right-hand side of the view changes these keys (C shows or hides the split).");
+    for (size_t i = 0; i < c.right.size(); ++i) {
+        ImGui::PushID(int(i));
+        if (ImGui::SmallButton("x")) {
+            c.right.erase(c.right.begin() + std::ptrdiff_t(i));
+            changed = true;
+            ImGui::PopID();
+            break;
+        }
+        ImGui::SameLine();
+        ImGui::Text("%s = %s", c.right[i].first.c_str(), c.right[i].second.c_str());
+        ImGui::PopID();
+    }
+    static char key[128] = "shading.model", value[128] = "\"gouraud\"";
+    ImGui::SetNextItemWidth(140);
+    ImGui::InputText("##key", key, sizeof key);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(100);
+    ImGui::InputText("##value", value, sizeof value);
+    ImGui::SameLine();
+    if (ImGui::Button("Add") && key[0] && value[0]) {
+        c.right.emplace_back(key, value);
+        s.compare_on = true;
+        changed = true;
+    }
+    int mode = int(c.mode);
+    if (ImGui::RadioButton("split", &mode, 0)) changed = true;
+    ImGui::SameLine();
+    if (ImGui::RadioButton("side by side", &mode, 1)) changed = true;
+    c.mode = CompareMode(mode);
+    if (!s.compare_error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", s.compare_error.c_str());
+    return changed;
+}
+
+void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h) {
+    if (!s.right || fb_w <= 0) return;
+    // Over the view, in screenshots of the window too, as --split draws them.
+    const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, FrameInput{fb_w, fb_h});
+    std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
+    for (const auto& [k, v] : s.scene.compare.right) {
+        left_keys.emplace_back(k, presetValueLabel(s.scene, k, "?"));
+        right_keys.emplace_back(k, presetValueLabel(*s.right, k, "?"));
+    }
+    SplitDecorations d;
+    d.width = float(fb_w) / s.fb_scale;
+    d.height = float(fb_h) / s.fb_scale;
+    d.divider = l.side_by_side ? -1.0f : float(l.split_x) / float(fb_w);
+    d.left_label = splitLabel(left_keys);
+    d.right_label = splitLabel(right_keys);
+    drawSplitDecorations(ImGui::GetForegroundDrawList(), d);
+}
+
+void drawSplitFrame(Renderer& renderer, const WindowState& s, const FrameInput& frame) {
+    const SplitLayout l = splitLayout(s.scene, frame.width, frame.height, frame);
+    glEnable(GL_SCISSOR_TEST);
+    renderer.prepare(s.scene, presetDir(s));
+    glScissor(frame.origin_x, frame.origin_y, l.split_x, frame.height);
+    renderer.draw(s.scene, l.left);
+    renderer.prepare(*s.right, presetDir(s));
+    glScissor(frame.origin_x + l.split_x, frame.origin_y, frame.width - l.split_x, frame.height);
+    FrameInput right_frame = l.right;
+    right_frame.selected_object = -1;
+    renderer.draw(*s.right, right_frame);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+bool updateSplitInspector(Renderer& renderer, WindowState& s, const FrameInput& frame) {
+    auto pin = s.inspector.pinned();
+    if (!pin) return false;
+    const SplitLayout l = splitLayout(s.scene, frame.width, frame.height, frame);
+    const bool right_side = pin->first - frame.origin_x >= l.split_x;
+    if (!right_side) renderer.prepare(s.scene, presetDir(s));
+    const bool changed = s.inspector.update(renderer, right_side ? *s.right : s.scene, right_side ? l.right : l.left);
+    if (!right_side) renderer.prepare(*s.right, presetDir(s));
+    return changed;
+}
+
+}  // namespace sp

@@ -1,0 +1,13 @@
+// The window's panels: Scene controls (left), Preset (right: info, problems, presets, compare, stats),
+// the Inspector and Matrices. They edit the scene and the window state, and mark it dirty when they do.
+#pragma once
+
+#include <vector>
+
+#include "window/window_state.h"
+
+namespace sp {
+
+void drawUi(WindowState& s, const std::vector<Override>& overrides);
+
+}  // namespace sp
