@@ -90,7 +90,8 @@ target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE
 add_library(sp_ui STATIC
   app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp
   app/ui/texture_panels.cpp app/ui/objects_panel.cpp app/ui/schema_widgets.cpp
-  app/ui/split_overlay.cpp app/ui/offscreen_imgui.cpp app/ui/inspector_panel.cpp)
+  app/ui/split_overlay.cpp app/ui/offscreen_imgui.cpp app/ui/inspector_panel.cpp app/ui/formula_text.cpp
+  app/ui/ui_fonts.cpp)
 target_link_libraries(sp_ui PUBLIC sp_scene sp_inspect glm::glm PkgConfig::IMGUI)
 
 # The pixel inspector's formulas and evaluation: no GL (the probe itself is the renderer's).
@@ -105,9 +106,10 @@ target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect PRIVATE sp_render s
 add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp
   app/window/magnifier.cpp app/window/preset_session.cpp app/window/key_commands.cpp app/window/renderer_views.cpp
   app/window/split_view.cpp app/window/window_panels.cpp app/window/mouse_input.cpp app/window/scene_sync.cpp
-  app/window/live_reload.cpp app/window/frame_timing.cpp)
+  app/window/live_reload.cpp app/window/frame_timing.cpp app/window/close_prompt.cpp
+  app/window/window_settings.cpp app/window/ui_scale.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
-  PkgConfig::IMGUI PkgConfig::GLFW)
+  PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::TOMLPP)
 
 add_executable(playground app/main.cpp)
 target_link_libraries(playground PRIVATE sp_headless sp_window sp_platform CLI11::CLI11)

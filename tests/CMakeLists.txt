@@ -15,7 +15,8 @@ add_dependencies(sp_test_support playground)
 add_executable(unit_tests
   unit/preset_test.cpp unit/transforms_test.cpp unit/builtin_meshes_test.cpp unit/glsl_include_test.cpp unit/orbit_camera_test.cpp
   unit/file_watcher_test.cpp unit/texture_preset_test.cpp unit/tangent_space_test.cpp unit/procedural_textures_test.cpp
-  unit/hardening_test.cpp unit/scene_schema_test.cpp unit/obj_reader_test.cpp unit/lesson_list_test.cpp)
+  unit/hardening_test.cpp unit/scene_schema_test.cpp unit/obj_reader_test.cpp unit/lesson_list_test.cpp
+  unit/formula_text_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${STB_INCLUDE_DIR})
 add_dependencies(unit_tests playground)
@@ -45,7 +46,7 @@ gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # The real window under a private Xvfb, driven with xdotool and photographed with import.
 add_executable(window_tests window/window_test.cpp window/live_reload_test.cpp window/texture_window_test.cpp
-  window/model_loading_test.cpp
+  window/model_loading_test.cpp window/desktop_behaviour_test.cpp
   window/window_driver.cpp)
 target_link_libraries(window_tests PRIVATE sp_test_support GTest::gtest_main)
 target_include_directories(window_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/window)

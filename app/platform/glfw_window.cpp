@@ -33,7 +33,14 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_STENCIL_BITS, 8);  // the selection outline masks with it
     glfwWindowHint(GLFW_SAMPLES, 0);
+    // A remembered position is set before the window is shown, so that it does not jump.
+    glfwWindowHint(GLFW_VISIBLE, o.place ? GLFW_FALSE : GLFW_TRUE);
     window_ = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
+    glfwWindowHint(GLFW_VISIBLE, GLFW_TRUE);
+    if (window_ && o.place) {
+        glfwSetWindowPos(window_, o.x, o.y);
+        glfwShowWindow(window_);
+    }
     if (!window_) {
         glfwTerminate();
         throw EnvironmentError("cannot create an OpenGL 3.3 core window: " + g_last_error +
@@ -107,6 +114,15 @@ std::string GlfwWindow::description() const {
 }
 
 bool GlfwWindow::shouldClose() const { return glfwWindowShouldClose(window_); }
+void GlfwWindow::cancelClose() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
+
+WindowPlacement GlfwWindow::placement() const {
+    WindowPlacement p;
+    glfwGetWindowPos(window_, &p.x, &p.y);
+    glfwGetWindowSize(window_, &p.width, &p.height);
+    return p;
+}
+
 void GlfwWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
 void GlfwWindow::waitEvents(double timeout_s) { glfwWaitEventsTimeout(timeout_s); }

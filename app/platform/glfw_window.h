@@ -17,6 +17,13 @@ struct WindowOptions {
     int height = 720;
     std::string title = "Shader Playground";
     bool vsync = true;
+    bool place = false;   // put the window at (x, y) on the screen (a remembered position)
+    int x = 0, y = 0;
+};
+
+// Where the window is on the screen and its size, in screen units.
+struct WindowPlacement {
+    int x = 0, y = 0, width = 0, height = 0;
 };
 
 // Raised when there is no display to open a window on.
@@ -57,6 +64,9 @@ public:
     GLFWwindow* handle() const { return window_; }
     bool shouldClose() const;
     void requestClose();
+    // Withdraws a close the window's close button asked for (the unsaved-changes prompt asks first).
+    void cancelClose();
+    WindowPlacement placement() const;
     void pollEvents();
     // Sleeps until an event arrives (input, resize, expose, glfwPostEmptyEvent) or `timeout_s` passes.
     void waitEvents(double timeout_s);

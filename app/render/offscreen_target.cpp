@@ -70,10 +70,10 @@ void OffscreenTarget::present(unsigned fbo) const {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
 }
 
-std::vector<uint8_t> readBoundRgb(int width, int height) {
+std::vector<uint8_t> readBoundRgb(int width, int height, int x, int y) {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     std::vector<uint8_t> rgb(size_t(width) * size_t(height) * 3);
-    glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+    glReadPixels(x, y, width, height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
     // GL's first row is the bottom one; images start at the top.
     const size_t row = size_t(width) * 3;
     std::vector<uint8_t> tmp(row);

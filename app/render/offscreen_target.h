@@ -12,7 +12,7 @@ namespace sp {
 
 // The pixels of the bound read framebuffer's colour buffer (0,0)-(width,height)
 // as RGB8, top row first.
-std::vector<uint8_t> readBoundRgb(int width, int height);
+std::vector<uint8_t> readBoundRgb(int width, int height, int x = 0, int y = 0);
 
 class OffscreenTarget {
 public:

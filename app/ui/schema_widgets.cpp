@@ -1,5 +1,7 @@
 #include "ui/schema_widgets.h"
 
+#include "ui/formula_text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -122,7 +124,7 @@ bool keyWidget(const schema::SectionSpec& spec, std::string_view key, void* sect
     if (ImGui::IsItemHovered()) {
         std::string tip = (spec.name.empty() ? "" : spec.name + ".") + k->name + ": " + keyTooltip(*k);
         if (extra) tip += std::string("\n") + extra;
-        ImGui::SetTooltip("%s", tip.c_str());
+        formulaTooltip(tip);
     }
     if (changed) {
         k->setGiven(section);

@@ -4,12 +4,14 @@
 #include <imgui.h>
 
 #include "scene/scene.h"
+#include "ui/formula_text.h"
 
 namespace sp::ui {
 
 // Shows `text` when the last item is hovered: each parameter says where it enters the formula.
+// The formula is drawn with Greek letters, subscripts and superscripts (ui/formula_text.h).
 inline void tip(const char* text) {
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+    formulaTooltip(text);
 }
 
 inline bool colour(const char* label, Vec3& c, const char* tooltip) {

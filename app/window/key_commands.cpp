@@ -7,8 +7,7 @@
 
 namespace sp {
 
-void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wants_keyboard, GlfwWindow& window,
-                bool& screenshot_requested) {
+void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wants_keyboard, bool& screenshot_requested) {
     if (imgui_wants_keyboard) return;
     for (auto [key, mods] : keys) {
         ShadingSettings& sh = s.scene.shading;
@@ -37,7 +36,8 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_PAGE_UP: s.lesson_step = -1; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;
-            case GLFW_KEY_ESCAPE: window.requestClose(); continue;
+            case GLFW_KEY_ESCAPE: s.close_requested = true; continue;  // the window asks first when changes are unsaved
+            case GLFW_KEY_D: s.docked = !s.docked; continue;
             default: continue;
         }
         s.dirty = true;

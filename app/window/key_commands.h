@@ -9,7 +9,6 @@
 namespace sp {
 
 // Applies the keys pressed this frame, unless a text field has the keyboard.
-void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wants_keyboard, GlfwWindow& window,
-                bool& screenshot_requested);
+void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wants_keyboard, bool& screenshot_requested);
 
 }  // namespace sp

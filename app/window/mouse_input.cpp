@@ -23,13 +23,13 @@ MouseFrame MouseInput::update(WindowState& s, const InputEvents& input, bool ove
         }
         if (b.button != GLFW_MOUSE_BUTTON_LEFT) continue;
         if (b.pressed && s.right && s.scene.compare.mode == CompareMode::Split && !over_ui &&
-            std::fabs(b.x - double(s.scene.compare.divider) * double(s.fb_w) / double(s.fb_scale)) <= 6.0) {
+            std::fabs(b.x - (double(s.view_x) + double(s.scene.compare.divider) * double(s.view_w)) / double(s.fb_scale)) <= 6.0) {
             s.divider_drag = true;  // a press on the divider drags it, it neither orbits nor picks
             continue;
         }
         if (!b.pressed && s.divider_drag) {
             // Released: the divider stays where the button came up (a quick drag ends within one frame).
-            if (s.fb_w > 0) s.scene.compare.divider = std::clamp(float(b.x) * s.fb_scale / float(s.fb_w), 0.05f, 0.95f);
+            if (s.view_w > 0) s.scene.compare.divider = std::clamp((float(b.x) * s.fb_scale - float(s.view_x)) / float(s.view_w), 0.05f, 0.95f);
             s.divider_drag = false;
             s.dirty = true;
             continue;
@@ -49,8 +49,8 @@ MouseFrame MouseInput::update(WindowState& s, const InputEvents& input, bool ove
     int fb_w = 0, fb_h = 0;
     window_.framebufferSize(fb_w, fb_h);
     const float scale = window_.framebufferScale();
-    if (s.divider_drag && s.fb_w > 0) {
-        s.scene.compare.divider = std::clamp(float(m.x) * scale / float(s.fb_w), 0.05f, 0.95f);
+    if (s.divider_drag && s.view_w > 0) {
+        s.scene.compare.divider = std::clamp((float(m.x) * scale - float(s.view_x)) / float(s.view_w), 0.05f, 0.95f);
         s.dirty = true;
     } else if (!over_ui) {
         if (window_.mouseButtonDown(GLFW_MOUSE_BUTTON_LEFT) && (m.dx || m.dy)) {
@@ -74,14 +74,17 @@ MouseFrame MouseInput::update(WindowState& s, const InputEvents& input, bool ove
 
 bool handleViewClick(WindowState& s, Renderer& renderer, const FrameInput& frame) {
     // Framebuffer pixels, counted from the bottom; where the button was pressed.
-    const int px = int(s.click.x * s.fb_scale), py = frame.height - 1 - int(s.click.y * s.fb_scale);
+    const int px = int(s.click.x * s.fb_scale), py = frame.height - 1 - int(s.click.y * s.fb_scale);  // the framebuffer's
     if (s.inspector.armed()) {
         // An armed inspector takes the click: the probe is pinned there instead of a selection.
         s.inspector.pin(px, py);
         return true;
     }
     if (s.dirty) renderer.prepare(s.scene, presetDir(s));
-    PickResult hit = renderer.pick(s.scene, frame, px, py);
+    if (px < frame.origin_x) return false;  // on the docked column
+    FrameInput local = frame;
+    local.origin_x = 0;
+    PickResult hit = renderer.pick(s.scene, local, px - frame.origin_x, py);
     if (hit.light >= 0) {
         s.selected_light = hit.light;
     } else if (hit.object >= 0) {

@@ -88,16 +88,17 @@ bool drawComparePanel(WindowState& s) {
 void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h) {
     if (!s.right || fb_w <= 0) return;
     // Over the view, in screenshots of the window too, as --split draws them.
-    const SplitLayout l = splitLayout(s.scene, fb_w, fb_h, FrameInput{fb_w, fb_h});
+    const SplitLayout l = splitLayout(s.scene, s.view_w, fb_h, FrameInput{s.view_w, fb_h});
     std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
     for (const auto& [k, v] : s.scene.compare.right) {
         left_keys.emplace_back(k, presetValueLabel(s.scene, k, "?"));
         right_keys.emplace_back(k, presetValueLabel(*s.right, k, "?"));
     }
     SplitDecorations d;
-    d.width = float(fb_w) / s.fb_scale;
+    d.x = float(s.view_x) / s.fb_scale;
+    d.width = float(s.view_w) / s.fb_scale;
     d.height = float(fb_h) / s.fb_scale;
-    d.divider = l.side_by_side ? -1.0f : float(l.split_x) / float(fb_w);
+    d.divider = l.side_by_side ? -1.0f : float(l.split_x) / float(s.view_w);
     d.left_label = splitLabel(left_keys);
     d.right_label = splitLabel(right_keys);
     drawSplitDecorations(ImGui::GetForegroundDrawList(), d);

@@ -154,6 +154,9 @@ void UiLayer::setOpaqueStyle(ImGuiStyle& style) {
     for (ImGuiCol c : {ImGuiCol_WindowBg, ImGuiCol_ChildBg, ImGuiCol_PopupBg, ImGuiCol_TitleBg, ImGuiCol_TitleBgActive,
                        ImGuiCol_TitleBgCollapsed, ImGuiCol_MenuBarBg})
         style.Colors[c].w = 1.0f;
+    // A modal (the unsaved-changes prompt) does not dim the view: the layer would copy the dimmed
+    // screen as one opaque panel, and the scene is what the question is about.
+    style.Colors[ImGuiCol_ModalWindowDimBg].w = 0.0f;
     style.WindowRounding = 0.0f;
     style.PopupRounding = 0.0f;
     style.ChildRounding = 0.0f;

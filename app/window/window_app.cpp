@@ -35,6 +35,9 @@
 #include "window/scene_sync.h"
 #include "window/split_view.h"
 #include "window/ui_layer.h"
+#include "window/ui_scale.h"
+#include "window/close_prompt.h"
+#include "window/window_settings.h"
 #include "window/window_panels.h"
 
 namespace sp {
@@ -43,41 +46,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Dear ImGui keeps its layout in an ini file: in the user's config folder,
-// never in the project tree.
-std::string imguiIniPath() {
-    fs::path dir;
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) dir = xdg;
-    else if (const char* home = std::getenv("HOME"); home && *home) dir = fs::path(home) / ".config";
-    else return {};
-    dir /= "shader-playground";
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    return ec ? std::string() : (dir / "imgui.ini").string();
-}
-
 std::string timestampedName() {
     std::time_t now = std::time(nullptr);
     char buf[64];
     std::strftime(buf, sizeof buf, "playground-%Y%m%d-%H%M%S.png", std::localtime(&now));
     return buf;
-}
-
-// Classroom mode: --ui-scale S, else the monitor's content scale. Above 1 the font atlas is built at that
-// size from DejaVu Sans (sharp, with Greek letters), not ImGui's 13-pixel bitmap font scaled up, and every
-// size of the style grows with it.
-void applyUiScale(float scale) {
-    const char* dejavu = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-    std::error_code ec;
-    if (std::fabs(scale - 1.0f) > 0.01f && fs::is_regular_file(dejavu, ec)) {
-        static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2070, 0x209F, 0x2200, 0x22FF, 0};
-        ImGui::GetIO().Fonts->AddFontFromFileTTF(dejavu, std::round(14.0f * scale), nullptr, ranges);
-        ImGui::GetStyle().ScaleAllSizes(scale);
-        std::cerr << "ui scale " << scale << " (DejaVu Sans " << std::round(14.0f * scale) << " px)\n";
-    } else if (std::fabs(scale - 1.0f) > 0.01f) {
-        ImGui::GetIO().FontGlobalScale = scale;  // no DejaVu: ImGui's own font, scaled (blurred)
-        ImGui::GetStyle().ScaleAllSizes(scale);
-    }
 }
 
 class WindowApp {
@@ -96,13 +69,24 @@ private:
     void handleInput(const InputEvents& input, const LoadingStatus& loading, bool& cancel_load);
     void drawPanels(const LoadingStatus& loading, bool& cancel_load);
     void drawScene(uint64_t index);
-    void captureScreenshots(int fb_w, int fb_h);
+    void captureScreenshots(int fb_h);
+    void handleClose();
+    void remember();
 
     const WindowAppOptions& opt_;
     const ResourceDirs& dirs_;
     WindowState s_;
     std::string first_;           // the preset the window opened with
-    std::string ini_;
+    std::string ini_;              // Dear ImGui's layout, in the config folder
+    std::string settings_path_;    // window.toml beside it (window_settings.h)
+    RememberedWindow remembered_;
+    bool scale_from_ui_ = false;   // the View section chose the UI scale: remember it
+    UiScale ui_scale_;
+    ClosePrompt prompt_;
+    std::vector<KeyPress> prompt_keys_;  // this frame's keys, while the prompt is open
+    bool program_close_ = false;   // --frames ended the run: nothing to ask
+    bool close_confirmed_ = false; // nothing unsaved, or the prompt's Save or Discard
+    bool default_docked_ = false;  // what D toggles from when nothing is remembered
     std::unique_ptr<GlfwWindow> window_;
     std::unique_ptr<SharedUploadContext> upload_context_;  // outlives the renderer's loading threads
     std::unique_ptr<Renderer> renderer_;
@@ -132,7 +116,21 @@ private:
 
 int WindowApp::init() {
     s_.show_ui = !opt_.hide_ui;
-    first_ = opt_.preset.empty() ? (fs::path(dirs_.presets) / "default.toml").string() : opt_.preset;
+    const std::string config = configFolder();
+    if (!config.empty()) {
+        ini_ = (fs::path(config) / "imgui.ini").string();
+        settings_path_ = (fs::path(config) / "window.toml").string();
+        std::string error;
+        remembered_ = readRememberedWindow(settings_path_, &error);
+        if (!error.empty()) std::cerr << "playground: " << error << "; the window starts with its defaults\n";
+    }
+    first_ = opt_.preset;
+    std::error_code exists_ec;
+    if (first_.empty() && !remembered_.last_preset.empty() && fs::is_regular_file(remembered_.last_preset, exists_ec)) {
+        first_ = remembered_.last_preset;
+        std::cerr << "playground: opening the last preset, " << first_ << " (" << settings_path_ << ")\n";
+    }
+    if (first_.empty()) first_ = (fs::path(dirs_.presets) / "default.toml").string();
     if (!loadInto(s_, first_, opt_.overrides)) {
         std::cerr << s_.presets.message << "\n";
         return kExitBadInput;
@@ -149,7 +147,13 @@ int WindowApp::init() {
         }
     }
     try {
-        window_ = std::make_unique<GlfwWindow>(WindowOptions{1280, 720, "Shader Playground", opt_.vsync});
+        WindowOptions wo{remembered_.width, remembered_.height, "Shader Playground", opt_.vsync};
+        if (remembered_.x && remembered_.y) {
+            wo.place = true;
+            wo.x = *remembered_.x;
+            wo.y = *remembered_.y;
+        }
+        window_ = std::make_unique<GlfwWindow>(wo);
     } catch (const NoDisplayError& e) {
         std::cerr << "playground: " << e.what() << "; to render without a window use --headless --preset FILE "
                   << "--out IMAGE.png\n";
@@ -162,13 +166,21 @@ int WindowApp::init() {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     imgui_ = true;
-    ini_ = imguiIniPath();
     ImGui::GetIO().IniFilename = ini_.empty() ? nullptr : ini_.c_str();
     ImGui::StyleColorsDark();
     UiLayer::setOpaqueStyle(ImGui::GetStyle());
-    applyUiScale(std::clamp(opt_.ui_scale > 0.0f ? opt_.ui_scale : window_->contentScale(), 0.5f, 4.0f));
+    ui_scale_.init();
+    // --ui-scale for this run, else the scale chosen in the View section last time, else the monitor's.
+    const float scale = opt_.ui_scale > 0.0f ? opt_.ui_scale
+                        : remembered_.ui_scale > 0.0f ? remembered_.ui_scale : window_->contentScale();
+    ui_scale_.apply(scale);
+    s_.ui_scale = ui_scale_.scale();
+    // Classroom mode docks the panels beside the view; D toggles, and the choice is remembered.
+    default_docked_ = ui_scale_.scale() >= 1.5f;
+    s_.docked = remembered_.docked.value_or(default_docked_);
     ImGui_ImplGlfw_InitForOpenGL(window_->handle(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    ui_scale_.backendReady();
 
     // Model files are uploaded on their loading thread, through a context sharing the window's
     // (made before the renderer, so that it outlives the renderer's threads).
@@ -227,7 +239,9 @@ void WindowApp::handleInput(const InputEvents& input, const LoadingStatus& loadi
     mouse_frame_ = mouse_->update(s_, input, io.WantCaptureMouse);
     const int fb_w = s_.fb_w, fb_h = s_.fb_h;
     if (mouse_frame_.clicked && fb_w > 0 && fb_h > 0) {
-        if (handleViewClick(s_, *renderer_, FrameInput{fb_w, fb_h, window_->time(), 0})) ui_layer_->invalidate();
+        FrameInput view{s_.view_w, fb_h, window_->time(), 0};
+        view.origin_x = s_.view_x;
+        if (handleViewClick(s_, *renderer_, view)) ui_layer_->invalidate();
         active_until_ = window_->time() + 1.0;
     }
     // Esc while a model loads abandons the load (and closes the window otherwise).
@@ -242,7 +256,7 @@ void WindowApp::handleInput(const InputEvents& input, const LoadingStatus& loadi
             }
         }
     }
-    handleKeys(s_, keys, io.WantCaptureKeyboard, *window_, screenshot_requested_);
+    handleKeys(s_, keys, io.WantCaptureKeyboard, screenshot_requested_);
     if (s_.lesson_step != 0) {
         // PgDn / PgUp: the next or previous preset of presets/lessons.txt (the first from elsewhere).
         if (auto i = nextLesson(s_.lessons, s_.preset_path, s_.lesson_step)) {
@@ -262,9 +276,31 @@ void WindowApp::handleInput(const InputEvents& input, const LoadingStatus& loadi
 
 void WindowApp::drawPanels(const LoadingStatus& loading, bool& cancel_load) {
     updateCompare(s_);
+    // The 3D view: the whole frame, unless the docked column takes the left of it.
+    s_.view_x = 0;
+    s_.view_w = s_.fb_w;
     if (s_.show_ui) drawUi(s_, opt_.overrides);
     if (s_.show_shortcuts) drawShortcutsWindow(&s_.show_shortcuts);
     drawSplitOverlay(s_, s_.fb_w, s_.fb_h);
+    switch (prompt_.draw(prompt_keys_)) {
+        case ClosePrompt::Answer::Save:
+            saveTo(s_, s_.preset_path);
+            if (s_.presets.message_is_error) {
+                std::cerr << s_.presets.message << "\n";
+                prompt_.ask(s_);  // not saved: ask again (the Presets panel says why)
+            } else {
+                close_confirmed_ = true;
+                window_->requestClose();
+            }
+            break;
+        case ClosePrompt::Answer::Discard:
+            close_confirmed_ = true;
+            window_->requestClose();
+            break;
+        case ClosePrompt::Answer::Cancel:
+        case ClosePrompt::Answer::None: break;
+    }
+    if (prompt_.open()) ui_layer_->invalidate();
     if (loading.active) {
         LoadingView view{fs::path(loading.file).filename().string(), toString(loading.phase), loading.fraction,
                          loading.seconds, loading.loads};
@@ -273,12 +309,12 @@ void WindowApp::drawPanels(const LoadingStatus& loading, bool& cancel_load) {
     }
 }
 
-void WindowApp::captureScreenshots(int fb_w, int fb_h) {
+void WindowApp::captureScreenshots(int fb_h) {
     // The 3D frame without the UI.
     auto pixels = [&] {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         glReadBuffer(GL_BACK);
-        return readBoundRgb(fb_w, fb_h);
+        return readBoundRgb(s_.view_w, fb_h, s_.view_x, 0);
     };
     // --frames counts the frames of the scene as loaded, not those drawn while a model loads.
     if (!renderer_->loading().active) ++settled_frames_;
@@ -286,7 +322,7 @@ void WindowApp::captureScreenshots(int fb_w, int fb_h) {
     if (screenshot_requested_) {
         std::string name = timestampedName();
         try {
-            writePng(name, fb_w, fb_h, pixels());
+            writePng(name, s_.view_w, fb_h, pixels());
             s_.presets.message = "screenshot " + name;
             s_.presets.message_is_error = false;
         } catch (const std::exception& e) {
@@ -297,13 +333,56 @@ void WindowApp::captureScreenshots(int fb_w, int fb_h) {
     }
     if (!opt_.screenshot.empty() && (last || window_->shouldClose())) {
         try {
-            writePng(opt_.screenshot, fb_w, fb_h, pixels());
+            writePng(opt_.screenshot, s_.view_w, fb_h, pixels());
         } catch (const std::exception& e) {
             std::cerr << "playground: " << e.what() << "\n";
             exit_code_ = kExitBadInput;
         }
     }
-    if (last) window_->requestClose();
+    if (last) {
+        program_close_ = true;
+        window_->requestClose();
+    }
+}
+
+// Esc or the close button: closes at once when nothing is unsaved, else asks (close_prompt.h).
+void WindowApp::handleClose() {
+    const bool asked = s_.close_requested || (window_->shouldClose() && !program_close_ && !close_confirmed_);
+    s_.close_requested = false;
+    if (!asked) return;
+    if (prompt_.open()) {
+        window_->cancelClose();  // already asking
+        return;
+    }
+    if (hasUnsavedChanges(s_)) {
+        window_->cancelClose();
+        prompt_.ask(s_);
+        std::cerr << "unsaved changes to " << s_.preset_path << " (" << unsavedKeys(s_)
+                  << "): save (S), discard (D) or cancel (Esc)?" << std::endl;
+        active_until_ = window_->time() + 1.0;
+    } else {
+        close_confirmed_ = true;
+        window_->requestClose();
+    }
+}
+
+// On closing: the window's size and place, the UI scale chosen in the View section, docking, the preset.
+void WindowApp::remember() {
+    if (settings_path_.empty() || !window_) return;
+    RememberedWindow w = remembered_;
+    const WindowPlacement p = window_->placement();
+    w.x = p.x;
+    w.y = p.y;
+    w.width = std::clamp(p.width, 200, 16384);
+    w.height = std::clamp(p.height, 150, 16384);
+    if (scale_from_ui_) w.ui_scale = ui_scale_.scale();
+    if (remembered_.docked || s_.docked != default_docked_) w.docked = s_.docked;
+    w.last_preset = s_.preset_path;
+    try {
+        writeRememberedWindow(settings_path_, w);
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+    }
 }
 
 // The 3D frame. Without MSAA the renderer draws straight into the window: a blit from an offscreen target
@@ -311,7 +390,7 @@ void WindowApp::captureScreenshots(int fb_w, int fb_h) {
 // multisampled OffscreenTarget as headless mode and resolves.
 void WindowApp::drawScene(uint64_t index) {
     const int fb_w = s_.fb_w, fb_h = s_.fb_h;
-    if (fb_w <= 0 || fb_h <= 0) return;
+    if (fb_w <= 0 || fb_h <= 0 || s_.view_w <= 0) return;
     const bool msaa = s_.scene.output.msaa >= 2;
     if (!msaa) target_.reset();
     else if (!target_ || target_->width() != fb_w || target_->height() != fb_h)
@@ -319,7 +398,9 @@ void WindowApp::drawScene(uint64_t index) {
     const double now = window_->time();
     if (target_) target_->bind();
     else glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    FrameInput frame{fb_w, fb_h, now, index};
+    // The view's frame: the docked column is not drawn under (its pixels are the panels').
+    FrameInput frame{s_.view_w, fb_h, now, index};
+    frame.origin_x = s_.view_x;
     // The selection is outlined only while the UI is shown: a screenshot is the scene alone.
     frame.selected_object = s_.show_ui && s_.outline && opt_.screenshot.empty() ? s_.selected : -1;
     updateCompare(s_);
@@ -329,7 +410,7 @@ void WindowApp::drawScene(uint64_t index) {
     if (target_) target_->present(0);
     const bool probed = s_.right ? updateSplitInspector(*renderer_, s_, frame) : s_.inspector.update(*renderer_, s_.scene, frame);
     if (probed) ui_layer_->invalidate();
-    captureScreenshots(fb_w, fb_h);
+    captureScreenshots(fb_h);
     // The magnifier, after the screenshots (they are the 3D frame alone), before the panels.
     if (s_.scene.debug.magnify >= 2) {
         magnifier_.draw(fb_w, fb_h, int(mouse_frame_.x * s_.fb_scale), fb_h - 1 - int(mouse_frame_.y * s_.fb_scale),
@@ -360,8 +441,18 @@ void WindowApp::frame(uint64_t index) {
     InputEvents input = window_->takeInput();
     // Live reload, first thing after waking: what changed on disk since the last frame, settled.
     reload_->take(s_, *renderer_, opt_.overrides);
+    // While the unsaved-changes prompt is open, the keys are its answers.
+    prompt_keys_.clear();
+    if (prompt_.open()) std::swap(prompt_keys_, input.keys_pressed);
     bool cancel_load = false;
     handleInput(input, loading, cancel_load);
+    handleClose();
+    // The View section's UI scale, between frames: the font atlas is built again at that size.
+    if (std::fabs(s_.ui_scale - ui_scale_.scale()) > 0.01f && ui_scale_.apply(s_.ui_scale)) {
+        scale_from_ui_ = true;
+        ui_layer_->invalidate();
+    }
+    s_.ui_scale = ui_scale_.scale();
 
     if (refreshMipChain(s_, *renderer_)) ui_layer_->invalidate();
     ImGui_ImplOpenGL3_NewFrame();
@@ -404,6 +495,7 @@ void WindowApp::frame(uint64_t index) {
 
 void WindowApp::shutdown() {
     if (timing_) timing_->report();
+    remember();
     // GL objects go while the context is current; the upload context after the renderer's threads.
     target_.reset();
     ui_layer_.reset();

@@ -11,6 +11,7 @@
 #include "scene/file_material.h"
 #include "ui/inspector_panel.h"
 #include "ui/panels.h"
+#include "ui/widgets.h"
 #include "window/preset_session.h"
 #include "window/split_view.h"
 
@@ -18,130 +19,211 @@ namespace sp {
 
 namespace fs = std::filesystem;
 
-void drawUi(WindowState& s, const std::vector<Override>& overrides) {
-    // The panels fit their contents: on llvmpipe every pixel of a panel is
-    // blended on the CPU, so empty panel area is frame time (docs/performance.md).
-    const ImGuiWindowFlags panel = ImGuiWindowFlags_AlwaysAutoResize;
-    const float max_height = std::max(100.0f, ImGui::GetMainViewport()->WorkSize.y - 20.0f);
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, max_height));
-    bool changed = false;
-    if (ImGui::Begin("Scene controls", nullptr, panel)) {
-        if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) {
-            const int before = s.selected;
-            changed |= drawObjectsPanel(s.scene.objects, s.selected, s.mesh_files);
-            if (s.selected != before) s.outline = true, changed = true;
-        }
-        SceneObject* obj = selectedObject(s);
-        // What the panels below change of a model's materials is the preset's from then on (file_material.h).
-        if (obj) s.object_before_edit = *obj;
-        const std::string which = obj ? " (" + objectLabel(*obj, size_t(s.selected)) + ")###" : "###";
-        if (obj && ImGui::CollapsingHeader(("Mesh and transform" + which + "mesh").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawScenePanel(obj->mesh, obj->transform, s.mesh_files);
-        if (obj && ImGui::CollapsingHeader(("Object" + which + "object").c_str()))
-            changed |= drawObjectPanel(s.scene, *obj, size_t(s.selected));
-        if (ImGui::CollapsingHeader("Camera")) {
-            float distance = 0.0f;
-            if (obj) distance = glm::distance(toGlm(obj->transform.translate), toGlm(s.scene.camera.position));
-            changed |= drawCameraPanel(s.scene.camera, distance);
-        }
-        if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawShadingPanel(s.scene.shading, s.scene.debug, s.scene.depth);
-        if (s.scene.shading.model == ShadingModel::Custom &&
-            ImGui::CollapsingHeader("Custom uniforms", ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawCustomUniformsPanel(s.uniform_widgets, s.scene.uniforms);
-        if (obj && ImGui::CollapsingHeader(("Lighting: material" + which + "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
-            // A model drawn with its own materials: what is edited here overrides them all.
-            for (const auto& [label, value] : s.stats.mesh_rows)
-                if (label == "materials" && obj->mesh.materials == MeshMaterials::File)
-                    ImGui::TextWrapped("The file's materials (%s) draw this model; a key edited here wins over "
-                                       "theirs for every part.", value.c_str());
-            changed |= drawMaterialPanel(obj->material);
-        }
-        if (s.selected_light >= 0) ImGui::SetNextItemOpen(true);
-        if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights, s.selected_light);
-        if (ImGui::CollapsingHeader("Fog")) changed |= drawFogPanel(s.scene.fog);
-        if (obj && ImGui::CollapsingHeader(("Textures" + which + "textures").c_str()))
-            changed |= drawTexturesPanel(s.scene, *obj, s.textures);
-        if (obj && ImGui::CollapsingHeader(("Parallax" + which + "parallax").c_str()))
-            changed |= drawParallaxPanel(obj->parallax);
-        if (ImGui::CollapsingHeader("Sky and environment"))
-            changed |= drawSkyPanel(s.scene.skybox, s.scene.environment, s.textures);
-        if (ImGui::CollapsingHeader("Background")) changed |= drawBackgroundPanel(s.scene.background, s.scene.output);
-        if (obj && changed) markEditedPresetKeys(s.object_before_edit, *obj);
-    }
-    ImGui::End();
-    if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;
+namespace {
 
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
-    // Widths fixed in pixels grow with the UI scale (--ui-scale): 13 px is ImGui's own font.
-    const float u = std::max(1.0f, ImGui::GetFontSize() / 13.0f);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(340 * u, 0), ImVec2(340 * u, max_height));
-    if (ImGui::Begin("Preset", nullptr, panel)) {
-        if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) {
-            std::string lesson;
-            for (size_t i = 0; i < s.lessons.size(); ++i)
-                if (s.lessons[i].preset == s.preset_path)
-                    lesson = "Lesson " + std::to_string(i + 1) + " of " + std::to_string(s.lessons.size()) +
-                             (s.lessons[i].chapter.empty() ? "" : ": " + s.lessons[i].chapter);
-            drawInfoPanel(s.scene, lesson);
-        }
-        if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
-            s.reload_all |= drawProblemsPanel(s.problems);
-        if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
-            PresetAction a = drawPresetsPanel(s.presets);
-            if (a.kind == PresetAction::ReloadAll) s.reload_all = true;
-            if (a.kind == PresetAction::Load) {
-                loadInto(s, a.path, overrides);
-            } else if (a.kind == PresetAction::Save || a.kind == PresetAction::SaveAs) {
-                std::string path = a.path;
-                if (a.kind == PresetAction::SaveAs) {
-                    if (fs::path(path).extension() != ".toml") path += ".toml";
-                    if (fs::path(path).is_relative()) {
-                        fs::path dir = s.preset_path.empty() ? fs::current_path() : fs::path(presetDir(s));
-                        path = (dir / path).lexically_normal().string();
-                    }
+// The Scene controls: the objects, the selected one's mesh, transform, material, textures and parallax,
+// the camera, shading, lights, fog, sky, background. Returns whether the scene changed.
+bool sceneControls(WindowState& s) {
+    bool changed = false;
+    if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const int before = s.selected;
+        changed |= drawObjectsPanel(s.scene.objects, s.selected, s.mesh_files);
+        if (s.selected != before) s.outline = true, changed = true;
+    }
+    SceneObject* obj = selectedObject(s);
+    // What the panels below change of a model's materials is the preset's from then on (file_material.h).
+    if (obj) s.object_before_edit = *obj;
+    const std::string which = obj ? " (" + objectLabel(*obj, size_t(s.selected)) + ")###" : "###";
+    if (obj && ImGui::CollapsingHeader(("Mesh and transform" + which + "mesh").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+        changed |= drawScenePanel(obj->mesh, obj->transform, s.mesh_files);
+    if (obj && ImGui::CollapsingHeader(("Object" + which + "object").c_str()))
+        changed |= drawObjectPanel(s.scene, *obj, size_t(s.selected));
+    if (ImGui::CollapsingHeader("Camera")) {
+        float distance = 0.0f;
+        if (obj) distance = glm::distance(toGlm(obj->transform.translate), toGlm(s.scene.camera.position));
+        changed |= drawCameraPanel(s.scene.camera, distance);
+    }
+    if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen))
+        changed |= drawShadingPanel(s.scene.shading, s.scene.debug, s.scene.depth);
+    if (s.scene.shading.model == ShadingModel::Custom &&
+        ImGui::CollapsingHeader("Custom uniforms", ImGuiTreeNodeFlags_DefaultOpen))
+        changed |= drawCustomUniformsPanel(s.uniform_widgets, s.scene.uniforms);
+    if (obj && ImGui::CollapsingHeader(("Lighting: material" + which + "material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+        // A model drawn with its own materials: what is edited here overrides them all.
+        for (const auto& [label, value] : s.stats.mesh_rows)
+            if (label == "materials" && obj->mesh.materials == MeshMaterials::File)
+                ImGui::TextWrapped("The file's materials (%s) draw this model; a key edited here wins over "
+                                   "theirs for every part.", value.c_str());
+        changed |= drawMaterialPanel(obj->material);
+    }
+    if (s.selected_light >= 0) ImGui::SetNextItemOpen(true);
+    if (ImGui::CollapsingHeader("Lighting: lights")) changed |= drawLightsPanel(s.scene.lights, s.selected_light);
+    if (ImGui::CollapsingHeader("Fog")) changed |= drawFogPanel(s.scene.fog);
+    if (obj && ImGui::CollapsingHeader(("Textures" + which + "textures").c_str()))
+        changed |= drawTexturesPanel(s.scene, *obj, s.textures);
+    if (obj && ImGui::CollapsingHeader(("Parallax" + which + "parallax").c_str()))
+        changed |= drawParallaxPanel(obj->parallax);
+    if (ImGui::CollapsingHeader("Sky and environment"))
+        changed |= drawSkyPanel(s.scene.skybox, s.scene.environment, s.textures);
+    if (ImGui::CollapsingHeader("Background")) changed |= drawBackgroundPanel(s.scene.background, s.scene.output);
+    if (obj && changed) markEditedPresetKeys(s.object_before_edit, *obj);
+    return changed;
+}
+
+// The Preset panel: the lesson's info, problems, the presets list, Compare, View, Stats.
+bool presetContents(WindowState& s, const std::vector<Override>& overrides) {
+    bool changed = false;
+    if (ImGui::CollapsingHeader("Info", ImGuiTreeNodeFlags_DefaultOpen)) {
+        std::string lesson;
+        for (size_t i = 0; i < s.lessons.size(); ++i)
+            if (s.lessons[i].preset == s.preset_path)
+                lesson = "Lesson " + std::to_string(i + 1) + " of " + std::to_string(s.lessons.size()) +
+                         (s.lessons[i].chapter.empty() ? "" : ": " + s.lessons[i].chapter);
+        drawInfoPanel(s.scene, lesson);
+    }
+    if (!s.problems.empty() && ImGui::CollapsingHeader("Problems", ImGuiTreeNodeFlags_DefaultOpen))
+        s.reload_all |= drawProblemsPanel(s.problems);
+    if (ImGui::CollapsingHeader("Presets", ImGuiTreeNodeFlags_DefaultOpen)) {
+        PresetAction a = drawPresetsPanel(s.presets);
+        if (a.kind == PresetAction::ReloadAll) s.reload_all = true;
+        if (a.kind == PresetAction::Load) {
+            loadInto(s, a.path, overrides);
+        } else if (a.kind == PresetAction::Save || a.kind == PresetAction::SaveAs) {
+            std::string path = a.path;
+            if (a.kind == PresetAction::SaveAs) {
+                if (fs::path(path).extension() != ".toml") path += ".toml";
+                if (fs::path(path).is_relative()) {
+                    fs::path dir = s.preset_path.empty() ? fs::current_path() : fs::path(presetDir(s));
+                    path = (dir / path).lexically_normal().string();
                 }
-                saveTo(s, path);
+            }
+            saveTo(s, path);
+        }
+    }
+    if (ImGui::CollapsingHeader("Compare", s.scene.compare.right.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
+        changed |= drawComparePanel(s);
+    if (ImGui::CollapsingHeader("View")) drawViewSection(s);
+    if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);
+    return changed;
+}
+
+void inspectorContents(WindowState& s) {
+    const InspectorAction a = drawInspectorPanel(InspectorView{s.inspector.armed(), s.inspector.result(), s.view_w, s.fb_h});
+    if (a.arm) s.inspector.arm();
+    if (a.unpin) s.inspector.unpin();
+}
+
+void matricesContents(const WindowState& s) {
+    const size_t i = size_t(std::max(s.selected, 0));
+    drawMatricesPanel(matrixChain(s.scene, i, std::max(s.view_w, 1), std::max(s.fb_h, 1)),
+                      i < s.scene.objects.size() ? objectLabel(s.scene.objects[i], i) : "no object");
+}
+
+// Docked (D): one column at the left edge, full height, its panels as tabs; the view is what is left.
+// On llvmpipe every pixel of a panel is CPU time, and the column's pixels are pixels the 3D view no
+// longer draws. The Inspector and Matrices tabs come forward when they are opened.
+bool dockedColumn(WindowState& s, const std::vector<Override>& overrides, float u) {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const float width = std::min(420.0f * u, 0.45f * vp->WorkSize.x);
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(width, vp->WorkSize.y), ImGuiCond_Always);
+    bool changed = false;
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("Panels", nullptr, flags) && ImGui::BeginTabBar("panels")) {
+        const bool inspecting = s.inspector.armed() || s.inspector.pinned();
+        if (ImGui::BeginTabItem("Scene")) {
+            changed |= sceneControls(s);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Preset")) {
+            changed |= presetContents(s, overrides);
+            ImGui::EndTabItem();
+        }
+        if (inspecting) {
+            bool open = true;
+            if (ImGui::BeginTabItem("Inspector", &open, s.tab_shown.inspector ? 0 : ImGuiTabItemFlags_SetSelected)) {
+                inspectorContents(s);
+                ImGui::EndTabItem();
+            }
+            if (!open) {
+                s.inspector.unpin();
+                if (s.inspector.armed()) s.inspector.toggleArmed();
             }
         }
-        if (ImGui::CollapsingHeader("Compare", s.scene.compare.right.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen))
-            changed |= drawComparePanel(s);
-        if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);
+        s.tab_shown.inspector = inspecting;
+        if (s.show_matrices &&
+            ImGui::BeginTabItem("Matrices", &s.show_matrices, s.tab_shown.matrices ? 0 : ImGuiTabItemFlags_SetSelected)) {
+            matricesContents(s);
+            ImGui::EndTabItem();
+        }
+        s.tab_shown.matrices = s.show_matrices;
+        ImGui::EndTabBar();
     }
     ImGui::End();
+    s.view_x = std::min(s.fb_w - 1, int(std::lround(width * s.fb_scale)));
+    s.view_w = s.fb_w - s.view_x;
+    return changed;
+}
 
-    // The pixel inspector, low on the left, while armed or pinned; its marker on the pinned pixel.
-    if (s.inspector.armed() || s.inspector.pinned()) {
-        // Beside the Scene controls, low: its height changes as its sections open, the bottom stays.
-        ImGui::SetNextWindowPos(ImVec2(440 * u, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
-        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(560 * u, max_height));
-        bool open = true;
-        if (ImGui::Begin("Inspector", &open, panel)) {
-            const InspectorAction a =
-                drawInspectorPanel(InspectorView{s.inspector.armed(), s.inspector.result(), s.fb_w, s.fb_h});
-            if (a.arm) s.inspector.arm();
-            if (a.unpin) s.inspector.unpin();
-        }
+}  // namespace
+
+void drawViewSection(WindowState& s) {
+    ImGui::Checkbox("docked panels (D)", &s.docked);
+    ui::tip("Docked: the panels in a column beside the view, which shrinks to what is left; floating: panels over "
+            "the view. Remembered in window.toml.");
+    static float scale = 0.0f;
+    if (!ImGui::IsAnyItemActive() || scale == 0.0f) scale = s.ui_scale;
+    ImGui::SliderFloat("UI scale", &scale, 0.5f, 4.0f, "%.2f");
+    // Applied when the slider is let go: each scale builds the font atlas again.
+    if (ImGui::IsItemDeactivatedAfterEdit()) s.ui_scale = scale;
+    ui::tip("The size of the panels' text and widgets (--ui-scale S for one run); remembered in window.toml.");
+}
+
+void drawUi(WindowState& s, const std::vector<Override>& overrides) {
+    // Widths fixed in pixels grow with the UI scale (--ui-scale): 13 px is ImGui's own font.
+    const float u = std::max(1.0f, ImGui::GetFontSize() / 13.0f);
+    bool changed = false;
+    if (s.docked) {
+        changed = dockedColumn(s, overrides, u);
+    } else {
+        // The panels fit their contents: on llvmpipe every pixel of a panel is
+        // blended on the CPU, so empty panel area is frame time (docs/performance.md).
+        const ImGuiWindowFlags panel = ImGuiWindowFlags_AlwaysAutoResize;
+        const ImGuiViewport* vp = ImGui::GetMainViewport();
+        const float max_height = std::max(100.0f, vp->WorkSize.y - 20.0f);
+        ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, max_height));
+        if (ImGui::Begin("Scene controls", nullptr, panel)) changed |= sceneControls(s);
         ImGui::End();
-        if (!open) {
-            s.inspector.unpin();
-            if (s.inspector.armed()) s.inspector.toggleArmed();
-        }
-        if (auto at = s.inspector.pinned())
-            drawProbeMarker(ImGui::GetForegroundDrawList(), (float(at->first) + 0.5f) / s.fb_scale,
-                            (float(s.fb_h - 1 - at->second) + 0.5f) / s.fb_scale);
-    }
-    if (s.show_matrices) {
-        ImGui::SetNextWindowPos(ImVec2(440 * u, 10), ImGuiCond_FirstUseEver);
-        if (ImGui::Begin("Matrices", &s.show_matrices, panel)) {
-            const size_t i = size_t(std::max(s.selected, 0));
-            drawMatricesPanel(matrixChain(s.scene, i, std::max(s.fb_w, 1), std::max(s.fb_h, 1)),
-                              i < s.scene.objects.size() ? objectLabel(s.scene.objects[i], i) : "no object");
-        }
+        ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(340 * u, 0), ImVec2(340 * u, max_height));
+        if (ImGui::Begin("Preset", nullptr, panel)) changed |= presetContents(s, overrides);
         ImGui::End();
+        // The pixel inspector, low on the left, while armed or pinned.
+        if (s.inspector.armed() || s.inspector.pinned()) {
+            // Beside the Scene controls, low: its height changes as its sections open, the bottom stays.
+            ImGui::SetNextWindowPos(ImVec2(440 * u, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+            ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(560 * u, max_height));
+            bool open = true;
+            if (ImGui::Begin("Inspector", &open, panel)) inspectorContents(s);
+            ImGui::End();
+            if (!open) {
+                s.inspector.unpin();
+                if (s.inspector.armed()) s.inspector.toggleArmed();
+            }
+        }
+        if (s.show_matrices) {
+            ImGui::SetNextWindowPos(ImVec2(440 * u, 10), ImGuiCond_FirstUseEver);
+            if (ImGui::Begin("Matrices", &s.show_matrices, panel)) matricesContents(s);
+            ImGui::End();
+        }
     }
+    if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;
+    // The probe's marker on the pinned pixel.
+    if (auto at = s.inspector.pinned())
+        drawProbeMarker(ImGui::GetForegroundDrawList(), (float(at->first) + 0.5f) / s.fb_scale,
+                        (float(s.fb_h - 1 - at->second) + 0.5f) / s.fb_scale);
     s.dirty |= changed;
 }
 

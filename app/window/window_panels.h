@@ -10,4 +10,7 @@ namespace sp {
 
 void drawUi(WindowState& s, const std::vector<Override>& overrides);
 
+// The View section (in the Preset panel): docked or floating panels, the UI scale.
+void drawViewSection(WindowState& s);
+
 }  // namespace sp

@@ -57,6 +57,14 @@ struct WindowState {
     std::vector<Lesson> lessons;               // presets/lessons.txt: PgDn / PgUp walk it
     int lesson_step = 0;                       // +1 / -1: go to the next / previous lesson this frame
     bool show_shortcuts = false;               // F1
+    bool close_requested = false;              // Esc: close, after the unsaved-changes prompt if it must ask
+    float ui_scale = 1.0f;                     // the View section's setting; the frame loop applies a change
+    bool docked = false;                       // D: the panels in columns beside the view, which shrinks
+    // The 3D view in framebuffer pixels (origin bottom-left): the whole frame, or what the docked columns leave.
+    int view_x = 0, view_w = 0;
+    struct {
+        bool inspector = false, matrices = false;  // their docked tabs were shown last frame
+    } tab_shown;
     struct {
         bool down = false;                     // the left button was pressed over the view, not a panel
         double x = 0, y = 0;                   // where it was pressed (window coordinates)

@@ -27,12 +27,19 @@ std::string capture(const std::string& cmd) {
 
 void settle(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
 
-PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args) {
+PlaygroundWindow::PlaygroundWindow(const std::vector<std::string>& args, const std::string& config_dir) {
     releaseKeys();
     static int counter = 0;
-    log_ = scratchDir("window_logs") + "/run" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".log";
+    const std::string run = "run" + std::to_string(getpid()) + "_" + std::to_string(counter++);
+    log_ = scratchDir("window_logs") + "/" + run + ".log";
+    std::string config = config_dir;
+    if (config.empty()) {
+        config = scratchDir("window_config") + "/" + run;
+        std::system(("rm -rf '" + config + "'").c_str());
+    }
     pid_ = fork();
     if (pid_ == 0) {
+        setenv("XDG_CONFIG_HOME", config.c_str(), 1);
         int fd = open(log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         dup2(fd, 1);
         dup2(fd, 2);
@@ -124,14 +131,31 @@ Image PlaygroundWindow::photograph() {
     return loadPng(png);
 }
 
-int PlaygroundWindow::close(double timeout_s) {
+bool PlaygroundWindow::running() {
+    if (pid_ <= 0) return false;
+    int status;
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        pid_ = -1;
+        return false;
+    }
+    return true;
+}
+
+int PlaygroundWindow::close(double timeout_s, const std::string& answer) {
     if (pid_ <= 0) return exit_code_;
     key("Escape");
     // The window is gone before xdotool sends the release, and xdotool gives
     // up: the X server would keep Escape pressed and close the next window.
     releaseKeys();
+    bool answered = answer.empty();
     auto start = std::chrono::steady_clock::now();
     while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < timeout_s) {
+        if (!answered && readLog().find("unsaved changes to ") != std::string::npos) {
+            key(answer);
+            releaseKeys();
+            answered = true;
+        }
         int status;
         if (waitpid(pid_, &status, WNOHANG) == pid_) {
             pid_ = -1;

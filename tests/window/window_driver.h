@@ -11,8 +11,9 @@ namespace sp::test {
 
 class PlaygroundWindow {
 public:
-    // Starts `playground ARGS` with the current DISPLAY and waits for its window.
-    explicit PlaygroundWindow(const std::vector<std::string>& args);
+    // Starts `playground ARGS` with the current DISPLAY and waits for its window. Each window gets a
+    // fresh config folder (XDG_CONFIG_HOME: imgui.ini, window.toml) unless `config_dir` names one.
+    explicit PlaygroundWindow(const std::vector<std::string>& args, const std::string& config_dir = "");
     ~PlaygroundWindow();
 
     bool ok() const { return window_id_ != 0; }
@@ -22,8 +23,11 @@ public:
     void drag(int x, int y, int dx, int dy, int button = 1);  // press at (x,y), move by (dx,dy), release
     void resize(int width, int height);
     Image photograph();                   // import -window ID
-    // Sends Escape and waits for the exit code (-1 when it had to be killed).
-    int close(double timeout_s = 20.0);
+    // Sends Escape and waits for the exit code (-1 when it had to be killed). When the window asks about
+    // unsaved changes, `answer` is the key it gets ("d" discards, "s" saves, "" leaves the prompt open).
+    int close(double timeout_s = 20.0, const std::string& answer = "d");
+    // Whether the process still runs.
+    bool running();
     const std::string& log() const { return log_; }
     std::string readLog() const;
 
