@@ -1,5 +1,7 @@
 #include "ui/inspector_panel.h"
 
+#include <cmath>
+
 #include <imgui.h>
 
 namespace sp {
@@ -145,6 +147,47 @@ void drawProbeMarker(ImDrawList* list, float x, float y) {
         list->AddLine(ImVec2(x, y - 12), ImVec2(x, y - 3), colour, width);
         list->AddLine(ImVec2(x, y + 3), ImVec2(x, y + 12), colour, width);
     }
+}
+
+bool drawVertexPanel(bool armed, const VertexTrace* t, const std::string& object_label, int frame_width,
+                     int frame_height) {
+    if (armed) ImGui::TextColored(ImVec4(1.0f, 0.86f, 0.24f, 1.0f), "click a point of an object: its nearest vertex");
+    if (!t) {
+        if (!armed) ImGui::TextDisabled("V, then a click on the view, picks a vertex");
+        return !armed && ImGui::Button("Pick a vertex (V)");
+    }
+    ImGui::Text("%s, vertex %u", object_label.c_str(), t->index);
+    auto step = [](const char* name, const std::string& formula, const std::string& value) {
+        ImGui::TextDisabled("%s", name);
+        ImGui::SameLine(70.0f);
+        ImGui::TextUnformatted(value.c_str());
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s", formula.c_str());
+    };
+    auto v4 = [](const glm::vec4& v) {
+        return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ", " + formatNumber(v.w) + ")";
+    };
+    step("local", "p", formatVector(t->local));
+    step("world", "p_w = Model p", formatVector(t->world));
+    step("eye", "p_e = View p_w", v4(t->eye));
+    step("clip", "p_c = Projection p_e", v4(t->clip));
+    step("NDC", "p_c.xyz / w, w = " + formatNumber(t->clip.w), formatVector(t->ndc));
+    step("window", "((x+1) W/2, (y+1) H/2, (z+1)/2), W " + std::to_string(frame_width) + ", H " +
+                       std::to_string(frame_height), formatVector(t->window));
+    const bool inside = std::fabs(t->ndc.x) <= 1.0f && std::fabs(t->ndc.y) <= 1.0f && std::fabs(t->ndc.z) <= 1.0f &&
+                        t->clip.w > 0.0f;
+    if (!inside) ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f), "outside the view volume (|NDC| > 1 or w <= 0): clipped");
+    return ImGui::Button("Pick another (V)");
+}
+
+void drawVertexMarker(ImDrawList* list, float x, float y, uint32_t index) {
+    const ImU32 dark = IM_COL32(0, 0, 0, 220), light = IM_COL32(80, 230, 255, 255);
+    const ImVec2 a(x, y - 7), b(x + 7, y), c(x, y + 7), d(x - 7, y);
+    list->AddQuad(a, b, c, d, dark, 3.0f);
+    list->AddQuad(a, b, c, d, light, 1.5f);
+    const std::string label = "v" + std::to_string(index);
+    list->AddText(ImVec2(x + 10, y - 20), dark, label.c_str());
+    list->AddText(ImVec2(x + 9, y - 21), light, label.c_str());
 }
 
 void drawMatricesPanel(const MatrixChain& chain, const std::string& object_label) {

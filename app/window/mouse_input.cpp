@@ -75,6 +75,15 @@ MouseFrame MouseInput::update(WindowState& s, const InputEvents& input, bool ove
 bool handleViewClick(WindowState& s, Renderer& renderer, const FrameInput& frame) {
     // Framebuffer pixels, counted from the bottom; where the button was pressed.
     const int px = int(s.click.x * s.fb_scale), py = frame.height - 1 - int(s.click.y * s.fb_scale);  // the framebuffer's
+    if (s.vertex.armed()) {
+        // An armed vertex tracer takes the click: the nearest vertex of the triangle under it.
+        if (s.dirty) renderer.prepare(s.scene, presetDir(s));
+        if (px < frame.origin_x) return false;
+        FrameInput local = frame;
+        local.origin_x = 0;
+        s.vertex.pick(renderer, s.scene, local, px - frame.origin_x, py);
+        return true;
+    }
     if (s.inspector.armed()) {
         // An armed inspector takes the click: the probe is pinned there instead of a selection.
         s.inspector.pin(px, py);

@@ -410,6 +410,7 @@ void WindowApp::drawScene(uint64_t index) {
     if (target_) target_->present(0);
     const bool probed = s_.right ? updateSplitInspector(*renderer_, s_, frame) : s_.inspector.update(*renderer_, s_.scene, frame);
     if (probed) ui_layer_->invalidate();
+    if (s_.vertex.update(s_.scene, s_.view_w, fb_h)) ui_layer_->invalidate();
     captureScreenshots(fb_h);
     // The magnifier, after the screenshots (they are the 3D frame alone), before the panels.
     if (s_.scene.debug.magnify >= 2) {

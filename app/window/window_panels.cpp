@@ -113,6 +113,13 @@ void inspectorContents(WindowState& s) {
     if (a.unpin) s.inspector.unpin();
 }
 
+void vertexContents(WindowState& s) {
+    const auto& p = s.vertex.picked();
+    if (drawVertexPanel(s.vertex.armed(), p ? &p->trace : nullptr, p ? p->object_label : "", p ? p->frame_width : s.view_w,
+                        p ? p->frame_height : s.fb_h) && !s.vertex.armed())
+        s.vertex.toggleArmed();
+}
+
 void matricesContents(const WindowState& s) {
     const size_t i = size_t(std::max(s.selected, 0));
     drawMatricesPanel(matrixChain(s.scene, i, std::max(s.view_w, 1), std::max(s.fb_h, 1)),
@@ -158,6 +165,19 @@ bool dockedColumn(WindowState& s, const std::vector<Override>& overrides, float 
             ImGui::EndTabItem();
         }
         s.tab_shown.matrices = s.show_matrices;
+        const bool tracing = s.vertex.armed() || s.vertex.picked();
+        if (tracing) {
+            bool open = true;
+            if (ImGui::BeginTabItem("Vertex", &open, s.tab_shown.vertex ? 0 : ImGuiTabItemFlags_SetSelected)) {
+                vertexContents(s);
+                ImGui::EndTabItem();
+            }
+            if (!open) {
+                s.vertex.clear();
+                if (s.vertex.armed()) s.vertex.toggleArmed();
+            }
+        }
+        s.tab_shown.vertex = tracing;
         ImGui::EndTabBar();
     }
     ImGui::End();
@@ -218,12 +238,27 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
             if (ImGui::Begin("Matrices", &s.show_matrices, panel)) matricesContents(s);
             ImGui::End();
         }
+        if (s.vertex.armed() || s.vertex.picked()) {
+            // Beside the Scene controls, high (the Inspector is low).
+            ImGui::SetNextWindowPos(ImVec2(440 * u, 10), ImGuiCond_FirstUseEver);
+            bool open = true;
+            if (ImGui::Begin("Vertex", &open, panel)) vertexContents(s);
+            ImGui::End();
+            if (!open) {
+                s.vertex.clear();
+                if (s.vertex.armed()) s.vertex.toggleArmed();
+            }
+        }
     }
     if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;
     // The probe's marker on the pinned pixel.
     if (auto at = s.inspector.pinned())
         drawProbeMarker(ImGui::GetForegroundDrawList(), (float(at->first) + 0.5f) / s.fb_scale,
                         (float(s.fb_h - 1 - at->second) + 0.5f) / s.fb_scale);
+    // The traced vertex's marker, where it lands in the view.
+    if (const auto& p = s.vertex.picked(); p && p->trace.clip.w > 0.0f)
+        drawVertexMarker(ImGui::GetForegroundDrawList(), (float(s.view_x) + p->trace.window.x) / s.fb_scale,
+                         (float(s.fb_h) - p->trace.window.y) / s.fb_scale, p->index);
     s.dirty |= changed;
 }
 

@@ -13,6 +13,7 @@
 #include "scene/scene.h"
 #include "ui/panels.h"
 #include "window/inspector_tool.h"
+#include "window/vertex_tool.h"
 
 namespace sp {
 
@@ -44,6 +45,7 @@ struct WindowState {
     bool outline = false;                      // the selection is outlined: after a pick or a choice in Objects
     size_t textures_of = ~size_t(0);           // the object the Textures view was filled from
     InspectorTool inspector;                   // I, then a click: the pixel inspector (inspector_tool.h)
+    VertexTool vertex;                         // V, then a click: the vertex tracer (vertex_tool.h)
     bool show_matrices = false;                // M: the Matrices panel of the selected object
     int fb_w = 0, fb_h = 0;                    // the frame's size, for the panels that show its numbers
     float fb_scale = 1.0f;                     // framebuffer pixels per window unit
@@ -63,7 +65,7 @@ struct WindowState {
     // The 3D view in framebuffer pixels (origin bottom-left): the whole frame, or what the docked columns leave.
     int view_x = 0, view_w = 0;
     struct {
-        bool inspector = false, matrices = false;  // their docked tabs were shown last frame
+        bool inspector = false, matrices = false, vertex = false;  // their docked tabs were shown last frame
     } tab_shown;
     struct {
         bool down = false;                     // the left button was pressed over the view, not a panel

@@ -381,3 +381,47 @@ TEST(Window, PageDownAndUpWalkTheLessons) {
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// V, then a click near the apex of a triangle: the apex (the nearest vertex) traced through the chain.
+// Orthographic, 3 units high in 720 pixels (240 px a unit), the triangle moved 0.5 right: the apex
+// (0, 1, 0) is at world (0.5, 1, 0), NDC (0.5 / (1.5 x 16/9), 1 / 1.5) and window (640 + 0.5 x 240, 360 + 240) = (760, 600) from the bottom.
+TEST(Window, VThenAClickTracesTheNearestVertex) {
+    const std::string preset = presetFile("vertex.toml", R"(
+[camera]
+projection = "orthographic"
+ortho_height = 3
+position = [0, 0, 3]
+target = [0, 0, 0]
+[mesh]
+source = "triangle"
+[transform]
+translate = [0.5, 0, 0]
+)");
+    PlaygroundWindow w({"--preset", preset});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    w.key("v");
+    settle(0.3);
+    w.click(752, 150);  // inside, near the apex (at 760, 120 from the top)
+    settle();
+    const std::string log = w.readLog();
+    EXPECT_NE(log.find("vertex: objects.0 vertex 2: local (0, 1, 0), world (0.5, 1, 0), eye (0.5, 1, -3, 1)"),
+              std::string::npos) << log;
+    EXPECT_NE(log.find("ndc (0.188, 0.667,"), std::string::npos) << log;
+    EXPECT_NE(log.find("window (760, 600,"), std::string::npos) << log;
+    // The marker (cyan) beside the apex.
+    Image photo = w.photograph();
+    int cyan = 0;
+    for (int y = 110; y < 130; ++y)
+        for (int x = 750; x < 770; ++x) {
+            glm::vec3 c = photo.at(x, y);
+            cyan += (c.b > 0.8f && c.g > 0.7f && c.r < 0.5f) ? 1 : 0;
+        }
+    EXPECT_GT(cyan, 8) << "no vertex marker at the apex";
+    EXPECT_EQ(w.close(), 0);
+}
+
+}  // namespace
+}  // namespace sp::test
