@@ -170,6 +170,15 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     if (s.exact)
         r.notes.push_back("probed again with the frame's own viewport: the fast probe's fragment differed from the frame's "
                           "(a depth tie such as z-fighting, decided by the last bits of the vertices' positions)");
+    if (s.hit == ProbeSample::Hit::Observer) {
+        r.hit = "observer";
+        r.evaluated = false;
+        r.notes.push_back("the observer inset ([debug] observer): the scene and this camera's frustum seen from a "
+                          "second camera, not a fragment of this view");
+        if (s.framebuffer) r.final_color = glm::vec3((*s.framebuffer)[0], (*s.framebuffer)[1], (*s.framebuffer)[2]) / 255.0f;
+        r.final_255 = to255(r.final_color);
+        return r;
+    }
     if (s.hit == ProbeSample::Hit::LightMarker) {
         r.hit = "light_marker";
         r.object = s.light_marker;
@@ -447,6 +456,16 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
         r.notes.push_back("[debug] normal_lines is drawn over the frame: the framebuffer may show a line here");
     r.final_color = glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
     r.final_255 = to255(c);
+    if ((scene.debug.axes || scene.debug.light_lines) && r.framebuffer) {
+        int worst = 0;
+        for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs((*r.framebuffer)[size_t(i)] - r.final_255[size_t(i)]));
+        if (worst > 1) {
+            // The framebuffer holds the line's colour, not the surface's: the numbers are the surface's.
+            r.notes.push_back("a gizmo line ([debug] axes, light_lines) is drawn over this pixel: the framebuffer "
+                              "holds its colour; the numbers are the surface's under it");
+            r.evaluated = false;
+        }
+    }
     return r;
 }
 

@@ -36,7 +36,8 @@ struct ProbeTexture {
 
 struct ProbeSample {
     int x = 0, y = 0;  // the pixel, GL's window coordinates (origin bottom-left)
-    enum class Hit { Background, Object, LightMarker } hit = Hit::Background;
+    // Observer: the pixel is in the [debug] observer inset (render/gizmos.h), a picture of another camera.
+    enum class Hit { Background, Object, LightMarker, Observer } hit = Hit::Background;
     int light_marker = -1;  // Hit::LightMarker: which light
 
     // Hit::Object: what was drawn there.

@@ -41,9 +41,9 @@ std::vector<std::string> ProgramVariant::defines() const {
 }
 
 std::string ProgramVariant::name() const {
-    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox", "id", "normal lines"};
+    const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox", "id", "normal lines", "gizmo"};
     std::string n = kinds[static_cast<int>(kind)];
-    if (kind == ProgramKind::Skybox) return n;
+    if (kind == ProgramKind::Skybox || kind == ProgramKind::Gizmo) return n;
     if (kind == ProgramKind::Custom)
         n += " " + fs::path(vertex_path).filename().string() + " + " + fs::path(fragment_path).filename().string();
     return n + " (lights " + std::to_string(num_lights) + (vertex_color ? ", vertex colour" : "") +
@@ -207,6 +207,8 @@ std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(const Progr
             return {{GL_VERTEX_SHADER, in("skybox.vert")}, {GL_FRAGMENT_SHADER, in("skybox.frag")}};
         case ProgramKind::Id:
             return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_FRAGMENT_SHADER, in("id.frag")}};
+        case ProgramKind::Gizmo:
+            return {{GL_VERTEX_SHADER, in("gizmo.vert")}, {GL_FRAGMENT_SHADER, in("gizmo.frag")}};
         case ProgramKind::NormalLines:
             return {{GL_VERTEX_SHADER, in("mesh.vert")}, {GL_GEOMETRY_SHADER, in("normal_lines.geom")},
                     {GL_FRAGMENT_SHADER, in("normal_lines.frag")}};

@@ -24,7 +24,7 @@
 
 namespace sp {
 
-enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom, Skybox, Id, NormalLines };
+enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom, Skybox, Id, NormalLines, Gizmo };
 
 struct ProgramVariant {
     ProgramKind kind = ProgramKind::Phong;

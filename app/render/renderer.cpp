@@ -35,6 +35,11 @@ ProgramVariant plainVariant(ProgramKind kind, bool instanced) {
 ProgramVariant normalLinesVariant(bool instanced) { return plainVariant(ProgramKind::NormalLines, instanced); }
 ProgramVariant idVariant(bool instanced) { return plainVariant(ProgramKind::Id, instanced); }
 
+ProgramVariant gizmoVariant() {
+    ProgramVariant v;
+    v.kind = ProgramKind::Gizmo;
+    return v;
+}
 ProgramVariant skyboxVariant() {
     ProgramVariant v;
     v.kind = ProgramKind::Skybox;
@@ -240,6 +245,7 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
     for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.mesh.use_count() == 1 ? meshes_.erase(it) : std::next(it);
     texture_cache_.prune();
     if (skybox_.ready()) program(skyboxVariant());
+    if (scene.debug.axes || scene.debug.light_lines || scene.debug.observer) program(gizmoVariant());
     if (scene.debug.normal_lines > 0.0f)
         for (const SceneObject& o : scene.objects) program(normalLinesVariant(o.instances.total() > 1));
     // The light markers' program (the selection outline's is built at its first draw: the window's alone).
@@ -618,9 +624,74 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     skybox_.unbind();
     if (scene.debug.normal_lines > 0.0f) drawNormalLines(scene, frame);
     if (scene.debug.show_lights) drawLightMarkers(scene, frame, nullptr);
+    drawGizmos(scene, frame);
     if (frame.selected_object >= 0 && size_t(frame.selected_object) < scene.objects.size())
         drawOutline(scene, size_t(frame.selected_object), frame);
     restoreRasterState();
+    if (scene.debug.observer && !in_observer_) drawObserver(scene, frame);
+}
+
+void Renderer::drawGizmos(const Scene& scene, const FrameInput& frame) {
+    if (!scene.debug.axes && !scene.debug.light_lines) return;
+    const CachedProgram* p = programs_.get(gizmoVariant());
+    if (!p) return;
+    std::vector<GizmoLine> lines;
+    if (scene.debug.axes) lines = axisLines();
+    if (scene.debug.light_lines) {
+        const std::vector<GizmoLine> l = lightLines(scene, frame.selected_object >= 0 ? frame.selected_object : 0);
+        lines.insert(lines.end(), l.begin(), l.end());
+    }
+    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
+    gizmos_.draw(*p, lines, projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera));
+    restoreRasterState();
+}
+
+void Renderer::drawObserver(const Scene& scene, const FrameInput& frame) {
+    const CachedProgram* p = programs_.get(gizmoVariant());
+    if (!p) return;
+    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
+    const InsetRect r = observerInset(frame.origin_x, frame.origin_y, frame.width, frame.height);
+    // Within the caller's scissor (a split view's half), if it has one.
+    GLboolean had_scissor = glIsEnabled(GL_SCISSOR_TEST);
+    GLint box[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_SCISSOR_BOX, box);
+    auto clip = [&](int x, int y, int w, int h) {
+        int x0 = x, y0 = y, x1 = x + w, y1 = y + h;
+        if (had_scissor) {
+            x0 = std::max(x0, box[0]);
+            y0 = std::max(y0, box[1]);
+            x1 = std::min(x1, box[0] + box[2]);
+            y1 = std::min(y1, box[1] + box[3]);
+        }
+        glScissor(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+    };
+    glEnable(GL_SCISSOR_TEST);
+    // A 2-pixel light frame, then the inset drawn as a frame of its own.
+    clip(r.x - 2, r.y - 2, r.width + 4, r.height + 4);
+    glClearColor(0.85f, 0.85f, 0.85f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    clip(r.x, r.y, r.width, r.height);
+    Scene observed = scene;
+    observed.camera = observerCamera(scene.camera, aspect);
+    FrameInput inset = frame;
+    inset.origin_x = r.x;
+    inset.origin_y = r.y;
+    inset.width = r.width;
+    inset.height = r.height;
+    inset.selected_object = -1;
+    in_observer_ = true;
+    const auto calls = draw_calls_;
+    draw(observed, inset);
+    draw_calls_ += calls;
+    in_observer_ = false;
+    const float inset_aspect = float(r.width) / float(std::max(r.height, 1));
+    glViewport(r.x, r.y, r.width, r.height);
+    gizmos_.draw(*p, frustumLines(scene.camera, aspect),
+                 projectionMatrix(observed.camera, inset_aspect) * viewMatrix(observed.camera));
+    restoreRasterState();
+    glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
+    if (had_scissor) glScissor(box[0], box[1], box[2], box[3]);
+    else glDisable(GL_SCISSOR_TEST);
 }
 
 void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program) {

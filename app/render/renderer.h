@@ -27,6 +27,7 @@
 #include "platform/gl_context.h"
 #include "render/gpu_mesh.h"
 #include "render/offscreen_target.h"
+#include "render/gizmos.h"
 #include "render/program_cache.h"
 #include "render/skybox.h"
 #include "render/texture_set.h"
@@ -258,6 +259,10 @@ private:
     void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
     void drawOutline(const Scene& scene, size_t index, const FrameInput& frame);
     void drawNormalLines(const Scene& scene, const FrameInput& frame);
+    // [debug] axes, light_lines (render/gizmos.h), through the scene camera's view-projection.
+    void drawGizmos(const Scene& scene, const FrameInput& frame);
+    // [debug] observer: the inset with the scene from the observer camera and the main camera's frustum.
+    void drawObserver(const Scene& scene, const FrameInput& frame);
     std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
     ProgramVariant unlitVariant(const Scene& scene) const;
 
@@ -269,6 +274,8 @@ private:
     std::map<std::string, MeshEntry> meshes_;  // by source | path | resolution | fit | normals | weld
     std::vector<ObjectGpu> objects_;           // one per scene object, in order
     std::unique_ptr<GpuMesh> marker_mesh_;     // the light markers' sphere
+    GizmoRenderer gizmos_;
+    bool in_observer_ = false;                 // drawing the observer's inset (which has no inset of its own)
     float max_anisotropy_ = 1.0f;
     int draw_calls_ = 0;
     bool analyze_meshes_ = false;

@@ -101,6 +101,12 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
     ProbeSample sample;
     sample.x = x;
     sample.y = y;
+    // The observer's inset is another camera's picture, not a fragment of this frame.
+    if (scene.debug.observer && observerInset(0, 0, frame.width, frame.height).contains(x, y)) {
+        sample.hit = ProbeSample::Hit::Observer;
+        sample.framebuffer = framebuffer;
+        return sample;
+    }
     // A light marker in front of everything at the pixel: the picking buffer says so.
     if (scene.debug.show_lights) {
         const PickResult picked = pick(scene, frame, x, y);

@@ -199,6 +199,9 @@ struct DebugSettings {
     bool show_lights = false;  // a small marker in each light's colour at its position
     float normal_lines = 0.0f; // each vertex normal drawn as a segment this long (world units); 0 = off
     int magnify = 0;           // the window's magnifier: an inset under the cursor, each pixel magnify x magnify; 0 = off
+    bool axes = false;         // the world axes at the origin (render/gizmos.h)
+    bool light_lines = false;  // a line from each enabled light to the selected object
+    bool observer = false;     // an inset: the scene and the camera's frustum, from a second camera
     bool operator==(const DebugSettings&) const = default;
 };
 

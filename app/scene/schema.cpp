@@ -378,6 +378,17 @@ void declareSceneTables(Schema& s) {
         .number("normal_lines", &DebugSettings::normal_lines, NumberRange{0.0, 1e6},
                 "every vertex normal of every visible object as a segment from p to p + length n (world space), "
                 "coloured 0.5 n + 0.5; 0 = off", "world units")
+        .boolean("axes", &DebugSettings::axes,
+                 "the world axes from the origin: x red, y green, z blue, each 2 units long (where hidden by a "
+                 "surface, drawn faintly through it); G toggles them with light_lines")
+        .boolean("light_lines", &DebugSettings::light_lines,
+                 "a line in each enabled light's colour from the light to the selected object's origin (headless: "
+                 "objects.0): the direction -u_l from the object's centre")
+        .boolean("observer", &DebugSettings::observer,
+                 "an inset in the view's bottom-right corner (a third of its size): the scene from a second camera "
+                 "beside and above the main one, with the main camera's frustum: the near plane yellow, the far "
+                 "plane orange (cut at 1.6 times the camera's distance to its target when it lies beyond, then drawn "
+                 "dashed), the edges from the eye white; O toggles it")
         .integer("magnify", &DebugSettings::magnify, NumberRange{0, 16},
                  "the window's magnifier: a 240-pixel inset beside the cursor showing the pixels around it, each "
                  "drawn magnify x magnify with no filtering (for aliasing, mip selection, parallax steps, texel "

@@ -29,6 +29,13 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_H: s.show_ui = !s.show_ui; continue;
             case GLFW_KEY_I: s.inspector.toggleArmed(); continue;
             case GLFW_KEY_V: s.vertex.toggleArmed(); continue;
+            case GLFW_KEY_G: {
+                DebugSettings& d = s.scene.debug;
+                const bool on = !(d.axes || d.light_lines);
+                d.axes = d.light_lines = on;
+                break;
+            }
+            case GLFW_KEY_O: s.scene.debug.observer = !s.scene.debug.observer; break;
             case GLFW_KEY_M: s.show_matrices = !s.show_matrices; continue;
             case GLFW_KEY_C: s.compare_on = !s.compare_on; continue;
             case GLFW_KEY_Z: s.scene.debug.magnify = s.scene.debug.magnify ? 0 : 4; break;
