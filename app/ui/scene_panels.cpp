@@ -67,7 +67,12 @@ bool drawCameraPanel(CameraSettings& cam, float selected_distance) {
     c |= ui::keyWidget(S, "near", &cam, "near", "Depth precision is proportional to near.");
     c |= ui::keyWidget(S, "far", &cam, "far", "Nothing beyond it is drawn.");
     std::string warning = depthPrecisionWarning(cam);
-    if (!warning.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.2f, 1.0f), "%s", warning.c_str());
+    if (!warning.empty()) {
+        // Wrapped: the warning is a sentence, longer than the panel is wide.
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.7f, 0.2f, 1.0f));
+        ImGui::TextWrapped("%s", warning.c_str());
+        ImGui::PopStyleColor();
+    }
 
     if (cam.projection == Projection::Perspective) {
         // The course's plot: z_ndc = (f + n) / (f - n) - 2 f n / ((f - n) z) against the eye distance z.

@@ -81,7 +81,11 @@ bool drawComparePanel(WindowState& s) {
     ImGui::SameLine();
     if (ImGui::RadioButton("side by side", &mode, 1)) changed = true;
     c.mode = CompareMode(mode);
-    if (!s.compare_error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", s.compare_error.c_str());
+    if (!s.compare_error.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", s.compare_error.c_str());
+        ImGui::PopStyleColor();
+    }
     return changed;
 }
 
