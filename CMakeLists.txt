@@ -72,7 +72,7 @@ target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
 
 add_library(sp_render STATIC
   app/render/transforms.cpp app/render/gpu_mesh.cpp app/render/program_cache.cpp
-  app/render/offscreen_target.cpp app/render/renderer.cpp app/render/gizmos.cpp app/render/texture_set.cpp app/render/skybox.cpp
+  app/render/offscreen_target.cpp app/render/renderer.cpp app/render/gizmos.cpp app/render/split_frame.cpp app/render/texture_set.cpp app/render/skybox.cpp
   app/render/texture_previews.cpp app/render/raster_state.cpp app/render/renderer_probe.cpp)
 target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
 

@@ -8,10 +8,22 @@
 
 #include <epoxy/gl.h>
 
+#include "io/resource_paths.h"
+#include "platform/egl_context.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
 
 namespace sp {
+
+// What every per-frame benchmark holds: an EGL context, the project's folders, a renderer reading them
+// and a single-sampled target of the benchmark's size.
+struct RenderFixture {
+    EglContext context;
+    ResourceDirs dirs = findResourceDirs();
+    Renderer renderer{{dirs.shaders, dirs.assets}};
+    OffscreenTarget target;
+    RenderFixture(int width, int height) : target(width, height, 0) {}
+};
 
 // Returns false (and marks the benchmark skipped) when the scene does not prepare.
 inline bool timeFrames(benchmark::State& state, Renderer& renderer, const OffscreenTarget& target, const Scene& scene) {

@@ -15,6 +15,7 @@
 
 #include <epoxy/gl.h>
 
+#include "frame_timing.h"
 #include "io/resource_paths.h"
 #include "platform/egl_context.h"
 #include "render/offscreen_target.h"
@@ -27,11 +28,8 @@ namespace {
 constexpr int kWidth = 1280, kHeight = 720;
 const char* kPresets[] = {"default", "two_lights", "bricks_normal_mapped", "forest_instances"};
 
-struct Fixture {
-    EglContext context;
-    ResourceDirs dirs = findResourceDirs();
-    Renderer renderer{{dirs.shaders, dirs.assets}};
-    OffscreenTarget target{kWidth, kHeight, 0};
+struct Fixture : RenderFixture {
+    Fixture() : RenderFixture(kWidth, kHeight) {}
 };
 
 Fixture& fixture() {

@@ -37,11 +37,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kWidth = 1280, kHeight = 720;
 
-struct Fixture {
-    EglContext context;
-    ResourceDirs dirs = findResourceDirs();
-    Renderer renderer{{dirs.shaders, dirs.assets}};
-    OffscreenTarget target{kWidth, kHeight, 0};
+struct Fixture : RenderFixture {
+    Fixture() : RenderFixture(kWidth, kHeight) {}
     OffscreenTarget tiny{8, 8, 0};
     std::string tmp = [] {
         char pattern[] = "/tmp/objects_bench.XXXXXX";

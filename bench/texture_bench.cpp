@@ -50,11 +50,8 @@ height_scale = 0.05
     return s;
 }
 
-struct Fixture {
-    EglContext context;
-    ResourceDirs dirs = findResourceDirs();
-    Renderer renderer{{dirs.shaders, dirs.assets}};
-    OffscreenTarget target{kWidth, kHeight, 0};
+struct Fixture : RenderFixture {
+    Fixture() : RenderFixture(kWidth, kHeight) {}
 };
 
 Fixture& fixture() {

@@ -24,6 +24,7 @@
 #include "platform/egl_context.h"
 #include "render/offscreen_target.h"
 #include "render/renderer.h"
+#include "render/split_frame.h"
 #include "ui/offscreen_imgui.h"
 #include "ui/split_overlay.h"
 
@@ -179,14 +180,18 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
                            std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
     const int width = scene.output.width, height = scene.output.height;
     const int out_width = split && side_by_side ? 2 * width : width;
-    // Where the halves of a split meet: the preset's [compare] divider, on a whole pixel.
-    const int split_x = std::clamp(int(std::lround(scene.compare.divider * float(width))), 1, std::max(1, width - 1));
     if (split) checkReport(renderer.prepare(right, preset_dir), right_where, preset_path);
     OffscreenTarget target(out_width, height, scene.output.msaa);
     if (scene.output.msaa && target.samples() != scene.output.msaa)
         std::cerr << preset_path << ": warning: output.msaa " << scene.output.msaa << " exceeds this driver's "
                   << "maximum; using " << target.samples() << "\n";
     FrameInput frame{scene.output.width, scene.output.height, 0.0, 0};
+    // Side by side, the two images share an area twice as wide.
+    CompareSettings compare = scene.compare;
+    compare.mode = side_by_side ? CompareMode::SideBySide : CompareMode::Split;
+    FrameInput whole = frame;
+    whole.width = out_width;
+    SplitLayout layout = splitLayout(compare, whole);
     for (int i = 0; i < opt.frames; ++i) {
         // A fixed 60 Hz clock: the same preset gives the same pixels every run.
         frame.frame_index = uint64_t(i);
@@ -196,20 +201,9 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
             renderer.draw(scene, frame);
         } else {
             // Each half drawn by its own scene: scissored halves of one view, or two views side by side.
-            glEnable(GL_SCISSOR_TEST);
-            for (int side = 0; side < 2; ++side) {
-                const Scene& s = side ? right : scene;
-                renderer.prepare(s, preset_dir);  // this half's GPU state (shared meshes and textures stay loaded)
-                FrameInput f = frame;
-                if (side_by_side) {
-                    f.origin_x = side * width;
-                    glScissor(f.origin_x, 0, width, height);
-                } else {
-                    glScissor(side ? split_x : 0, 0, side ? width - split_x : split_x, height);
-                }
-                renderer.draw(s, f);
-            }
-            glDisable(GL_SCISSOR_TEST);
+            layout.left.frame_index = layout.right.frame_index = frame.frame_index;
+            layout.left.time_seconds = layout.right.time_seconds = frame.time_seconds;
+            drawSplit(renderer, scene, right, preset_dir, layout);
         }
         // Submit the frame as a swap would; the readback below waits for the last one.
         glFlush();
@@ -224,7 +218,7 @@ void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::
         SplitDecorations d;
         d.width = float(out_width);
         d.height = float(height);
-        d.divider = side_by_side ? -1.0f : float(split_x) / float(width);
+        d.divider = side_by_side ? -1.0f : float(layout.split_x) / float(width);
         d.left_label = splitLabel(left_keys);
         d.right_label = splitLabel(right_keys);
         target.bind();

@@ -556,30 +556,42 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Sce
 }
 
 
-void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame, const CachedProgram& program) {
+void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame, const CachedProgram& program,
+                          const DrawHooks* hooks) {
     const SceneObject& obj = scene.objects[i];
     ObjectGpu& og = objects_[i];
     const int copies = obj.instances.total();
     applyRasterState(effectiveShading(scene, obj), effectiveDepth(scene, obj));
+    // The program of a part, as the hooks choose it from the frame's.
+    auto choose = [&](const CachedProgram& frame_program, const ProgramVariant& variant) -> const CachedProgram* {
+        return hooks && hooks->program ? hooks->program(frame_program, variant) : &frame_program;
+    };
     if (og.parts.empty()) {
         og.textures->bind(obj.texture);
-        glUseProgram(program.id());
-        setUniforms(program, scene, obj, frame);
-        og.mesh->drawTriangles(copies);
-        ++draw_calls_;
+        if (const CachedProgram* p = choose(program, *og.variant)) {
+            glUseProgram(p->id());
+            setUniforms(*p, scene, obj, frame);
+            if (hooks && hooks->uniforms) hooks->uniforms(*p, -1);
+            og.mesh->drawTriangles(copies);
+            ++draw_calls_;
+        }
     }
     // A model with its file's materials: one draw per material, each with its textures and program.
-    for (const PartGpu& part : og.parts) {
-        const CachedProgram* p = part.variant ? programs_.find(part.program_key) : nullptr;
-        if (!p) p = &program;  // its program failed: the object's keeps it drawn
+    for (size_t k = 0; k < og.parts.size(); ++k) {
+        const PartGpu& part = og.parts[k];
+        const CachedProgram* own = part.variant ? programs_.find(part.program_key) : nullptr;
+        // Its program failed: the object's keeps it drawn.
+        const CachedProgram* p = choose(own ? *own : program, own ? *part.variant : *og.variant);
+        if (!p) continue;
         part.textures->bind(part.surface.texture);
         glUseProgram(p->id());
         setUniforms(*p, scene, obj, frame, &part.surface);
+        if (hooks && hooks->uniforms) hooks->uniforms(*p, int(k));
         og.mesh->drawTriangleRange(part.range.first, part.range.count, copies);
         ++draw_calls_;
     }
     if (!og.parts.empty()) og.textures->bind(obj.texture);
-    if (og.mesh->hasLinesOrPoints()) {
+    if (og.mesh->hasLinesOrPoints() && (!hooks || hooks->lines_and_points)) {
         if (const CachedProgram* u = programs_.find(og.unlit_key)) {
             glUseProgram(u->id());
             setUniforms(*u, scene, obj, frame);

@@ -255,7 +255,17 @@ private:
     void prepareParts(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,
                       ProgramFor&& program);
     // Draws one object's triangles (and its lines and points) with its state.
-    void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program);
+    // What a pass other than the frame's (the pixel inspector's) changes of drawObject: the program each
+    // part is drawn with, from the one the frame would use and its variant (null: the part is skipped),
+    // the uniforms it sets after the frame's (`part`: -1 the whole object, else the file material's index),
+    // and whether lines and points are drawn.
+    struct DrawHooks {
+        std::function<const CachedProgram*(const CachedProgram& frame_program, const ProgramVariant& variant)> program;
+        std::function<void(const CachedProgram& program, int part)> uniforms;
+        bool lines_and_points = true;
+    };
+    void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program,
+                    const DrawHooks* hooks = nullptr);
     void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
     void drawOutline(const Scene& scene, size_t index, const FrameInput& frame);
     void drawNormalLines(const Scene& scene, const FrameInput& frame);

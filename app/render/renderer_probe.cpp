@@ -98,6 +98,12 @@ ProgramVariant probeVariant(ProgramVariant v, int pass) {
 std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput& frame, int x, int y,
                                           std::optional<std::array<int, 3>> framebuffer) {
     if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return std::nullopt;
+    // The probe's draws are not the frame's: the Stats panel's count stays the frame's.
+    struct KeepDrawCalls {
+        int& count;
+        int frame;
+        ~KeepDrawCalls() { count = frame; }
+    } keep{draw_calls_, draw_calls_};
     ProbeSample sample;
     sample.x = x;
     sample.y = y;
@@ -145,34 +151,23 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
         skybox_.bind();
         for (int pass = 1; pass <= 2; ++pass) {
             target.clear(scene.background.color);
-            for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
-                const SceneObject& obj = scene.objects[i];
-                const ObjectGpu& og = objects_[i];
-                if (!obj.visible || !og.mesh || !og.variant || !programs_.find(og.program_key)) continue;
-                const int copies = obj.instances.total();
-                applyRasterState(effectiveShading(scene, obj), effectiveDepth(scene, obj));
-                auto drawWith = [&](const ProgramVariant& variant, const Surface* surface, int part, size_t first,
-                                    size_t count) {
-                    const CachedProgram* p = programs_.get(probeVariant(variant, pass));
-                    if (!p) return;
-                    glUseProgram(p->id());
-                    setUniforms(*p, scene, obj, frame, surface);
-                    glUniform1f(p->location("probe_object"), float(i));
-                    glUniform1f(p->location("probe_part"), float(part));
-                    if (part < 0) og.mesh->drawTriangles(copies);
-                    else og.mesh->drawTriangleRange(first, count, copies);
-                };
-                if (og.parts.empty()) {
-                    og.textures->bind(obj.texture);
-                    drawWith(*og.variant, nullptr, -1, 0, 0);
-                }
-                for (size_t k = 0; k < og.parts.size(); ++k) {
-                    const PartGpu& part = og.parts[k];
-                    const bool own = part.variant && programs_.find(part.program_key);
-                    part.textures->bind(part.surface.texture);
-                    drawWith(own ? *part.variant : *og.variant, &part.surface, int(k), part.range.first,
-                             part.range.count);
-                }
+            // The frame's draws, each program swapped for its probe variant, with the ids the probe writes.
+            size_t object = 0;
+            DrawHooks hooks;
+            hooks.program = [&](const CachedProgram&, const ProgramVariant& variant) {
+                return programs_.get(probeVariant(variant, pass));
+            };
+            hooks.uniforms = [&](const CachedProgram& p, int part) {
+                glUniform1f(p.location("probe_object"), float(object));
+                glUniform1f(p.location("probe_part"), float(part));
+            };
+            hooks.lines_and_points = false;
+            for (object = 0; object < scene.objects.size() && object < objects_.size(); ++object) {
+                const ObjectGpu& og = objects_[object];
+                if (!scene.objects[object].visible || !og.mesh || !og.variant) continue;
+                const CachedProgram* program = programs_.find(og.program_key);
+                if (!program) continue;
+                drawObject(scene, object, frame, *program, &hooks);
                 og.textures->unbind();
             }
             auto& out = pass == 1 ? pass1 : pass2;

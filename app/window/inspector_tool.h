@@ -22,6 +22,12 @@ public:
     // Pins the probe at framebuffer pixel (x, y), counted from the bottom-left.
     void pin(int x, int y);
     void unpin();
+    // Armed or pinned: its panel is shown. close() unpins and disarms (the panel's close button).
+    bool active() const { return armed_ || pinned_; }
+    void close() {
+        unpin();
+        armed_ = false;
+    }
     std::optional<std::pair<int, int>> pinned() const { return pinned_; }
     const std::optional<Inspection>& result() const { return result_; }
 

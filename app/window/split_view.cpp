@@ -32,21 +32,6 @@ void updateCompare(WindowState& s) {
     }
 }
 
-SplitLayout splitLayout(const Scene& scene, int fb_w, int fb_h, const FrameInput& base) {
-    SplitLayout l;
-    l.side_by_side = scene.compare.mode == CompareMode::SideBySide;
-    l.left = l.right = base;
-    if (l.side_by_side) {
-        l.split_x = fb_w / 2;
-        l.left.width = l.split_x;
-        l.right.width = fb_w - l.split_x;
-        l.right.origin_x = base.origin_x + l.split_x;
-    } else {
-        l.split_x = std::clamp(int(std::lround(scene.compare.divider * float(fb_w))), 1, std::max(1, fb_w - 1));
-    }
-    l.left.height = l.right.height = fb_h;
-    return l;
-}
 
 bool drawComparePanel(WindowState& s) {
     bool changed = false;
@@ -92,7 +77,7 @@ bool drawComparePanel(WindowState& s) {
 void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h) {
     if (!s.right || fb_w <= 0) return;
     // Over the view, in screenshots of the window too, as --split draws them.
-    const SplitLayout l = splitLayout(s.scene, s.view_w, fb_h, FrameInput{s.view_w, fb_h});
+    const SplitLayout l = splitLayout(s.scene.compare, FrameInput{s.view_w, fb_h});
     std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
     for (const auto& [k, v] : s.scene.compare.right) {
         left_keys.emplace_back(k, presetValueLabel(s.scene, k, "?"));
@@ -108,24 +93,10 @@ void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h) {
     drawSplitDecorations(ImGui::GetForegroundDrawList(), d);
 }
 
-void drawSplitFrame(Renderer& renderer, const WindowState& s, const FrameInput& frame) {
-    const SplitLayout l = splitLayout(s.scene, frame.width, frame.height, frame);
-    glEnable(GL_SCISSOR_TEST);
-    renderer.prepare(s.scene, presetDir(s));
-    glScissor(frame.origin_x, frame.origin_y, l.split_x, frame.height);
-    renderer.draw(s.scene, l.left);
-    renderer.prepare(*s.right, presetDir(s));
-    glScissor(frame.origin_x + l.split_x, frame.origin_y, frame.width - l.split_x, frame.height);
-    FrameInput right_frame = l.right;
-    right_frame.selected_object = -1;
-    renderer.draw(*s.right, right_frame);
-    glDisable(GL_SCISSOR_TEST);
-}
-
 bool updateSplitInspector(Renderer& renderer, WindowState& s, const FrameInput& frame) {
     auto pin = s.inspector.pinned();
     if (!pin) return false;
-    const SplitLayout l = splitLayout(s.scene, frame.width, frame.height, frame);
+    const SplitLayout l = splitLayout(s.scene.compare, frame);
     const bool right_side = pin->first - frame.origin_x >= l.split_x;
     if (!right_side) renderer.prepare(s.scene, presetDir(s));
     const bool changed = s.inspector.update(renderer, right_side ? *s.right : s.scene, right_side ? l.right : l.left);

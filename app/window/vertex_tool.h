@@ -30,6 +30,12 @@ public:
     bool armed() const { return armed_; }
     void toggleArmed() { armed_ = !armed_; }
     void clear() { picked_.reset(); }
+    // Armed or holding a vertex: its panel is shown. close() forgets the vertex and disarms.
+    bool active() const { return armed_ || picked_.has_value(); }
+    void close() {
+        picked_.reset();
+        armed_ = false;
+    }
     const std::optional<VertexPick>& picked() const { return picked_; }
 
     // The click at frame pixel (x, y), origin bottom-left of `frame` (its origin_x already taken off).

@@ -405,7 +405,7 @@ void WindowApp::drawScene(uint64_t index) {
     frame.selected_object = s_.show_ui && s_.outline && opt_.screenshot.empty() ? s_.selected : -1;
     updateCompare(s_);
     if (!s_.right) renderer_->draw(s_.scene, frame);
-    else drawSplitFrame(*renderer_, s_, frame);
+    else drawSplit(*renderer_, s_.scene, *s_.right, presetDir(s_), splitLayout(s_.scene.compare, frame));
     s_.live.draw_calls = renderer_->drawCalls();
     if (target_) target_->present(0);
     const bool probed = s_.right ? updateSplitInspector(*renderer_, s_, frame) : s_.inspector.update(*renderer_, s_.scene, frame);

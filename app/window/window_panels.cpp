@@ -126,6 +126,34 @@ void matricesContents(const WindowState& s) {
                       i < s.scene.objects.size() ? objectLabel(s.scene.objects[i], i) : "no object");
 }
 
+// A tool's tab (the inspector's, the vertex tracer's) while the tool is active, brought forward the frame
+// it becomes active; its close button closes the tool.
+template <class Tool, class Contents>
+void toolTab(const char* name, Tool& tool, bool& shown_last_frame, Contents contents) {
+    const bool active = tool.active();
+    if (active) {
+        bool open = true;
+        if (ImGui::BeginTabItem(name, &open, shown_last_frame ? 0 : ImGuiTabItemFlags_SetSelected)) {
+            contents();
+            ImGui::EndTabItem();
+        }
+        if (!open) tool.close();
+    }
+    shown_last_frame = active;
+}
+
+// The same tool as a floating panel at `pos` (pivot `pivot`), with a close button.
+template <class Tool, class Contents>
+void toolWindow(const char* name, Tool& tool, ImVec2 pos, ImGuiCond cond, ImVec2 pivot, ImVec2 max_size, Contents contents) {
+    if (!tool.active()) return;
+    ImGui::SetNextWindowPos(pos, cond, pivot);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), max_size);
+    bool open = true;
+    if (ImGui::Begin(name, &open, ImGuiWindowFlags_AlwaysAutoResize)) contents();
+    ImGui::End();
+    if (!open) tool.close();
+}
+
 // Docked (D): one column at the left edge, full height, its panels as tabs; the view is what is left.
 // On llvmpipe every pixel of a panel is CPU time, and the column's pixels are pixels the 3D view no
 // longer draws. The Inspector and Matrices tabs come forward when they are opened.
@@ -138,7 +166,6 @@ bool dockedColumn(WindowState& s, const std::vector<Override>& overrides, float 
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings;
     if (ImGui::Begin("Panels", nullptr, flags) && ImGui::BeginTabBar("panels")) {
-        const bool inspecting = s.inspector.armed() || s.inspector.pinned();
         if (ImGui::BeginTabItem("Scene")) {
             changed |= sceneControls(s);
             ImGui::EndTabItem();
@@ -147,37 +174,14 @@ bool dockedColumn(WindowState& s, const std::vector<Override>& overrides, float 
             changed |= presetContents(s, overrides);
             ImGui::EndTabItem();
         }
-        if (inspecting) {
-            bool open = true;
-            if (ImGui::BeginTabItem("Inspector", &open, s.tab_shown.inspector ? 0 : ImGuiTabItemFlags_SetSelected)) {
-                inspectorContents(s);
-                ImGui::EndTabItem();
-            }
-            if (!open) {
-                s.inspector.unpin();
-                if (s.inspector.armed()) s.inspector.toggleArmed();
-            }
-        }
-        s.tab_shown.inspector = inspecting;
+        toolTab("Inspector", s.inspector, s.tab_shown.inspector, [&] { inspectorContents(s); });
         if (s.show_matrices &&
             ImGui::BeginTabItem("Matrices", &s.show_matrices, s.tab_shown.matrices ? 0 : ImGuiTabItemFlags_SetSelected)) {
             matricesContents(s);
             ImGui::EndTabItem();
         }
         s.tab_shown.matrices = s.show_matrices;
-        const bool tracing = s.vertex.armed() || s.vertex.picked();
-        if (tracing) {
-            bool open = true;
-            if (ImGui::BeginTabItem("Vertex", &open, s.tab_shown.vertex ? 0 : ImGuiTabItemFlags_SetSelected)) {
-                vertexContents(s);
-                ImGui::EndTabItem();
-            }
-            if (!open) {
-                s.vertex.clear();
-                if (s.vertex.armed()) s.vertex.toggleArmed();
-            }
-        }
-        s.tab_shown.vertex = tracing;
+        toolTab("Vertex", s.vertex, s.tab_shown.vertex, [&] { vertexContents(s); });
         ImGui::EndTabBar();
     }
     ImGui::End();
@@ -220,34 +224,16 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
         ImGui::SetNextWindowSizeConstraints(ImVec2(340 * u, 0), ImVec2(340 * u, max_height));
         if (ImGui::Begin("Preset", nullptr, panel)) changed |= presetContents(s, overrides);
         ImGui::End();
-        // The pixel inspector, low on the left, while armed or pinned.
-        if (s.inspector.armed() || s.inspector.pinned()) {
-            // Beside the Scene controls, low: its height changes as its sections open, the bottom stays.
-            ImGui::SetNextWindowPos(ImVec2(440 * u, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
-            ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(560 * u, max_height));
-            bool open = true;
-            if (ImGui::Begin("Inspector", &open, panel)) inspectorContents(s);
-            ImGui::End();
-            if (!open) {
-                s.inspector.unpin();
-                if (s.inspector.armed()) s.inspector.toggleArmed();
-            }
-        }
+        // The pixel inspector, low beside the Scene controls: its height changes as its sections open, the
+        // bottom stays. The vertex tracer high beside them.
+        toolWindow("Inspector", s.inspector, ImVec2(440 * u, vp->WorkSize.y - 10), ImGuiCond_Always, ImVec2(0.0f, 1.0f),
+                   ImVec2(560 * u, max_height), [&] { inspectorContents(s); });
+        toolWindow("Vertex", s.vertex, ImVec2(440 * u, 10), ImGuiCond_FirstUseEver, ImVec2(0.0f, 0.0f),
+                   ImVec2(FLT_MAX, max_height), [&] { vertexContents(s); });
         if (s.show_matrices) {
             ImGui::SetNextWindowPos(ImVec2(440 * u, 10), ImGuiCond_FirstUseEver);
             if (ImGui::Begin("Matrices", &s.show_matrices, panel)) matricesContents(s);
             ImGui::End();
-        }
-        if (s.vertex.armed() || s.vertex.picked()) {
-            // Beside the Scene controls, high (the Inspector is low).
-            ImGui::SetNextWindowPos(ImVec2(440 * u, 10), ImGuiCond_FirstUseEver);
-            bool open = true;
-            if (ImGui::Begin("Vertex", &open, panel)) vertexContents(s);
-            ImGui::End();
-            if (!open) {
-                s.vertex.clear();
-                if (s.vertex.armed()) s.vertex.toggleArmed();
-            }
         }
     }
     if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;

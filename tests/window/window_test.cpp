@@ -425,3 +425,52 @@ translate = [0.5, 0, 0]
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// G and O: the world axes and the observer inset appear and go (the scene's [debug] keys).
+TEST(Window, GAndOToggleTheGizmosAndTheObserver) {
+    const std::string preset = presetFile("gizmo_keys.toml", R"(
+[background]
+color = [0, 0, 0]
+[camera]
+projection = "orthographic"
+ortho_height = 6
+position = [0, 0, 5]
+target = [0, 0, 0]
+[[objects]]
+visible = false
+)");
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    auto redAt = [](const Image& im, int x, int y) {
+        for (int dy = -1; dy <= 1; ++dy) {
+            glm::vec3 c = im.at(x, y + dy);
+            if (c.r > 0.6f && c.g < 0.4f && c.b < 0.4f) return true;
+        }
+        return false;
+    };
+    // 720 pixels for 6 units: the x axis runs from (640, 360) to (880, 360).
+    EXPECT_FALSE(redAt(w.photograph(), 760, 360));
+    w.key("g");
+    settle();
+    Image axes = w.photograph();
+    EXPECT_TRUE(redAt(axes, 760, 360)) << "no x axis after G";
+    w.key("o");
+    settle();
+    Image observer = w.photograph();
+    // The inset: the bottom-right third, 8 pixels in (426 x 240 at x 846, rows 472..711), framed in light grey.
+    glm::vec3 frame = observer.at(845, 600);
+    EXPECT_NEAR(frame.r, 0.85f, 0.03f) << "no observer frame after O";
+    w.key("o");
+    w.key("g");
+    settle();
+    Image off = w.photograph();
+    EXPECT_FALSE(redAt(off, 760, 360));
+    EXPECT_LT(off.at(845, 600).r, 0.1f);
+    EXPECT_EQ(w.close(), 0);  // the gizmos were toggled: the prompt asks, and the driver discards
+}
+
+}  // namespace
+}  // namespace sp::test
