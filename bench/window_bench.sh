@@ -67,5 +67,6 @@ awk -v ui="$ui" -v ui2="$ui2" -v ui2f="$ui2f" -v nar="$narrow" -v hid="$hidden" 
   printf "  headless --frames   : %.2f ms/frame\n", hl;
   printf "  UI cost             : %.2f ms = %.1f%% of the frame with panels (goal <= 10%%)\n", ui - hid, (ui - hid) / ui * 100;
   printf "  window, --ui-scale 2, floating: %.2f ms/frame, UI cost %.2f ms = %.1f%% (goal <= 10%%)\n", ui2f, ui2f - hid, (ui2f - hid) / ui2f * 100;
-  printf "  window, --ui-scale 2, docked  : %.2f ms/frame; the same 704x720 view with --hide-ui %.2f ms: UI cost %.2f ms = %.1f%% (goal <= 10%%)\n", ui2, nar, ui2 - nar, (ui2 - nar) / ui2 * 100;
+  printf "  window, --ui-scale 2, docked  : %.2f ms/frame, UI cost against the window with --hide-ui %.2f ms = %.1f%% (goal <= 10%%);\n", ui2, ui2 - hid, (ui2 - hid) / ui2 * 100;
+  printf "                                  against the same 704x720 view with --hide-ui (%.2f ms) %.2f ms = %.1f%%\n", nar, ui2 - nar, (ui2 - nar) / ui2 * 100;
 }'

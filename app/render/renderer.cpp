@@ -609,7 +609,15 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     glClearColor(bg[0], bg[1], bg[2], 1.0f);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
+    // Only the frame's own pixels: beside a docked panel column the rest is the panels'. A caller's
+    // scissor (a split view's half) already limits it.
+    const bool scissored = glIsEnabled(GL_SCISSOR_TEST);
+    if (!scissored) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(frame.origin_x, frame.origin_y, frame.width, frame.height);
+    }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (!scissored) glDisable(GL_SCISSOR_TEST);
     draw_calls_ = 0;
 
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));

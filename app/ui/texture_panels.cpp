@@ -160,12 +160,16 @@ bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
         float x = 0.0f;
         for (size_t level = 0; level < v.mip_chain.size(); ++level) {
             const MipLevelView& m = v.mip_chain[level];
-            // Each level at its own size (up to 64 px), so the halving is visible.
-            float size = std::clamp(float(std::max(m.width, m.height)), 4.0f, 64.0f);
+            // Level 0 at 128 pixels (times the UI scale), each next level half the one before, so the
+            // halving shows; from 8 pixels down they stay 8 (their labels give the true size).
+            const float u = std::max(1.0f, ImGui::GetFontSize() / 13.0f);
+            const float size = std::max(8.0f * u, 128.0f * u / float(1u << std::min<size_t>(level, 16)));
             if (level && x + size < ImGui::GetContentRegionAvail().x) ImGui::SameLine();
             else x = 0.0f;
             ImGui::BeginGroup();
-            ImGui::Image(ImTextureID(intptr_t(m.texture)), ImVec2(size, size), ImVec2(0, 1), ImVec2(1, 0));
+            const float aspect = float(std::max(m.height, 1)) / float(std::max(m.width, 1));  // non-square textures
+            ImGui::Image(ImTextureID(intptr_t(m.texture)), ImVec2(size, std::max(2.0f, size * aspect)), ImVec2(0, 1),
+                         ImVec2(1, 0));
             ImGui::TextDisabled("%zu: %dx%d", level, m.width, m.height);
             ImGui::EndGroup();
             x += std::max(size, ImGui::GetItemRectSize().x) + ImGui::GetStyle().ItemSpacing.x;

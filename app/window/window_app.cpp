@@ -496,6 +496,8 @@ void WindowApp::frame(uint64_t index) {
 
 void WindowApp::shutdown() {
     if (timing_) timing_->report();
+    // How often the panels were drawn again, for bench/window_bench.sh (the rest of the frames only copied them).
+    if (opt_.log_frame_times && ui_layer_) std::cout << "ui-layer-rerenders: " << ui_layer_->rerenders() << std::endl;
     remember();
     // GL objects go while the context is current; the upload context after the renderer's threads.
     target_.reset();
