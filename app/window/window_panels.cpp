@@ -70,6 +70,55 @@ bool sceneControls(WindowState& s) {
     return changed;
 }
 
+// The tools as buttons, for the mouse and the projector (each names its key). Returns whether the scene
+// changed (the gizmos and the observer are [debug] keys).
+bool toolbar(WindowState& s) {
+    bool changed = false;
+    auto button = [](const char* label, bool on) {
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        const bool pressed = ImGui::SmallButton(label);
+        if (on) ImGui::PopStyleColor();
+        return pressed;
+    };
+    // A button per tool, wrapped to the panel's width.
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    bool first = true;
+    auto next = [&](const char* label) {
+        const float w = ImGui::CalcTextSize(label).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+        if (!first && ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w < right) ImGui::SameLine();
+        first = false;
+    };
+    DebugSettings& d = s.scene.debug;
+    next("Inspect (I)");
+    if (button("Inspect (I)", s.inspector.armed())) s.inspector.toggleArmed();
+    next("Vertex (V)");
+    if (button("Vertex (V)", s.vertex.armed())) s.vertex.toggleArmed();
+    next("Matrices (M)");
+    if (button("Matrices (M)", s.show_matrices)) s.show_matrices = !s.show_matrices;
+    next("Gizmos (G)");
+    if (button("Gizmos (G)", d.axes || d.light_lines)) {
+        d.axes = d.light_lines = !(d.axes || d.light_lines);
+        changed = true;
+    }
+    next("Observer (O)");
+    if (button("Observer (O)", d.observer)) {
+        d.observer = !d.observer;
+        changed = true;
+    }
+    next("Magnify (Z)");
+    if (button("Magnify (Z)", d.magnify >= 2)) {
+        d.magnify = d.magnify ? 0 : 4;
+        changed = true;
+    }
+    next("Split (C)");
+    if (button("Split (C)", s.compare_on && !s.scene.compare.right.empty())) s.compare_on = !s.compare_on;
+    next("Dock (D)");
+    if (button("Dock (D)", s.docked)) s.docked = !s.docked;
+    next("Keys (F1)");
+    if (button("Keys (F1)", s.show_shortcuts)) s.show_shortcuts = !s.show_shortcuts;
+    return changed;
+}
+
 // The Preset panel: the lesson's info, problems, the presets list, Compare, View, Stats.
 bool presetContents(WindowState& s, const std::vector<Override>& overrides) {
     bool changed = false;
@@ -104,6 +153,7 @@ bool presetContents(WindowState& s, const std::vector<Override>& overrides) {
         changed |= drawComparePanel(s);
     if (ImGui::CollapsingHeader("View")) drawViewSection(s);
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) drawStatsPanel(s.stats);
+
     return changed;
 }
 
@@ -165,7 +215,9 @@ bool dockedColumn(WindowState& s, const std::vector<Override>& overrides, float 
     bool changed = false;
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoSavedSettings;
-    if (ImGui::Begin("Panels", nullptr, flags) && ImGui::BeginTabBar("panels")) {
+    const bool shown = ImGui::Begin("Panels", nullptr, flags);
+    if (shown) changed |= toolbar(s);
+    if (shown && ImGui::BeginTabBar("panels")) {
         if (ImGui::BeginTabItem("Scene")) {
             changed |= sceneControls(s);
             ImGui::EndTabItem();
@@ -218,7 +270,11 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
         const float max_height = std::max(100.0f, vp->WorkSize.y - 20.0f);
         ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, max_height));
-        if (ImGui::Begin("Scene controls", nullptr, panel)) changed |= sceneControls(s);
+        // The tools head the Scene controls (docked, the column).
+        if (ImGui::Begin("Scene controls", nullptr, panel)) {
+            changed |= toolbar(s);
+            changed |= sceneControls(s);
+        }
         ImGui::End();
         ImGui::SetNextWindowPos(ImVec2(vp->WorkSize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
         ImGui::SetNextWindowSizeConstraints(ImVec2(340 * u, 0), ImVec2(340 * u, max_height));
