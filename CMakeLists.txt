@@ -34,6 +34,7 @@ find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 # libstb first on every link line: assimp's libdraco bundles its own copy of stb_image and exports
@@ -47,7 +48,8 @@ add_library(sp_core STATIC app/core/atomic_file.cpp app/core/bounded_read.cpp ap
 target_link_libraries(sp_core PUBLIC Threads::Threads)
 target_include_directories(sp_core PUBLIC app)
 
-add_library(sp_scene STATIC app/scene/scene.cpp app/scene/file_material.cpp app/scene/schema.cpp app/scene/preset.cpp)
+add_library(sp_scene STATIC app/scene/scene.cpp app/scene/file_material.cpp app/scene/schema.cpp app/scene/preset.cpp
+  app/scene/animation.cpp)
 target_link_libraries(sp_scene PUBLIC sp_core PRIVATE PkgConfig::TOMLPP)
 
 add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp
@@ -62,7 +64,8 @@ add_library(sp_io STATIC
   app/io/glsl_include.cpp app/io/lesson_list.cpp app/io/model_loader.cpp app/io/model_import_sandbox.cpp app/io/mesh_source.cpp
   app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
   app/io/file_listing.cpp app/io/image_loader.cpp app/io/obj_reader.cpp app/io/load_progress.cpp)
-target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE ${STB_LIBRARY} assimp::assimp)
+target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE ${STB_LIBRARY} assimp::assimp
+  PNG::PNG)
 target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
 # Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.
 target_compile_definitions(sp_io PRIVATE SP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -99,9 +102,15 @@ add_library(sp_inspect STATIC app/inspect/formulas.cpp app/inspect/fragment_insp
 target_include_directories(sp_inspect PUBLIC app)
 target_link_libraries(sp_inspect PUBLIC sp_scene sp_render glm::glm)
 
+# The headless tool's bookkeeping, without GL: comparing images, reports, which presets a batch renders.
+add_library(sp_batch STATIC app/batch/image_compare.cpp app/batch/batch_report.cpp app/batch/json_value.cpp
+  app/batch/job_list.cpp)
+target_link_libraries(sp_batch PUBLIC sp_core PRIVATE sp_io)
+
 add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mesh_info_json.cpp
-  app/headless/json_text.cpp app/headless/inspection_json.cpp)
-target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect PRIVATE sp_render sp_platform sp_io sp_ui)
+  app/headless/json_text.cpp app/headless/inspection_json.cpp app/headless/preset_render.cpp
+  app/headless/output_files.cpp app/headless/video_pipe.cpp app/headless/grader.cpp)
+target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect sp_batch PRIVATE sp_render sp_platform sp_io sp_ui)
 
 add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp
   app/window/magnifier.cpp app/window/preset_session.cpp app/window/key_commands.cpp app/window/renderer_views.cpp
@@ -111,8 +120,18 @@ add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp a
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
   PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::TOMLPP)
 
+# The version and git revision, regenerated at every build (cmake/version_info.cmake).
+add_custom_target(sp_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/version_info.cpp -P ${PROJECT_SOURCE_DIR}/cmake/version_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
+add_library(sp_cli STATIC app/cli/command_line.cpp app/cli/option_suggestion.cpp
+  ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
+add_dependencies(sp_cli sp_version_info)
+target_link_libraries(sp_cli PUBLIC sp_core PRIVATE sp_headless sp_window sp_platform sp_scene CLI11::CLI11)
+
 add_executable(playground app/main.cpp)
-target_link_libraries(playground PRIVATE sp_headless sp_window sp_platform CLI11::CLI11)
+target_link_libraries(playground PRIVATE sp_cli sp_headless sp_window sp_platform sp_io)
 
 install(TARGETS playground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)

@@ -19,6 +19,12 @@ PACKAGES=(
   fonts-dejavu-core
   # bench/model_bench.sh: tinyobjloader's parse beside ours and assimp's, and its arithmetic
   libtinyobjloader-dev bc
+  # PNG output: libpng with zlib at level 1 encodes a 1280x720 frame in 7 ms, stb_image_write in 58 ms
+  libpng-dev
+  # --video (optional at run time: a clear message without it), and the man page built from --help
+  ffmpeg help2man
+  # the .deb that cpack builds (dpkg-shlibdeps finds its dependencies)
+  dpkg-dev file
 )
 # libFuzzer: clang with its runtime (scripts/fuzz.sh). The sanitizer build of
 # the test suite uses gcc's own ASan/UBSan and needs nothing more.

@@ -26,6 +26,11 @@ void Watchdog::arm(double seconds, std::string message) {
     wake_.notify_all();
 }
 
+void Watchdog::setLastWords(std::function<void()> last_words) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_words_ = std::move(last_words);
+}
+
 void Watchdog::disarm() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -52,6 +57,7 @@ void Watchdog::run() {
                 p += n;
                 left -= size_t(n);
             }
+            if (last_words_) last_words_();
             ::_exit(exit_code_);
         }
     }

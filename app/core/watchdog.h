@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -23,6 +24,9 @@ public:
     // From now, `seconds` until the process ends with `message` on stderr.
     void arm(double seconds, std::string message);
     void disarm();
+    // Run on the watchdog's thread after the message, before the process ends: a batch writes its
+    // report there. It must not wait on anything the stuck thread may hold.
+    void setLastWords(std::function<void()> last_words);
 
 private:
     void run();
@@ -33,6 +37,7 @@ private:
     bool armed_ = false, stop_ = false;
     std::chrono::steady_clock::time_point deadline_;
     std::string message_;
+    std::function<void()> last_words_;
     std::thread thread_;
 };
 

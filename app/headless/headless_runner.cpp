@@ -2,256 +2,29 @@
 
 #include <unistd.h>
 
-#include <cstdio>
-#include <memory>
-#include "headless/inspection_json.h"
-#include "headless/mesh_info_json.h"
-#include "inspect/fragment_inspector.h"
-
-#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <sstream>
 
-#include <epoxy/gl.h>
-
+#include "batch/batch_report.h"
 #include "core/atomic_file.h"
+#include "core/bounded_read.h"
 #include "core/watchdog.h"
-#include "io/file_listing.h"
+#include "headless/output_files.h"
+#include "headless/preset_render.h"
+#include "headless/video_pipe.h"
 #include "io/png_writer.h"
-#include "io/resource_paths.h"
 #include "platform/egl_context.h"
-#include "render/offscreen_target.h"
-#include "render/renderer.h"
-#include "render/split_frame.h"
-#include "ui/offscreen_imgui.h"
-#include "ui/split_overlay.h"
 
 namespace sp {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-struct BadInput : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-// The output's size and samples within the budget, before any allocation.
-void checkOutputBudget(const HeadlessOptions& opt, const Scene& scene, const PresetLocations& where,
-                       const std::string& preset_path) {
-    const long long w = scene.output.width, h = scene.output.height, samples = std::max(1, scene.output.msaa);
-    auto refuse = [&](const std::string& key, const std::string& given, const std::string& why) {
-        throw BadInput(given.empty() ? describeKeyProblem(where, preset_path, key, why) : given + ": " + why);
-    };
-    if (w > opt.max_output_side)
-        refuse("output.width", opt.width > 0 ? "--width " + std::to_string(opt.width) : "",
-               "wider than the output limit of " + std::to_string(opt.max_output_side) + " (--max-output-size raises it)");
-    if (h > opt.max_output_side)
-        refuse("output.height", opt.height > 0 ? "--height " + std::to_string(opt.height) : "",
-               "taller than the output limit of " + std::to_string(opt.max_output_side) + " (--max-output-size raises it)");
-    if (w * h * samples > opt.max_output_samples)
-        throw BadInput(preset_path + ": output " + std::to_string(w) + "x" + std::to_string(h) + " with " +
-                       std::to_string(samples) + " sample(s) a pixel is " + std::to_string(w * h * samples) +
-                       " samples; the limit is " + std::to_string(opt.max_output_samples) +
-                       " (--max-output-samples raises it)");
-}
-
-// The preset with the command line's --set, --width and --height on top.
-Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, PresetLocations* where = nullptr,
-                const std::vector<Override>& extra = {}) {
-    std::vector<Override> overrides = opt.overrides;
-    overrides.insert(overrides.end(), extra.begin(), extra.end());
-    Scene scene = loadPresetFile(preset_path, overrides, where);
-    if (opt.width > 0) scene.output.width = opt.width;
-    if (opt.height > 0) scene.output.height = opt.height;
-    return scene;
-}
-
-// A model load that takes over 1 s is shown on stderr: on a terminal one line updated in place
-// ("big.obj: read 45%"), ending "big.obj: loaded in 2.31 s"; elsewhere (a log) only that last line.
-class LoadProgressLine {
-public:
-    explicit LoadProgressLine(bool terminal) : state_(std::make_shared<State>()) { state_->terminal = terminal; }
-    void operator()(const std::string& file, LoadPhase phase, float fraction, double seconds) const {
-        State& st = *state_;
-        const std::string name = fs::path(file).filename().string();
-        if (phase == LoadPhase::Done) {
-            if (seconds >= 1.0) {
-                char line[64];
-                std::snprintf(line, sizeof line, "loaded in %.2f s", seconds);
-                std::cerr << (st.shown ? "\r\033[K" : "") << name << ": " << line << std::endl;
-            }
-            st.shown = false;
-            return;
-        }
-        if (!st.terminal || seconds < 1.0 || seconds - st.last < 0.1) return;
-        st.last = seconds;
-        st.shown = true;
-        std::cerr << "\r\033[K" << name << ": " << toString(phase);
-        if (fraction >= 0.0f) std::cerr << " " << int(fraction * 100.0f) << "%";
-        std::cerr << std::flush;
-    }
-
-private:
-    struct State {
-        bool terminal = false, shown = false;
-        double last = -1.0;
-    };
-    std::shared_ptr<State> state_;
-};
-
-// Prints prepare()'s warnings; throws BadInput naming each error's preset key or shader line.
-void checkReport(const PrepareReport& report, const PresetLocations& where, const std::string& preset_path) {
-    for (const auto& w : report.warnings) std::cerr << attributedWarning(w, preset_path) << "\n";
-    if (report.ok()) return;
-    std::string msg;
-    for (const auto& e : report.asset_errors)
-        msg += (msg.empty() ? "" : "\n") + describeKeyProblem(where, preset_path, e.key, e.message);
-    for (const auto& d : report.shader_errors) {
-        msg += (msg.empty() ? "" : "\n") + d.format();
-        if (!d.source_line.empty()) msg += "\n    " + d.source_line;
-    }
-    throw BadInput(msg);
-}
-
-// Renders one preset to one PNG. Throws PresetError / BadInput for bad input.
-void renderOne(const HeadlessOptions& opt, const ResourceDirs& dirs, const std::string& preset_path,
-               const std::string& out_path) {
-    PresetLocations where;
-    Scene scene;
-    // --mesh-info SOURCE without a preset: a scene of that one mesh, its path relative to here.
-    const bool bare = preset_path.empty() && !opt.mesh_info_source.empty();
-    if (bare) scene.objects.front().mesh.source = opt.mesh_info_source;
-    else scene = loadScene(opt, preset_path, &where);
-
-    // --split, else the preset's own [compare] (not under --probe, which inspects the preset's scene).
-    std::vector<Override> split_keys = opt.split;
-    bool side_by_side = opt.side_by_side;
-    if (split_keys.empty() && opt.probes.empty() && !scene.compare.right.empty()) {
-        for (const auto& [k, v] : scene.compare.right) split_keys.push_back(Override{k, v});
-        side_by_side = scene.compare.mode == CompareMode::SideBySide;
-    }
-    const bool split = !split_keys.empty();
-    Scene right;  // --split: the right half's scene
-    PresetLocations right_where;
-    if (split) {
-        try {
-            right = loadScene(opt, preset_path, &right_where, split_keys);
-        } catch (const PresetError& e) {
-            // The split's overrides are read as --set's: name the option the user wrote.
-            const std::string what = e.what();
-            if (what.rfind("--set ", 0) == 0) throw BadInput("--split " + what.substr(6));
-            throw;
-        }
-        Scene both = scene;  // the output's budget: side by side is twice as wide
-        if (side_by_side) both.output.width *= 2;
-        checkOutputBudget(opt, both, where, preset_path);
-    } else {
-        checkOutputBudget(opt, scene, where, preset_path);
-    }
-    // Refuse a FIFO, device or folder as --out before spending a render on it.
-    if (!out_path.empty()) {
-        try {
-            checkWritableTarget(out_path);
-        } catch (const WriteRefused& e) {
-            throw BadInput(std::string("--out ") + e.what());
-        }
-    }
-
-    Renderer renderer({dirs.shaders, dirs.assets}, opt.model_limits);
-    renderer.setAnalyzeMeshes(opt.mesh_info);
-    renderer.setLoadObserver(LoadProgressLine(isatty(STDERR_FILENO) == 1));
-    // The preset's absolute folder anchors its relative paths, however the preset path was written
-    // ("x.toml", "./x.toml", "../presets/x.toml").
-    const std::string preset_dir = bare ? fs::current_path().string() : presetFolder(preset_path);
-    checkReport(renderer.prepare(scene, preset_dir), where, preset_path);
-    if (opt.mesh_info) {
-        std::vector<MeshInfoEntry> entries;
-        for (size_t i = 0; i < scene.objects.size(); ++i)
-            if (auto info = renderer.meshInfo(i)) entries.push_back({objectLabel(scene.objects[i], i), *info});
-        std::cout << meshInfoJson(entries) << std::flush;
-        if (out_path.empty()) return;
-    }
-    for (const auto& [px, py] : opt.probes)
-        if (px >= scene.output.width || py >= scene.output.height)
-            throw BadInput("--probe " + std::to_string(px) + "," + std::to_string(py) + ": outside the " +
-                           std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
-    const int width = scene.output.width, height = scene.output.height;
-    const int out_width = split && side_by_side ? 2 * width : width;
-    if (split) checkReport(renderer.prepare(right, preset_dir), right_where, preset_path);
-    OffscreenTarget target(out_width, height, scene.output.msaa);
-    if (scene.output.msaa && target.samples() != scene.output.msaa)
-        std::cerr << preset_path << ": warning: output.msaa " << scene.output.msaa << " exceeds this driver's "
-                  << "maximum; using " << target.samples() << "\n";
-    FrameInput frame{scene.output.width, scene.output.height, 0.0, 0};
-    // Side by side, the two images share an area twice as wide.
-    CompareSettings compare = scene.compare;
-    compare.mode = side_by_side ? CompareMode::SideBySide : CompareMode::Split;
-    FrameInput whole = frame;
-    whole.width = out_width;
-    SplitLayout layout = splitLayout(compare, whole);
-    for (int i = 0; i < opt.frames; ++i) {
-        // A fixed 60 Hz clock: the same preset gives the same pixels every run.
-        frame.frame_index = uint64_t(i);
-        frame.time_seconds = double(i) / 60.0;
-        target.bind();
-        if (!split) {
-            renderer.draw(scene, frame);
-        } else {
-            // Each half drawn by its own scene: scissored halves of one view, or two views side by side.
-            layout.left.frame_index = layout.right.frame_index = frame.frame_index;
-            layout.left.time_seconds = layout.right.time_seconds = frame.time_seconds;
-            drawSplit(renderer, scene, right, preset_dir, layout);
-        }
-        // Submit the frame as a swap would; the readback below waits for the last one.
-        glFlush();
-    }
-    if (split) {
-        // The divider and the labels: each half names its value of every key that differs.
-        std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
-        for (const Override& o : split_keys) {
-            left_keys.emplace_back(o.key, presetValueLabel(scene, o.key, "(default)"));
-            right_keys.emplace_back(o.key, presetValueLabel(right, o.key, o.value));
-        }
-        SplitDecorations d;
-        d.width = float(out_width);
-        d.height = float(height);
-        d.divider = side_by_side ? -1.0f : float(layout.split_x) / float(width);
-        d.left_label = splitLabel(left_keys);
-        d.right_label = splitLabel(right_keys);
-        target.bind();
-        glViewport(0, 0, out_width, height);
-        OffscreenImGui overlay(std::max(13.0f, std::round(float(height) / 40.0f)));
-        overlay.draw(out_width, height, [&](ImDrawList* list, ImFont* font, float size) {
-            drawSplitDecorations(list, d, font, size);
-        });
-    }
-    GLenum err = glGetError();
-    if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error 0x" + std::to_string(err) + " while rendering");
-    std::vector<uint8_t> rgb = target.readRgb();
-    if (!opt.probes.empty()) {
-        std::vector<Inspection> inspections;
-        for (const auto& [px, py] : opt.probes) {
-            const int gl_y = scene.output.height - 1 - py;  // the PNG's rows run top-down, GL's bottom-up
-            const size_t at = (size_t(py) * size_t(scene.output.width) + size_t(px)) * 3;
-            std::optional<ProbeSample> sample =
-                renderer.probe(scene, frame, px, gl_y, std::array<int, 3>{rgb[at], rgb[at + 1], rgb[at + 2]});
-            if (!sample) continue;
-            inspections.push_back(inspectFragment(scene, *sample, scene.output.width, scene.output.height));
-        }
-        std::cout << inspectionsJson(inspections) << std::flush;
-        if (out_path.empty()) return;
-    }
-    try {
-        writePng(out_path, out_width, height, rgb);
-    } catch (const std::exception& e) {
-        throw BadInput(e.what());
-    }
-}
-
-}  // namespace
 
 std::optional<std::pair<int, int>> parsePixel(const std::string& text) {
     const size_t comma = text.find(',');
@@ -280,11 +53,19 @@ int printGlInfo() {
     }
 }
 
+std::string glRendererName() {
+    try {
+        return EglContext().description();
+    } catch (const std::exception&) {
+        return "";
+    }
+}
+
 namespace {
 // --save-preset: the scene as loaded, through the writer the window's Ctrl+S uses.
 int savePresetOnly(const HeadlessOptions& opt) {
     try {
-        const Scene scene = loadScene(opt, opt.preset);
+        const Scene scene = loadHeadlessScene(opt, opt.preset);
         removeStaleTemporaries(fs::path(opt.save_preset).parent_path().string());
         savePresetFile(scene, opt.save_preset);
         return kExitOk;
@@ -299,32 +80,185 @@ int savePresetOnly(const HeadlessOptions& opt) {
 }
 }  // namespace
 
+
+namespace {
+
+// One preset of the run and where its files go.
+struct Job {
+    PresetJob preset;
+    OutputRequest outputs;
+};
+
+bool dataOnStdout(const HeadlessOptions& opt) { return opt.out == "-" || !opt.probes.empty() || opt.mesh_info; }
+
+// The jobs of the run, with each one's output, reference and diff paths. Throws BadInput or
+// BatchInputError for options that do not fit together.
+std::vector<Job> planJobs(const HeadlessOptions& opt, bool batch) {
+    std::vector<Job> jobs;
+    auto request = [&]() {
+        OutputRequest r;
+        r.thresholds = opt.thresholds;
+        r.update_reference = opt.update_references;
+        return r;
+    };
+    if (!batch) {
+        Job j;
+        j.preset = {opt.preset, opt.preset, fs::path(opt.preset).stem().string()};
+        j.outputs = request();
+        j.outputs.out = opt.out;
+        j.outputs.reference = opt.compare;
+        j.outputs.diff = opt.diff;
+        if (opt.mesh_info && !opt.mesh_info_with_image) j.outputs.out.clear();
+        jobs.push_back(j);
+        return jobs;
+    }
+    std::vector<PresetJob> presets = collectPresetJobs(opt.all_dir, opt.presets, opt.lists);
+    if (presets.empty()) throw BatchInputError("no presets to render: --list named none");
+    if (opt.shard) presets = shardJobs(presets, *opt.shard);
+    std::set<std::string> outputs;
+    for (const PresetJob& p : presets) {
+        Job j;
+        j.preset = p;
+        j.outputs = request();
+        if (!opt.out_dir.empty()) {
+            j.outputs.out = (fs::path(opt.out_dir) / p.rel).string() + ".png";
+            if (!outputs.insert(j.outputs.out).second)
+                throw BatchInputError(p.preset + ": another preset of the batch also writes " + j.outputs.out +
+                                      " (two presets of one file name: render them with --all DIR)");
+        }
+        if (!opt.compare_dir.empty()) j.outputs.reference = (fs::path(opt.compare_dir) / p.rel).string() + ".png";
+        if (!opt.diff.empty()) {
+            j.outputs.diff = (fs::path(opt.diff) / p.rel).string() + ".png";
+            j.outputs.diff_only_when_different = true;
+        }
+        jobs.push_back(j);
+    }
+    return jobs;
+}
+
+// Prints and writes what the run found: the summary line always, the report when asked.
+class RunReport {
+public:
+    RunReport(const HeadlessOptions& opt, std::ostream& progress, size_t total)
+        : opt_(opt), progress_(progress), total_(total), start_(std::chrono::steady_clock::now()) {
+        if (!opt.compare.empty() || !opt.compare_dir.empty()) report_.thresholds = opt.thresholds;
+    }
+
+    void add(JobResult r, int code) {
+        std::lock_guard<std::timed_mutex> lock(mutex_);
+        if (total_ > 1) {
+            progress_ << "[" << (report_.results.size() + 1) << "/" << total_ << "] " << r.preset << " -> "
+                      << (r.status == JobStatus::Error    ? std::string("FAILED")
+                          : r.status == JobStatus::Failed ? "FAILED comparison: " + r.message
+                          : r.output.empty()              ? std::string(toString(r.status))
+                                                          : r.output)
+                      << " (" << int(r.seconds * 1000.0) << " ms)" << std::endl;
+        } else if (!r.message.empty() && r.status != JobStatus::Error) {
+            progress_ << r.preset << ": " << r.message << std::endl;
+        }
+        if (r.warning) std::cerr << r.preset << ": warning: " << r.message << "\n";
+        report_.results.push_back(std::move(r));
+        // Environment faults outrank bad input, which outranks a failed comparison.
+        if (rank(code) > rank(worst_)) worst_ = code;
+    }
+
+    // The summary line and the report file; the exit code.
+    int finish() {
+        std::lock_guard<std::timed_mutex> lock(mutex_);
+        return finishLocked();
+    }
+
+    // From the watchdog's thread: the job under way timed out and the process ends.
+    void finishAtTimeout(const std::string& preset, const std::string& message) {
+        if (!mutex_.try_lock_for(std::chrono::seconds(2))) return;
+        JobResult r;
+        r.preset = r.name = preset;
+        r.status = JobStatus::Error;
+        r.message = message;
+        report_.results.push_back(r);
+        if (rank(kExitBadInput) > rank(worst_)) worst_ = kExitBadInput;
+        finishLocked();
+    }
+
+private:
+    static int rank(int code) {
+        return code == kExitEnvironment ? 3 : code == kExitBadInput ? 2 : code == kExitCompareFailed ? 1 : 0;
+    }
+
+    int finishLocked() {
+        report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        progress_ << summaryLine(report_) << std::endl;
+        if (!opt_.report.empty()) {
+            try {
+                fs::path parent = fs::path(opt_.report).parent_path();
+                std::error_code ec;
+                if (!parent.empty()) fs::create_directories(parent, ec);
+                writeFileAtomically(opt_.report, reportFor(opt_.report, report_));
+            } catch (const std::exception& e) {
+                std::cerr << "--report " << e.what() << "\n";
+                if (rank(kExitBadInput) > rank(worst_)) worst_ = kExitBadInput;
+            }
+        }
+        return worst_;
+    }
+
+    const HeadlessOptions& opt_;
+    std::ostream& progress_;
+    size_t total_;
+    std::chrono::steady_clock::time_point start_;
+    std::timed_mutex mutex_;
+    BatchReport report_;
+    int worst_ = kExitOk;
+};
+
+// The frames the run draws of a preset.
+FrameRange frameRange(const HeadlessOptions& opt, PresetRenderer& renderer, const std::string& preset, bool sequence) {
+    if (opt.frame >= 0) return {opt.frame, opt.frame, false};
+    if (!sequence) return {0, std::max(opt.frames, 1) - 1, false};
+    int n = opt.frames;
+    if (n <= 0) n = renderer.animationFrames(preset);
+    if (n <= 0)
+        throw BadInput(preset + ": a frame sequence needs --frames N or an [animation] with a duration");
+    return {0, n - 1, true};
+}
+
+}  // namespace
+
 int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     if (!opt.save_preset.empty()) {
-        if (int code = savePresetOnly(opt); code != kExitOk || opt.out.empty()) return code;
+        if (int code = savePresetOnly(opt); code != kExitOk || (opt.out.empty() && opt.compare.empty())) return code;
     }
-    // Jobs: one preset, or every *.toml of a folder in name order.
-    std::vector<std::pair<std::string, std::string>> jobs;
-    if (!opt.all_dir.empty()) {
-        std::error_code ec;
-        if (!fs::is_directory(opt.all_dir, ec)) {
-            std::cerr << "playground: --all " << opt.all_dir << ": not a directory\n";
-            return kExitBadInput;
+    const bool batch = !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty();
+    const bool sequence = !batch && (isFramePattern(opt.out) || !opt.video.empty());
+    std::vector<Job> jobs;
+    try {
+        if (!opt.out.empty()) checkPngPath("--out", opt.out, !batch);
+        if (sequence && opt.out == "-") throw BadInput("--out -: a frame sequence needs a pattern such as frame_%04d.png");
+        if (!opt.video.empty() && !isVideoPath(opt.video))
+            throw BadInput("--video " + opt.video + ": the name must end in .mp4, .mkv, .webm or .gif");
+        if (!opt.compare.empty() && opt.compare != "-") checkPngPath("--compare", opt.compare, false);
+        if (!batch && !opt.diff.empty()) checkPngPath("--diff", opt.diff, false);
+        if (!opt.report.empty() && !isReportPath(opt.report))
+            throw BadInput("--report " + opt.report + ": the name must end in .json (JSON) or .xml (JUnit XML)");
+        if (sequence && (!opt.compare.empty() || opt.update_references))
+            throw BadInput("--compare compares one image: with a frame sequence, pick one with --frame K");
+        jobs = planJobs(opt, batch);
+        if (batch && !opt.out_dir.empty()) {
+            std::error_code ec;
+            fs::create_directories(opt.out_dir, ec);
+            if (ec) throw BadInput("--out-dir " + opt.out_dir + ": " + ec.message());
         }
-        const std::vector<std::string> presets = listFiles({opt.all_dir}, {".toml"}, false);
-        fs::create_directories(opt.out_dir, ec);
-        if (ec) {
-            std::cerr << "playground: --out-dir " << opt.out_dir << ": " << ec.message() << "\n";
-            return kExitBadInput;
+        // Refuse a FIFO, device or folder as --out before spending a render on it.
+        if (!batch && !opt.out.empty() && opt.out != "-" && !sequence) {
+            try {
+                checkWritableTarget(opt.out);
+            } catch (const WriteRefused& e) {
+                throw BadInput(std::string("--out ") + e.what());
+            }
         }
-        for (const auto& p : presets)
-            jobs.emplace_back(p, (fs::path(opt.out_dir) / fs::path(p).stem()).string() + ".png");
-        if (jobs.empty()) {
-            std::cerr << "playground: --all " << opt.all_dir << ": no *.toml presets there\n";
-            return kExitBadInput;
-        }
-    } else {
-        jobs.emplace_back(opt.preset, opt.out);
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitBadInput;
     }
     const std::string job_name = opt.preset.empty() ? opt.mesh_info_source : opt.preset;
 
@@ -337,45 +271,170 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     }
 
     // Saves killed half-way by an earlier run leave temporaries beside their targets.
-    removeStaleTemporaries(opt.all_dir.empty() ? fs::path(opt.out).parent_path().string() : opt.out_dir);
+    if (!batch && !opt.out.empty() && opt.out != "-")
+        removeStaleTemporaries(fs::path(sequence ? framePath(opt.out, 0) : opt.out).parent_path().string());
+    if (batch && !opt.out_dir.empty()) removeStaleTemporaries(opt.out_dir);
 
+    std::ostream& progress = dataOnStdout(opt) ? std::cerr : std::cout;
+    RunReport run(opt, progress, jobs.size());
+    PresetRenderer renderer(opt, dirs);
     Watchdog watchdog(kExitBadInput);
-    int worst = kExitOk;
-    for (size_t i = 0; i < jobs.size(); ++i) {
-        const auto& [preset, out] = jobs[i];
-        auto start = std::chrono::steady_clock::now();
+    std::string current;  // the preset under way, for the watchdog's report
+    std::mutex current_mutex;
+    watchdog.setLastWords([&] {
+        std::string name;
+        {
+            std::unique_lock<std::mutex> lock(current_mutex, std::try_to_lock);
+            if (lock.owns_lock()) name = current;
+        }
+        std::ostringstream seconds;
+        seconds << opt.timeout_seconds;
+        run.finishAtTimeout(name, name + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
+    });
+
+    // The PNG encoding, comparison and writing of one preset run on a worker thread while the next
+    // preset renders; one is in flight at a time, so at most two images are held.
+    std::future<void> pending;
+    auto wait_pending = [&] {
+        if (pending.valid()) pending.get();
+    };
+    for (const Job& job : jobs) {
+        const auto start = std::chrono::steady_clock::now();
+        auto seconds_since = [start] {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        };
+        JobResult result;
+        result.name = job.preset.name;
+        result.preset = job.preset.preset;
         int code = kExitOk;
-        std::string error;
+        {
+            std::lock_guard<std::mutex> lock(current_mutex);
+            current = job.preset.preset;
+        }
+        std::unique_ptr<VideoPipe> video;
+        std::vector<std::string> frames_written;
+        int frame_code = kExitOk;
+        std::string frame_error;
+        RgbImage last;
         try {
             std::ostringstream seconds;
             seconds << opt.timeout_seconds;
-            watchdog.arm(opt.timeout_seconds,
-                         job_name + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
-            renderOne(opt, dirs, preset, out);
+            // A sequence's budget is per frame drawn; a preset's, its load, render and write.
+            watchdog.arm(opt.timeout_seconds, (job.preset.preset.empty() ? job_name : job.preset.preset) +
+                                                  ": render timed out after " + seconds.str() +
+                                                  " s (a shader may loop forever)");
+            const FrameRange range = frameRange(opt, renderer, job.preset.preset, sequence);
+            renderer.render(job.preset.preset, range, [&](int frame, RgbImage&& image) {
+                if (!sequence) {
+                    last = std::move(image);
+                    return;
+                }
+                watchdog.arm(opt.timeout_seconds, job.preset.preset + ": frame " + std::to_string(frame) +
+                                                      " timed out after " + seconds.str() + " s");
+                if (!opt.video.empty()) {
+                    if (!video) {
+                        const Scene scene = loadHeadlessScene(opt, job.preset.preset);
+                        video = std::make_unique<VideoPipe>(opt.video, image.width, image.height, scene.animation.fps);
+                    }
+                    video->write(image.rgb);
+                }
+                if (!opt.out.empty()) {
+                    // Frame k's PNG is written while frame k + 1 renders.
+                    wait_pending();
+                    const std::string path = framePath(opt.out, frame);
+                    pending = std::async(std::launch::async, [&, path, img = std::move(image)] {
+                        JobResult r;
+                        OutputRequest req;
+                        req.out = path;
+                        if (int c = writeOutputs(req, img, r); c != kExitOk && frame_code == kExitOk) {
+                            frame_code = c;
+                            frame_error = r.message;
+                        }
+                    });
+                    frames_written.push_back(path);
+                }
+            });
+            if (sequence) {
+                wait_pending();
+                if (video) video->finish();
+                if (frame_code != kExitOk) throw BadInput(frame_error);
+                result.output = !opt.video.empty() ? opt.video : frames_written.empty() ? "" : frames_written.front();
+                result.message = std::to_string(range.last - range.first + 1) + " frames" +
+                                 (opt.out.empty() ? "" : " to " + opt.out) + (opt.video.empty() ? "" : " in " + opt.video);
+            }
         } catch (const PresetError& e) {
             code = kExitBadInput;
-            error = e.what();
+            result.message = e.what();
         } catch (const BadInput& e) {
             code = kExitBadInput;
-            error = e.what();
+            result.message = e.what();
+        } catch (const EnvironmentError& e) {
+            code = kExitEnvironment;
+            result.message = e.what();
         } catch (const std::bad_alloc&) {
             code = kExitEnvironment;
-            error = job_name + ": out of memory";
+            result.message = job.preset.preset + ": out of memory";
         } catch (const std::exception& e) {
             code = kExitEnvironment;
-            error = job_name + ": " + e.what();
+            result.message = (job.preset.preset.empty() ? job_name : job.preset.preset) + ": " + e.what();
         }
         watchdog.disarm();
-        if (!error.empty()) std::cerr << error << "\n";
-        if (jobs.size() > 1) {
-            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            std::cout << "[" << (i + 1) << "/" << jobs.size() << "] " << preset << " -> "
-                      << (code == kExitOk ? out : std::string("FAILED")) << " (" << int(ms) << " ms)" << std::endl;
+        video.reset();
+        if (code != kExitOk) {
+            wait_pending();
+            std::cerr << result.message << "\n";
+            result.status = JobStatus::Error;
+            result.seconds = seconds_since();
+            run.add(std::move(result), code);
+            continue;
         }
-        // Environment faults outrank bad input: they say the machine is wrong.
-        if (code == kExitEnvironment || (code == kExitBadInput && worst == kExitOk)) worst = code;
+        if (sequence) {
+            result.seconds = seconds_since();
+            run.add(std::move(result), code);
+            continue;
+        }
+        // The last preset's files are written while this one rendered: hand that in first.
+        wait_pending();
+        pending = std::async(std::launch::async, [&run, &job, result, seconds_since, img = std::move(last)]() mutable {
+            const int c = writeOutputs(job.outputs, img, result);
+            if (result.status == JobStatus::Error) std::cerr << result.preset << ": " << result.message << "\n";
+            result.seconds = seconds_since();
+            run.add(std::move(result), c);
+        });
     }
-    return worst;
+    wait_pending();
+    return run.finish();
+}
+
+int mergeReports(const std::vector<std::string>& inputs, const std::string& report_path) {
+    BatchReport merged;
+    for (const std::string& in : inputs) {
+        try {
+            const BatchReport r = parseReportJson(readRegularFile(in, size_t(256) << 20));
+            merged.results.insert(merged.results.end(), r.results.begin(), r.results.end());
+            merged.seconds += r.seconds;  // machine time: the shards' own times added
+        } catch (const std::exception& e) {
+            std::cerr << "--merge-reports " << in << ": " << e.what() << "\n";
+            return kExitBadInput;
+        }
+    }
+    if (!report_path.empty() && !isReportPath(report_path)) {
+        std::cerr << "--report " << report_path << ": the name must end in .json (JSON) or .xml (JUnit XML)\n";
+        return kExitBadInput;
+    }
+    if (report_path.empty()) {
+        std::cout << reportJson(merged);
+        std::cerr << summaryLine(merged) << "\n";
+    } else {
+        try {
+            writeFileAtomically(report_path, reportFor(report_path, merged));
+        } catch (const std::exception& e) {
+            std::cerr << "--report " << e.what() << "\n";
+            return kExitBadInput;
+        }
+        std::cout << summaryLine(merged) << "\n";
+    }
+    return batchExitCode(merged, false);
 }
 
 }  // namespace sp

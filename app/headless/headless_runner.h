@@ -1,7 +1,10 @@
 // The headless front end: presets in, PNGs out, through an EGL context with
-// no display. `--save-preset` writes the loaded scene (after --set) with the
-// window's writer, atomically; with no --out nothing is rendered. Exit codes: 0 success, 2 bad input (preset, shader, asset,
-// argument, a render past --timeout), 1 environment or internal failure.
+// no display; also a test tool (docs/testing.md): comparison with reference
+// images, JSON and JUnit reports, sharded batches, frame sequences and video.
+// `--save-preset` writes the loaded scene (after --set) with the window's
+// writer, atomically; with no --out nothing is rendered. Exit codes: 0 success,
+// 1 environment or internal failure, 2 bad input (preset, shader, asset,
+// argument, a render past --timeout), 3 a comparison failed its thresholds.
 #pragma once
 
 #include <optional>
@@ -9,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "batch/image_compare.h"
+#include "batch/job_list.h"
 #include "io/model_loader.h"
 #include "io/resource_paths.h"
 #include "scene/preset.h"
@@ -16,13 +21,26 @@
 namespace sp {
 
 struct HeadlessOptions {
-    std::string preset;        // --preset FILE
-    std::string out;           // --out IMAGE.png
+    std::string preset;        // the first --preset FILE
+    std::vector<std::string> presets;  // every --preset (a batch when more than one)
+    std::vector<std::string> lists;    // --list FILE ("-": stdin)
+    std::string out;           // --out IMAGE.png, "-" for stdout, or a pattern such as frame_%04d.png
     std::string save_preset;   // --save-preset FILE.toml
     std::string all_dir;       // --all DIR
     std::string out_dir;       // --out-dir DIR
+    std::optional<Shard> shard;  // --shard I/N
     int width = 0, height = 0; // 0 = from the preset
-    int frames = 1;
+    // --frames N: N frames from frame 0 (a numbered sequence when --out is a pattern, else the last is
+    // written); --frame K: frame K alone. 0 / -1 when not given.
+    int frames = 0;
+    int frame = -1;
+    std::string video;         // --video OUT.mp4 (through ffmpeg)
+    // Comparison: --compare REF.png (one preset) or --compare-dir DIR (a batch: DIR/<relative>.png).
+    std::string compare, compare_dir;
+    std::string diff;          // --diff OUT.png (one preset) or a folder (a batch)
+    CompareThresholds thresholds;
+    bool update_references = false;
+    std::string report;        // --report FILE.json | FILE.xml
     std::vector<Override> overrides;
     ModelImportLimits model_limits;  // --model-memory-limit, --model-time-limit
     // The output budget, checked before anything is allocated: each side at
@@ -33,6 +51,7 @@ struct HeadlessOptions {
     // --mesh-info [SOURCE]: print the mesh inspector's JSON of every object's mesh (of the preset, or of a
     // scene holding SOURCE, a model file or built-in); with --out it renders too.
     bool mesh_info = false;
+    bool mesh_info_with_image = false;
     std::string mesh_info_source;
     // --probe X,Y: the pixel inspector's JSON of these pixels (image coordinates, origin top-left) on stdout.
     std::vector<std::pair<int, int>> probes;
@@ -45,12 +64,18 @@ struct HeadlessOptions {
 // "X,Y" as two non-negative pixel coordinates; nullopt when it is not that.
 std::optional<std::pair<int, int>> parsePixel(const std::string& text);
 
-enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2 };
+enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2, kExitCompareFailed = 3 };
 
 // `dirs`: where shaders/, presets/ and assets/ are (io/resource_paths.h).
 int runHeadless(const HeadlessOptions& options, const ResourceDirs& dirs);
 
+// --merge-reports: the JSON reports of several runs (shards) as one, written to `report` (.json or
+// .xml; "" prints JSON on stdout), with the summary line. Exit code as a batch of all their entries.
+int mergeReports(const std::vector<std::string>& inputs, const std::string& report);
+
 // Prints the headless context's API, version and renderer; exit code as above.
 int printGlInfo();
+// The headless context as --gl-info prints it ("EGL surfaceless, OpenGL 4.5 ... llvmpipe ..."); "" when none.
+std::string glRendererName();
 
 }  // namespace sp

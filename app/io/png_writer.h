@@ -1,4 +1,4 @@
-// PNG output through Debian's libstb (stb_image_write), written atomically.
+// PNG output through libpng (zlib level 1: see png_writer.cpp for the figures), written atomically.
 #pragma once
 
 #include <cstdint>
@@ -9,5 +9,7 @@ namespace sp {
 
 // `rgb`: width*height*3 bytes, top row first. Throws std::runtime_error.
 void writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
+// The PNG file's bytes (for --out -, stdout).
+std::string encodePng(int width, int height, const std::vector<uint8_t>& rgb);
 
 }  // namespace sp

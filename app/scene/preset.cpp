@@ -325,6 +325,7 @@ std::vector<std::string> readSection(const Context& ctx, const toml::table& t, c
                                      const SectionSpec& spec, void* out) {
     TableReader r(ctx, t, prefix);
     std::vector<std::string> given = readKeys(r, spec, out);
+    for (const std::string& n : spec.nested) r.get(n);  // read by their own specs (readNested)
     r.finish();
     if (auto p = spec.validate(out)) r.fail(r.get(p->key), p->key, p->message);
     return given;
@@ -407,6 +408,39 @@ void readObject(const Context& ctx, const toml::table& t, const std::string& pre
 
 int lineOf(const toml::node* n) { return n ? int(n->source().begin.line) : 0; }
 
+// [animation]'s tracks: `light = { ... }` and `objects.N.rotate_per_second`, checked against the
+// scene's lights and objects once those are read.
+void readAnimationTracks(const Context& ctx, const toml::table& root, Scene& scene) {
+    const schema::Schema& S = schema::presetSchema();
+    const toml::node* a = root.get("animation");
+    if (!a || !a->as_table()) return;
+    TableReader r(ctx, *a->as_table(), "animation");
+    if (auto t = r.table("light")) {
+        readSection(ctx, *t, "animation.light", S.animation_light, &scene.animation.light);
+        const LightTrack& l = scene.animation.light;
+        if (l.orbit && size_t(l.index) >= scene.lights.size()) {
+            TableReader lr(ctx, *t, "animation.light");
+            lr.fail(lr.get("index") ? lr.get("index") : nullptr, "index",
+                    "names light " + std::to_string(l.index) + " but the scene has " +
+                        std::to_string(scene.lights.size()) + " light(s)");
+        }
+    }
+    if (auto t = r.table("objects")) {
+        TableReader objects(ctx, *t, "animation.objects");
+        for (auto&& [k, v] : *t) {
+            const std::string key(k.str());
+            const toml::node* n = objects.get(key);
+            if (!isIndex(key) || key.size() > 4 || std::stoul(key) >= scene.objects.size())
+                objects.fail(n, key, "must be the index of one of the scene's " + std::to_string(scene.objects.size()) +
+                                        " object(s), counted from 0");
+            const toml::table* track = n->as_table();
+            if (!track) objects.fail(n, key, "expected a table such as { rotate_per_second = [0, 90, 0] }");
+            readSection(ctx, *track, "animation.objects." + key, S.animation_object,
+                        &scene.animation.objects[int(std::stoul(key))]);
+        }
+    }
+}
+
 Scene readScene(const Context& ctx, const toml::table& root) {
     const schema::Schema& S = schema::presetSchema();
     Scene scene;
@@ -482,6 +516,7 @@ Scene readScene(const Context& ctx, const toml::table& root) {
         for (const schema::ObjectTable& ot : S.object_tables)
             if (auto t = r.table(ot.spec->name)) readObjectTable(ctx, *t, ot.spec->name, ot, o);
     }
+    readAnimationTracks(ctx, root, scene);
     r.finish();
     return scene;
 }
@@ -863,6 +898,10 @@ std::string savePresetToString(const Scene& s) {
             out << (i ? ", " : " ") << stringText(s.compare.right[i].first) << " = " << s.compare.right[i].second;
         out << " }\n";
     }
+    // [animation]'s tracks, after its keys: sub-tables may follow other tables in TOML.
+    if (s.animation.light != LightTrack{}) writeTable(out, "animation.light", S.animation_light, &s.animation.light);
+    for (const auto& [index, track] : s.animation.objects)
+        writeTable(out, "animation.objects." + std::to_string(index), S.animation_object, &track);
     for (const Light& l : s.lights) {
         out << "\n[[lights]]\n";
         writeKeys(out, S.light, &l);

@@ -69,5 +69,6 @@ const char* toString(ParallaxMode m) { return schema::presetSchema().parallax_mo
 const char* toString(DepthFunc f) { return schema::presetSchema().depth_funcs.nameOf(int(f)); }
 const char* toString(MeshNormals n) { return schema::presetSchema().mesh_normals.nameOf(int(n)); }
 const char* toString(MeshMaterials m) { return schema::presetSchema().mesh_materials.nameOf(int(m)); }
+const char* toString(CameraTrack c) { return schema::presetSchema().camera_tracks.nameOf(int(c)); }
 
 }  // namespace sp

@@ -237,6 +237,34 @@ struct InstanceSettings {
 
 inline constexpr int kMaxInstances = 1 << 20;
 
+// [animation]: what moves over time, for frame sequences, video and the
+// window's playback (scene/animation.h applies it). Frame k is at
+// t = k / fps; duration 0 means the preset has no animation.
+enum class CameraTrack : int { None, Turntable };
+
+struct LightTrack {  // [animation] light = { index = 0, orbit = true, turns = 1 }
+    int index = 0;
+    bool orbit = false;  // the light circles the camera's target about the up axis
+    float turns = 1.0f;  // whole circles over `duration`
+    bool operator==(const LightTrack&) const = default;
+};
+
+struct ObjectTrack {  // [animation] objects.N.rotate_per_second = [x, y, z]
+    Vec3 rotate_per_second{0.0f, 0.0f, 0.0f};  // degrees per second added to transform.rotate
+    bool operator==(const ObjectTrack&) const = default;
+};
+
+struct AnimationSettings {
+    float duration = 0.0f;  // seconds; 0 = no animation
+    float fps = 60.0f;
+    CameraTrack camera = CameraTrack::None;
+    float turns = 1.0f;     // the turntable's whole turns over `duration`
+    bool time = true;       // the custom shaders' `time` uniform runs (t = frame / fps); false holds it at 0
+    LightTrack light;
+    std::map<int, ObjectTrack> objects;  // by object index
+    bool operator==(const AnimationSettings&) const = default;
+};
+
 // Scene-wide settings that one object may override key by key
 // ([objects.shading], [objects.depth]): `keys` lists those it sets; the
 // others of `values` keep their defaults and mean "as the scene says".
@@ -293,6 +321,7 @@ struct Scene {
     EnvironmentSettings environment;
     DepthSettings depth;
     CompareSettings compare;
+    AnimationSettings animation;
     // Drawn in this order. A preset without [[objects]] is one object made of
     // the top-level [mesh], [transform], [material], [texture], [normal_map]
     // and [parallax].
@@ -327,5 +356,6 @@ const char* toString(ParallaxMode m);
 const char* toString(DepthFunc f);
 const char* toString(MeshNormals n);
 const char* toString(MeshMaterials m);
+const char* toString(CameraTrack c);
 
 }  // namespace sp

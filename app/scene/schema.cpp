@@ -262,6 +262,7 @@ void declareEnums(Schema& s) {
                       {"never", int(DepthFunc::Never)}}};
     s.mesh_materials = {"", {{"file", int(MeshMaterials::File)}, {"preset", int(MeshMaterials::Preset)}}};
     s.toon_targets = {"TOON_TARGET", {{"color", int(ToonTarget::Color)}, {"diffuse", int(ToonTarget::Diffuse)}}};
+    s.camera_tracks = {"", {{"none", int(CameraTrack::None)}, {"turntable", int(CameraTrack::Turntable)}}};
     s.compare_modes = {"", {{"split", int(CompareMode::Split)}, {"side_by_side", int(CompareMode::SideBySide)}}};
     s.mesh_normals = {"", {{"file", int(MeshNormals::File)}, {"smooth", int(MeshNormals::Smooth)}, {"flat", int(MeshNormals::Flat)}}};
 }
@@ -440,6 +441,36 @@ void declareSceneTables(Schema& s) {
                "its value of every key listed.");
 }
 
+void declareAnimation(Schema& s) {
+    Builder<AnimationSettings>(s.animation, "animation", "[animation]",
+                               "What moves over time: frame k is the scene at t = k / fps. `--frames N --out "
+                               "frame_%04d.png` writes a numbered sequence, `--frame K` one frame, `--video OUT.mp4` "
+                               "a film (through ffmpeg); the window plays it (Space pauses, `,` and `.` step a frame).")
+        .number("duration", &AnimationSettings::duration, NumberRange{0.0, 3600.0},
+                "length of the animation; 0 = none. A sequence without --frames has round(duration fps) frames",
+                "seconds")
+        .number("fps", &AnimationSettings::fps, NumberRange{0.0, 240.0, true, false},
+                "frames per second: frame k is at t = k / fps (also without an animation, for `time`)", "frames/s")
+        .choice("camera", &AnimationSettings::camera, s.camera_tracks,
+                "turntable: the camera orbits its target about camera.up, angle = 360 turns t / duration")
+        .number("turns", &AnimationSettings::turns, NumberRange{-1000.0, 1000.0}, "the turntable's whole turns over `duration`")
+        .boolean("time", &AnimationSettings::time,
+                 "custom shaders' `time` uniform is t = frame / fps (true) or held at 0 (false)")
+        .notes("Two more tracks are sub-tables of `[animation]`:\n"
+               "`light = { index = 0, orbit = true, turns = 1 }` circles light `index` about the\n"
+               "camera's target and `camera.up`, angle = 360 turns t / duration (its height along up\n"
+               "and its distance stay); `objects.N.rotate_per_second = [x, y, z]` adds\n"
+               "(x, y, z) t degrees to object N's `transform.rotate`.");
+    s.animation.nested = {"light", "objects"};
+    Builder<LightTrack>(s.animation_light, "animation.light", "[animation] light", "")
+        .integer("index", &LightTrack::index, NumberRange{0, kMaxLights - 1}, "which of [[lights]] moves")
+        .boolean("orbit", &LightTrack::orbit, "the light circles the camera's target about camera.up")
+        .number("turns", &LightTrack::turns, NumberRange{-1000.0, 1000.0}, "whole circles over `duration`");
+    Builder<ObjectTrack>(s.animation_object, "animation.objects.N", "[animation] objects.N", "")
+        .vec3("rotate_per_second", &ObjectTrack::rotate_per_second, NumberRange{-1e5, 1e5},
+              "added to objects.N's transform.rotate: rotate + rotate_per_second t", "degrees/s");
+}
+
 void declareObjectTables(Schema& s) {
     Builder<SceneObject>(s.object, "objects", "[[objects]]",
                          "Up to 256 objects, drawn in file order. Each holds the keys of `[mesh]`,\n"
@@ -600,6 +631,7 @@ struct SchemaHolder {
         declareEnums(s);
         declareSceneTables(s);
         declareObjectTables(s);
+        declareAnimation(s);
         s.scene_tables = {
             {&s.camera, [](Scene& sc) -> void* { return &sc.camera; }},
             {&s.shading, [](Scene& sc) -> void* { return &sc.shading; }},
@@ -610,6 +642,7 @@ struct SchemaHolder {
             {&s.skybox, [](Scene& sc) -> void* { return &sc.skybox; }},
             {&s.environment, [](Scene& sc) -> void* { return &sc.environment; }},
             {&s.depth, [](Scene& sc) -> void* { return &sc.depth; }},
+            {&s.animation, [](Scene& sc) -> void* { return &sc.animation; }},
             // Last: the writer puts `right` after its keys (preset.cpp).
             {&s.compare, [](Scene& sc) -> void* { return &sc.compare; }},
         };

@@ -113,6 +113,8 @@ struct SectionSpec {
     std::vector<KeySpec> keys;
     std::function<std::optional<KeyProblem>(const void* section)> check;
     std::shared_ptr<const void> defaults;  // a default-constructed section struct
+    // Sub-tables the section holds beside its keys, read by their own specs ([animation] light, objects).
+    std::vector<std::string> nested;
     // A copy of a section struct, and assigning one back: an editor keeps the
     // value before an edit and restores it when the edit breaks a rule.
     std::function<std::shared_ptr<void>(const void*)> clone;
@@ -146,6 +148,9 @@ struct Schema {
     SectionSpec mesh, transform, material, texture, normal_map, parallax;
     SectionSpec object;     // [[objects]]: name, visible
     SectionSpec instances;  // [objects.instances]
+    // [animation], its `light` track and each `objects.N` track.
+    SectionSpec animation, animation_light, animation_object;
+    EnumSpec camera_tracks;
     EnumSpec projections, shading_models, debug_views, mag_filters, min_filters, wrap_modes, parallax_modes,
         depth_funcs, mesh_normals, mesh_materials, compare_modes, toon_targets;
     std::vector<SceneTable> scene_tables;    // camera, shading, fog, ... depth: in file order

@@ -128,7 +128,7 @@ TEST(Cli, WindowWithoutADisplayExitsTwoSuggestingHeadless) {
 TEST(Cli, NoEglDriverExitsOne) {
     // glvnd finds no EGL vendor: the environment, not the input, is at fault.
     std::string cmd = "env -u DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + playgroundBin() +
-                      " --headless --preset " + sourceDir() + "/presets/default.toml --out /dev/null 2>/dev/null";
+                      " --headless --preset " + sourceDir() + "/presets/default.toml --out " + scratchDir("no_egl") + "/x.png 2>/dev/null";
     int status = std::system(cmd.c_str());
     EXPECT_EQ(WEXITSTATUS(status), 1);
 }

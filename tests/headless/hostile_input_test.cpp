@@ -167,11 +167,16 @@ TEST(HostileInput, OutputMustBeARegularFile) {
     ::unlink(fifo.c_str());
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
     fs::create_directories(s.dir + "/folder.png");
+    const std::string device = s.dir + "/device.png";
+    fs::remove(device);
+    fs::create_symlink("/dev/null", device);
     const std::pair<std::string, std::string> refused[] = {
         {fifo, "FIFO"},
         {s.dir + "/folder.png", "folder"},
         {s.dir + "/no/such/folder/x.png", "does not exist"},
-        {"/dev/null", "device"},
+        {device, "device"},
+        // Not a PNG's name: refused before anything is rendered (only PNG is written).
+        {"/dev/null", "must end in .png"},
     };
     for (const auto& [out, why] : refused) {
         MeasuredRun r = runPlaygroundMeasured({"--headless", "--preset", preset, "--out", out, "--width", "16", "--height", "16"}, 20);

@@ -1,0 +1,59 @@
+// What a batch of headless renders found, one entry per preset, and the
+// forms CI systems and graders read it in: JSON (--report x.json), JUnit XML
+// (--report x.xml: GitLab, Jenkins and GitHub's test reporters), and the
+// closing summary line. --merge-reports reads the JSON form back.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "batch/image_compare.h"
+
+namespace sp {
+
+enum class JobStatus { Ok, Failed, Error };
+const char* toString(JobStatus s);  // "ok", "failed", "error"
+
+struct JobResult {
+    std::string name;    // the preset's path relative to its batch root ("sub/x.toml"): the test's name
+    std::string preset;  // the path as given
+    JobStatus status = JobStatus::Ok;
+    std::string message;  // the error (with file:line) or the comparison's line
+    std::string output;   // the PNG written; "" when none
+    double seconds = 0.0;
+    // A comparison, when one was asked for.
+    std::string reference;
+    std::optional<CompareResult> compare;
+    bool warning = false;            // passed, with pixels over the warn threshold
+    std::string diff;                // the difference image written; "" when none
+    bool reference_updated = false;  // --update-references wrote the render as the reference
+    // Grading: the score out of max_score; negative when not graded.
+    double score = -1.0, max_score = 0.0;
+};
+
+struct BatchReport {
+    std::vector<JobResult> results;
+    double seconds = 0.0;  // wall time of the whole batch
+    std::optional<CompareThresholds> thresholds;
+
+    int count(JobStatus s) const;
+};
+
+// "48 rendered, 46 ok, 1 failed comparison, 1 error in 7.1 s".
+std::string summaryLine(const BatchReport& r);
+std::string reportJson(const BatchReport& r);
+std::string reportJunitXml(const BatchReport& r);
+// The report for `path`: JUnit XML for a name ending in .xml, else JSON.
+std::string reportFor(const std::string& path, const BatchReport& r);
+// Whether `path` names a report format: .json or .xml.
+bool isReportPath(const std::string& path);
+
+// A JSON report (as reportJson writes it) read back; throws std::runtime_error naming what is wrong.
+BatchReport parseReportJson(const std::string& text);
+
+// The exit code of a batch: 1 for an environment fault, else 2 for bad input,
+// (an error, or a reference of another size), else 3 for a failed comparison, else 0. `environment`: whether any job's error was one.
+int batchExitCode(const BatchReport& r, bool environment);
+
+}  // namespace sp

@@ -1,0 +1,378 @@
+#include "cli/command_line.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/option_suggestion.h"
+#include "cli/version_info.h"
+#include "headless/grader.h"
+#include "headless/headless_runner.h"
+#include "scene/schema.h"
+#include "window/window_app.h"
+
+namespace sp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kFooter = R"(Exit codes:
+  0  success (a comparison within its thresholds; a warning still passes)
+  1  environment: no EGL/OpenGL, no display, out of memory, a tool such as ffmpeg missing
+  2  bad input: a preset, shader, asset or option is wrong (the message names the file,
+     line and key), a render ran past --timeout, a reference is missing or of another size
+  3  a comparison failed its thresholds (--compare, --compare-dir)
+
+Examples:
+  shader-playground --preset default.toml
+      open the window on a shipped preset (found by name in the installed presets)
+  shader-playground --headless --preset scene.toml --out scene.png --set shading.model=gouraud
+      render one preset to a PNG, with a key changed
+  shader-playground --headless --all presets --out-dir out --compare-dir refs --diff diffs --report report.xml
+      a regression test: compare every preset with its reference, JUnit report for CI
+  parallel shader-playground --headless --all presets --out-dir out --shard {}/4 --report r{}.json ::: 1 2 3 4
+      four shards of one batch; then: shader-playground --merge-reports r*.json --report all.xml
+  shader-playground --grade submissions --reference lab3.toml --out-dir grades
+      grade each student's shaders against the reference (grades/<student>/results.json for Gradescope)
+  shader-playground --headless --preset turntable.toml --frames 120 --out frame_%04d.png
+      an animation as a numbered frame sequence (--video film.mp4 through ffmpeg)
+
+docs/testing.md explains comparisons, thresholds, reports, shards and grading.)";
+
+// Every long option name of the app, for the typo suggestion.
+std::vector<std::string> optionNames(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::Option* o : app.get_options())
+        for (const std::string& n : o->get_lnames()) names.push_back("--" + n);
+    return names;
+}
+
+// "--preest: unknown option; did you mean --preset?" for each unexpected argument that looks like one.
+bool suggestOptions(const CLI::App& app, int argc, char** argv) {
+    const std::vector<std::string> known = optionNames(app);
+    bool any = false;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a.rfind("--", 0) != 0 || a.size() < 3) continue;
+        const size_t eq = a.find('=');
+        if (eq != std::string::npos) a = a.substr(0, eq);
+        if (std::find(known.begin(), known.end(), a) != known.end()) continue;
+        const std::string near = nearestOption(a, known);
+        std::cerr << "playground: " << a << ": unknown option"
+                  << (near.empty() ? "; --help lists them" : "; did you mean " + near + "?") << "\n";
+        any = true;
+    }
+    return any;
+}
+
+// A preset named without a folder that is not here: the shipped one of that name (installed or
+// in the source tree), so `shader-playground --preset default.toml` works from any folder.
+std::string findPreset(const std::string& given, const ResourceDirs& dirs) {
+    std::error_code ec;
+    if (given.empty() || fs::exists(given, ec)) return given;
+    const fs::path p(given);
+    if (p.has_parent_path() || dirs.presets.empty()) return given;
+    for (const std::string& name : {given, given + ".toml"}) {
+        const fs::path shipped = fs::path(dirs.presets) / name;
+        if (fs::is_regular_file(shipped, ec)) return shipped.string();
+    }
+    return given;
+}
+
+}  // namespace
+
+int runCommandLine(int argc, char** argv) {
+    CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};
+    app.name("shader-playground");
+    app.option_defaults()->always_capture_default();
+    app.footer(kFooter);
+    app.get_formatter()->column_width(34);
+    HeadlessOptions opt;
+    bool headless = false;
+    std::vector<std::string> sets;
+    bool version = false;
+    app.add_flag("--version", version, "print the version (and with --gl-info the OpenGL renderer), and exit");
+    app.add_flag("--headless", headless, "render without a window (EGL, no display needed)");
+    app.add_option("--preset", opt.presets,
+                   "the preset (TOML) to open or render; a shipped one by name (default.toml); headless: "
+                   "repeatable, a batch");
+    app.add_option("--out", opt.out,
+                   "headless: the PNG to write; - writes it to stdout; with --frames a pattern such as frame_%04d.png");
+    app.add_option("--save-preset", opt.save_preset,
+                   "headless: write the loaded preset (after --set) to this TOML file; without --out, render nothing");
+    app.add_option("--all", opt.all_dir, "headless: render every *.toml in this folder and its subfolders");
+    app.add_option("--list", opt.lists, "headless: render the presets this file lists, one path a line (- for stdin)");
+    std::string shard;
+    app.add_option("--shard", shard,
+                   "headless batch: render slice I of N (I/N, I from 1; 0/N is N/N), entries k of the sorted "
+                   "list with k mod N = I - 1");
+    app.add_option("--out-dir", opt.out_dir,
+                   "where a batch writes its PNGs (the relative path of each preset below --all is kept)");
+    app.add_option("--compare", opt.compare, "headless: compare the render with this reference PNG (exit 3 when it fails)");
+    app.add_option("--compare-dir", opt.compare_dir,
+                   "headless batch: compare each render with DIR/<relative path>.png");
+    app.add_option("--diff", opt.diff,
+                   "with --compare: write the difference image (threshold = mid-grey) to this PNG; with "
+                   "--compare-dir: a folder for those of the images that differ");
+    app.add_option("--fail", opt.thresholds.fail, "a pixel fails when a channel differs by more than T/255")
+        ->check(CLI::Range(0.0, 255.0));
+    app.add_option("--fail-percent", opt.thresholds.fail_percent,
+                   "the image fails when more than P% of its pixels fail")
+        ->check(CLI::Range(0.0, 100.0));
+    double warn = -1.0;
+    app.add_option("--warn", warn, "a pixel warns when a channel differs by more than T/255 (default: --fail)")
+        ->check(CLI::Range(0.0, 255.0));
+    app.add_option("--warn-percent", opt.thresholds.warn_percent,
+                   "a warning (printed, exit 0) when more than P% of the pixels warn")
+        ->check(CLI::Range(0.0, 100.0));
+    app.add_flag("--update-references", opt.update_references,
+                 "write each render as its reference (--compare FILE, --compare-dir DIR), atomically");
+    app.add_option("--report", opt.report,
+                   "write a report of the run: FILE.json, or FILE.xml as JUnit XML (GitLab, Jenkins, GitHub)");
+    std::vector<std::string> merge;
+    app.add_option("--merge-reports", merge,
+                   "merge the JSON reports of several runs (shards) into --report FILE (JSON on stdout without), and exit");
+    std::string grade_dir, grade_reference, gradescope;
+    app.add_option("--grade", grade_dir,
+                   "grade the students' shaders in this folder (one subfolder each) against --reference");
+    app.add_option("--reference", grade_reference,
+                   "with --grade: the reference preset, or a rubric TOML of [[tests]] presets with weights");
+    app.add_option("--gradescope", gradescope,
+                   "with --grade of one submission: also write its Gradescope results.json here");
+    app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 1 << 20));
+    app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 1 << 20));
+    app.add_option("--max-output-size", opt.max_output_side, "headless: the widest and tallest image allowed")
+        ->check(CLI::Range(1, 1 << 20));
+    app.add_option("--max-output-samples", opt.max_output_samples,
+                   "headless: most samples allowed, width x height x max(1, msaa)")
+        ->check(CLI::Range(1ll, 1ll << 40));
+    app.add_option("--timeout", opt.timeout_seconds,
+                   "headless: seconds one preset (or one frame) may take to load, render and write; past it, exit 2")
+        ->check(CLI::Range(0.01, 86400.0));
+    int frames = 0;
+    app.add_option("--frames", frames,
+                   "headless: N frames of the animation (a sequence with an --out pattern, else the last is "
+                   "written); window: close after N frames")
+        ->check(CLI::Range(1, 100000000));
+    app.add_option("--frame", opt.frame, "headless: render frame K of the animation alone (t = K / fps)")
+        ->check(CLI::Range(0, 100000000));
+    app.add_option("--video", opt.video, "headless: encode the animation's frames to OUT.mp4 (.mkv, .webm, .gif) with ffmpeg");
+    app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)");
+    std::string shader_dir;
+    app.add_option("--shader-dir", shader_dir, "read shaders from this folder instead of shaders/");
+    bool no_vsync = false, hide_ui = false;
+    std::string screenshot;
+    app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
+    app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing");
+    app.add_flag("--hide-ui", hide_ui, "window: start with the panels hidden (H shows them)");
+    float ui_scale = 0.0f;
+    app.add_option("--ui-scale", ui_scale,
+                   "window: scale the panels and their font (2 for a projector); default: the monitor's content scale")
+        ->check(CLI::Range(0.5, 4.0));
+    bool reload_timing = false;
+    app.add_flag("--log-reload-timing", reload_timing,
+                 "window: print when each reload was detected, built and first presented (for benchmarks)");
+    bool frame_times = false;
+    app.add_flag("--log-frame-times", frame_times,
+                 "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
+    std::string model_memory = "2G";
+    app.add_option("--model-memory-limit", model_memory,
+                   "most memory one model import may take: 512M, 4G, or MiB as a plain number; past it the file is refused");
+    app.add_option("--model-time-limit", opt.model_limits.seconds,
+                   "most seconds one model import may take; past it the file is refused")
+        ->check(CLI::Range(0.1, 86400.0));
+    app.add_option("--mesh-info", opt.mesh_info_source,
+                   "headless: print the mesh inspector's figures (counts, bounds, boundary / non-manifold edges, "
+                   "degenerate triangles, duplicated positions, what the file gave, load phases) as JSON on stdout, "
+                   "for every object of --preset, or for the model file (or built-in) given here")
+        ->expected(0, 1);
+    std::vector<std::string> probes;
+    app.add_option("--probe", probes,
+                   "headless: the pixel inspector at pixel X,Y of the image (origin top-left, as in the PNG): every "
+                   "quantity of the fragment there and each formula with its numbers, as a JSON array on stdout, one "
+                   "object per probe (repeatable; --out is still written when given; implies --headless)");
+    std::vector<std::string> splits;
+    app.add_option("--split", splits,
+                   "headless: render the left half as the preset and the right half with KEY=VALUE on top (repeatable), "
+                   "with a divider and a label on each half naming the difference");
+    std::string split_mode = "split";
+    app.add_option("--split-mode", split_mode,
+                   "with --split: split (one image, two halves) or side-by-side (two whole images, twice the width)")
+        ->check(CLI::IsMember({"split", "side-by-side"}));
+    bool reference = false;
+    app.add_flag("--print-preset-reference", reference,
+                 "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
+    bool gl_info = false;
+    app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ExtrasError& e) {
+        if (!suggestOptions(app, argc, argv)) std::cerr << "playground: " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    if (version) {
+        std::cout << "shader-playground " << versionString() << "\n";
+        if (gl_info) {
+            const std::string gl = glRendererName();
+            std::cout << "OpenGL: " << (gl.empty() ? "no headless context (EGL) on this machine" : gl) << "\n";
+        }
+        return std::cout.good() ? kExitOk : kExitEnvironment;
+    }
+    if (warn >= 0.0) opt.thresholds.warn = warn;
+    if (!merge.empty()) return mergeReports(merge, opt.report);
+    try {
+        for (const auto& s : sets) opt.overrides.push_back(parseOverride(s));
+    } catch (const PresetError& e) {
+        std::cerr << e.what() << "\n";
+        return kExitBadInput;
+    }
+    if (!shard.empty()) {
+        opt.shard = parseShard(shard);
+        if (!opt.shard) {
+            std::cerr << "playground: --shard " << shard << ": expected I/N with 0 <= I <= N, such as --shard 2/8\n";
+            return kExitBadInput;
+        }
+    }
+    if (frames > 0) opt.frames = frames;
+    for (const auto& p : probes) {
+        std::optional<std::pair<int, int>> xy = parsePixel(p);
+        if (!xy) {
+            std::cerr << "playground: --probe " << p << ": expected X,Y in pixels, such as --probe 320,240\n";
+            return kExitBadInput;
+        }
+        opt.probes.push_back(*xy);
+    }
+    try {
+        for (const auto& s : splits) opt.split.push_back(parseOverride(s));
+    } catch (const PresetError& e) {
+        std::cerr << e.what() << "\n";
+        return kExitBadInput;
+    }
+    opt.side_by_side = split_mode == "side-by-side";
+    try {
+        opt.model_limits.memory_bytes = parseByteSize(model_memory);
+        if (opt.model_limits.memory_bytes < (size_t(16) << 20)) throw std::invalid_argument("at least 16M");
+    } catch (const std::exception& e) {
+        std::cerr << "playground: --model-memory-limit " << model_memory << ": " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    if (reference) {
+        std::cout << schema::presetReferenceMarkdown();
+        return std::cout.good() ? kExitOk : kExitEnvironment;
+    }
+    if (gl_info) return printGlInfo();
+    ResourceDirs dirs;
+    try {
+        dirs = findResourceDirs(shader_dir);
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitEnvironment;
+    }
+    for (std::string& p : opt.presets) p = findPreset(p, dirs);
+    if (!opt.presets.empty()) opt.preset = opt.presets.front();
+
+    if (!grade_dir.empty() || !grade_reference.empty()) {
+        if (grade_dir.empty() || grade_reference.empty()) {
+            std::cerr << "playground: --grade STUDENTS_DIR needs --reference PRESET.toml (or a rubric), and the other way round\n";
+            return kExitBadInput;
+        }
+        GradeOptions g;
+        g.students = grade_dir;
+        g.reference = findPreset(grade_reference, dirs);
+        g.out_dir = opt.out_dir.empty() ? "grades" : opt.out_dir;
+        g.report = opt.report;
+        g.gradescope = gradescope;
+        g.thresholds = opt.thresholds;
+        g.timeout_seconds = app.count("--timeout") ? opt.timeout_seconds : 20.0;
+        g.overrides = sets;
+        g.width = opt.width;
+        g.height = opt.height;
+        return runGrader(g, dirs);
+    }
+
+    if (!opt.probes.empty()) {
+        headless = true;
+        if (opt.preset.empty() || !opt.all_dir.empty() || opt.presets.size() > 1) {
+            std::cerr << "playground: --probe needs --preset FILE (one preset, not --all)\n";
+            return kExitBadInput;
+        }
+    }
+    if (!opt.split.empty() && (!headless || opt.preset.empty() || !opt.all_dir.empty() || !opt.probes.empty())) {
+        std::cerr << "playground: --split needs --headless and one --preset FILE (not --all, not --probe)\n";
+        return kExitBadInput;
+    }
+    opt.mesh_info = app.count("--mesh-info") > 0;
+    if (opt.mesh_info) headless = true;  // a headless report, whichever front end was asked for
+    if (opt.mesh_info && opt.preset.empty() && opt.mesh_info_source.empty()) {
+        std::cerr << "playground: --mesh-info needs --preset FILE or a model file: --mesh-info model.obj\n";
+        return kExitBadInput;
+    }
+    opt.mesh_info_with_image = !opt.out.empty();
+    const bool batch = !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty();
+    const bool batch_only = !opt.out_dir.empty() || !opt.compare_dir.empty() || opt.shard;
+    const bool headless_only = !opt.out.empty() || batch || batch_only || !opt.save_preset.empty() ||
+                               !opt.compare.empty() || !opt.report.empty() || !opt.video.empty() || opt.frame >= 0;
+    if (!headless) {
+        if (headless_only) {
+            std::cerr << "playground: --out, --save-preset, --all, --list, --out-dir, --compare, --report, --video "
+                         "and --frame need --headless\n";
+            return kExitBadInput;
+        }
+        WindowAppOptions w;
+        w.preset = opt.preset;
+        w.overrides = opt.overrides;
+        w.vsync = !no_vsync;
+        w.frames = frames;
+        w.screenshot = screenshot;
+        w.hide_ui = hide_ui;
+        w.log_reload_timing = reload_timing;
+        w.log_frame_times = frame_times;
+        w.model_limits = opt.model_limits;
+        w.ui_scale = ui_scale;
+        return runWindow(w, dirs);
+    }
+    if ((opt.mesh_info || !opt.probes.empty()) && !batch && !batch_only && opt.save_preset.empty())
+        return runHeadless(opt, dirs);
+    const char* usage =
+        "playground: --headless needs either --preset FILE with --out IMAGE.png (or --compare REF.png, --video "
+        "OUT.mp4, --save-preset FILE.toml), or a batch: --all DIR, --list FILE or several --preset, with --out-dir "
+        "DIR, --compare-dir DIR or --report FILE\n";
+    if (batch) {
+        if (!opt.out.empty()) {
+            std::cerr << "playground: --out names one image; a batch writes into --out-dir DIR\n";
+            return kExitBadInput;
+        }
+        if (!opt.save_preset.empty() || !opt.compare.empty() || !opt.video.empty()) {
+            std::cerr << "playground: --save-preset, --compare and --video take one --preset, not a batch "
+                         "(a batch compares with --compare-dir)\n";
+            return kExitBadInput;
+        }
+        if (opt.out_dir.empty() && opt.compare_dir.empty() && opt.report.empty()) {
+            std::cerr << usage;
+            return kExitBadInput;
+        }
+    } else {
+        if (batch_only) {
+            std::cerr << "playground: --out-dir, --compare-dir and --shard are for a batch (--all, --list or several "
+                         "--preset); one preset writes --out and compares with --compare\n";
+            return kExitBadInput;
+        }
+        if (opt.preset.empty() ||
+            (opt.out.empty() && opt.save_preset.empty() && opt.compare.empty() && opt.video.empty())) {
+            std::cerr << usage;
+            return kExitBadInput;
+        }
+    }
+    return runHeadless(opt, dirs);
+}
+
+}  // namespace sp

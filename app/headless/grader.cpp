@@ -1,0 +1,452 @@
+#include "headless/grader.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <thread>
+
+#include <toml++/toml.h>
+
+#include "batch/batch_report.h"
+#include "batch/json_value.h"
+#include "core/atomic_file.h"
+#include "core/bounded_read.h"
+#include "scene/preset.h"
+
+extern char** environ;
+
+namespace sp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GradeError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct RubricTest {
+    std::string name;
+    std::string preset;
+    double weight = 100.0;
+    CompareThresholds thresholds;
+};
+
+constexpr size_t kMaxRubricBytes = size_t(1) << 20;
+constexpr size_t kMaxTests = 256;
+constexpr size_t kMaxStudents = 10000;
+constexpr size_t kMaxMessageBytes = 4000;
+
+// The reference: a rubric when it holds [[tests]], else one preset worth 100.
+std::vector<RubricTest> readRubric(const GradeOptions& opt) {
+    std::string text;
+    try {
+        text = readRegularFile(opt.reference, kMaxRubricBytes * 16);
+    } catch (const FileRefused& e) {
+        throw GradeError("--reference " + std::string(e.what()));
+    }
+    toml::table root;
+    try {
+        root = toml::parse(text, opt.reference);
+    } catch (const toml::parse_error& e) {
+        throw GradeError(opt.reference + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    }
+    const toml::node* tests = root.get("tests");
+    if (!tests) return {RubricTest{fs::path(opt.reference).stem().string(), opt.reference, 100.0, opt.thresholds}};
+    auto fail = [&](const toml::node* n, const std::string& key, const std::string& why) -> GradeError {
+        return GradeError(opt.reference + ":" + std::to_string(n ? n->source().begin.line : 0) + ": " + key + ": " + why);
+    };
+    for (auto&& [k, v] : root)
+        if (k.str() != "tests") throw fail(&v, std::string(k.str()), "unknown key (a rubric holds [[tests]])");
+    const toml::array* arr = tests->as_array();
+    if (!arr || arr->empty()) throw fail(tests, "tests", "expected [[tests]] tables, each with a preset");
+    if (arr->size() > kMaxTests) throw fail(tests, "tests", "at most 256 tests");
+    const fs::path base = fs::path(opt.reference).parent_path();
+    std::vector<RubricTest> out;
+    std::set<std::string> names;
+    for (size_t i = 0; i < arr->size(); ++i) {
+        const std::string key = "tests." + std::to_string(i);
+        const toml::table* t = arr->get(i)->as_table();
+        if (!t) throw fail(arr->get(i), key, "expected a table");
+        RubricTest test;
+        test.thresholds = opt.thresholds;
+        for (auto&& [k, v] : *t) {
+            const std::string name(k.str());
+            if (name == "preset" && v.as_string()) {
+                test.preset = (base / v.as_string()->get()).string();
+            } else if (name == "name" && v.as_string()) {
+                test.name = v.as_string()->get();
+            } else if ((name == "weight" || name == "fail" || name == "fail_percent") && v.is_number()) {
+                const double x = v.as_floating_point() ? v.as_floating_point()->get() : double(v.as_integer()->get());
+                const double hi = name == "weight" ? 1e6 : name == "fail" ? 255.0 : 100.0;
+                if (!std::isfinite(x) || x < 0.0 || x > hi || (name == "weight" && x == 0.0))
+                    throw fail(&v, key + "." + name, "must be in " + std::string(name == "weight" ? "(0, " : "[0, ") +
+                                                         std::to_string(int(hi)) + "]");
+                if (name == "weight") test.weight = x;
+                else if (name == "fail") test.thresholds.fail = x;
+                else test.thresholds.fail_percent = x;
+            } else {
+                throw fail(&v, key + "." + name,
+                           name == "preset" || name == "name" ? "expected a string"
+                           : name == "weight" || name == "fail" || name == "fail_percent"
+                               ? "expected a number"
+                               : "unknown key (preset, name, weight, fail, fail_percent)");
+            }
+        }
+        if (test.preset.empty()) throw fail(t, key, "needs preset = \"FILE.toml\"");
+        if (test.name.empty()) test.name = fs::path(test.preset).stem().string();
+        if (!names.insert(test.name).second) throw fail(t, key + ".name", "\"" + test.name + "\" names two tests");
+        out.push_back(test);
+    }
+    return out;
+}
+
+// The submissions: each subfolder of `dir`; a folder without subfolders is one submission itself.
+std::vector<fs::path> submissions(const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw GradeError("--grade " + dir + ": not a directory");
+    std::vector<fs::path> out;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        if (e.is_directory(ec) && e.path().filename().string()[0] != '.') out.push_back(e.path());
+        if (out.size() > kMaxStudents) throw GradeError("--grade " + dir + ": more than 10,000 submissions");
+    }
+    if (out.empty()) out.push_back(fs::path(dir));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// A child render: its exit, what it said, and whether it was killed for time or crashed.
+struct ChildRun {
+    int exit_code = -1;
+    int signal = 0;
+    bool timed_out = false;
+    std::string err;
+};
+
+ChildRun runChild(const std::vector<std::string>& args, double timeout_s, const std::string& log) {
+    std::vector<char*> argv;
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ChildRun r;
+    if (rc != 0) throw std::runtime_error(std::string("cannot start a render: ") + std::strerror(rc));
+    // The child's own watchdog ends a looping shader at --timeout; this one is for a driver that hangs.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s + 15.0);
+    int status = 0;
+    for (;;) {
+        const pid_t done = ::waitpid(pid, &status, WNOHANG);
+        if (done == pid) break;
+        if (std::chrono::steady_clock::now() > deadline) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, &status, 0);
+            r.timed_out = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    try {
+        r.err = readRegularFile(log, size_t(1) << 20);
+    } catch (const std::exception&) {
+    }
+    if (r.err.find("timed out after") != std::string::npos) r.timed_out = true;
+    return r;
+}
+
+std::string firstLines(const std::string& text) {
+    std::string t = text.substr(0, kMaxMessageBytes);
+    while (!t.empty() && (t.back() == '\n' || t.back() == ' ')) t.pop_back();
+    return t;
+}
+
+// The shader files of the playground (shaders/*.vert, .frag, .geom, .glsl) by file name.
+std::set<std::string> builtinShaderNames(const std::string& shader_dir) {
+    std::set<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(shader_dir, ec))
+        if (e.is_regular_file(ec)) names.insert(e.path().filename().string());
+    return names;
+}
+
+// What a student's folder puts in place of the preset's shaders: --set for the custom ones, and
+// a shader folder with the student's built-in replacements over the playground's own.
+struct Substitution {
+    std::vector<std::string> sets;
+    std::string shader_dir;          // "" when the student replaces no built-in shader
+    std::vector<std::string> used;   // the student's files used, relative to their folder
+    std::vector<std::string> wanted; // the files looked for, for the message when none is there
+};
+
+Substitution substitute(const Scene& scene, const fs::path& student, const std::string& shader_dir,
+                        const fs::path& work) {
+    Substitution s;
+    std::error_code ec;
+    for (const auto& [key, rel] : {std::pair<std::string, std::string>{"shading.vertex", scene.shading.vertex},
+                                   {"shading.fragment", scene.shading.fragment}}) {
+        if (rel.empty()) continue;
+        s.wanted.push_back(rel);
+        for (const fs::path& candidate : {student / rel, student / fs::path(rel).filename()}) {
+            if (fs::is_regular_file(candidate, ec)) {
+                s.sets.push_back(key + "=\"" + fs::absolute(candidate).lexically_normal().string() + "\"");
+                s.used.push_back(candidate.lexically_relative(student).string());
+                break;
+            }
+        }
+    }
+    const std::set<std::string> builtins = builtinShaderNames(shader_dir);
+    std::vector<fs::path> replaced;
+    for (const auto& e : fs::directory_iterator(student, ec))
+        if (e.is_regular_file(ec) && builtins.count(e.path().filename().string())) replaced.push_back(e.path());
+    if (!replaced.empty()) {
+        // The playground's shaders, the student's files over them: links, nothing copied.
+        const fs::path overlay = work / "shaders";
+        fs::remove_all(overlay, ec);
+        fs::create_directories(overlay, ec);
+        for (const std::string& name : builtins) fs::create_symlink(fs::path(shader_dir) / name, overlay / name, ec);
+        for (const fs::path& p : replaced) {
+            fs::remove(overlay / p.filename(), ec);
+            fs::create_symlink(fs::absolute(p), overlay / p.filename(), ec);
+            s.used.push_back(p.filename().string());
+        }
+        s.shader_dir = overlay.string();
+    }
+    return s;
+}
+
+std::string jsonText(const std::string& s) {
+    json::Value v;
+    v.type = json::Value::Type::String;
+    v.string = s;
+    return json::write(v);
+}
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
+struct TestGrade {
+    std::string name;
+    double score = 0.0, max_score = 0.0;
+    std::string output;
+    JobResult job;
+};
+
+// Gradescope's results.json: https://gradescope-autograders.readthedocs.io (Autograder Specifications).
+std::string gradescopeJson(const std::vector<TestGrade>& tests, double score) {
+    std::string o = "{\n  \"score\": " + number(score) + ",\n  \"tests\": [";
+    for (size_t i = 0; i < tests.size(); ++i) {
+        const TestGrade& t = tests[i];
+        o += std::string(i ? "," : "") + "\n    {\"name\": " + jsonText(t.name) + ", \"score\": " + number(t.score) +
+             ", \"max_score\": " + number(t.max_score) + ", \"output\": " + jsonText(t.output) + "}";
+    }
+    return o + "\n  ]\n}\n";
+}
+
+std::string safeName(const std::string& s) {
+    std::string out;
+    for (char c : s) out += (std::isalnum((unsigned char)c) || c == '-' || c == '_' || c == '.') ? c : '_';
+    return out.empty() ? "_" : out;
+}
+
+}  // namespace
+
+int runGrader(const GradeOptions& opt, const ResourceDirs& dirs) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<RubricTest> tests;
+    std::vector<fs::path> students;
+    try {
+        tests = readRubric(opt);
+        students = submissions(opt.students);
+        if (!opt.report.empty() && !isReportPath(opt.report))
+            throw GradeError("--report " + opt.report + ": the name must end in .json or .xml");
+        if (!opt.gradescope.empty() && students.size() != 1)
+            throw GradeError("--gradescope writes one submission's results.json; " + opt.students + " holds " +
+                             std::to_string(students.size()) + " (each gets OUT/<student>/results.json)");
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return 2;
+    }
+    std::error_code ec;
+    const fs::path out = opt.out_dir;
+    fs::create_directories(out / "_reference", ec);
+    if (ec) {
+        std::cerr << "playground: --out-dir " << opt.out_dir << ": " << ec.message() << "\n";
+        return 2;
+    }
+    auto common = [&](const std::string& preset) {
+        std::vector<std::string> a = {"shader-playground", "--headless", "--preset", preset, "--timeout",
+                                      number(opt.timeout_seconds)};
+        for (const std::string& s : opt.overrides) a.insert(a.end(), {"--set", s});
+        if (opt.width > 0) a.insert(a.end(), {"--width", std::to_string(opt.width)});
+        if (opt.height > 0) a.insert(a.end(), {"--height", std::to_string(opt.height)});
+        return a;
+    };
+    // The reference renders first: a reference that does not render is the teacher's to fix.
+    std::vector<std::string> references;
+    std::vector<Scene> scenes;
+    for (const RubricTest& t : tests) {
+        const std::string png = (out / "_reference" / (safeName(t.name) + ".png")).string();
+        std::vector<std::string> args = common(t.preset);
+        args.insert(args.end(), {"--out", png});
+        const ChildRun r = runChild(args, opt.timeout_seconds, (out / "_reference" / ".log").string());
+        if (r.exit_code != 0) {
+            std::cerr << "playground: the reference " << t.preset << " does not render:\n" << firstLines(r.err) << "\n";
+            return r.exit_code == 1 ? 1 : 2;
+        }
+        try {
+            std::vector<Override> ov;
+            for (const std::string& s : opt.overrides) ov.push_back(parseOverride(s));
+            scenes.push_back(loadPresetFile(t.preset, ov));
+        } catch (const std::exception& e) {
+            std::cerr << e.what() << "\n";
+            return 2;
+        }
+        references.push_back(png);
+    }
+
+    BatchReport report;
+    report.thresholds = opt.thresholds;
+    std::string csv = "student,score,max_score\n";
+    double total_max = 0.0;
+    for (const RubricTest& t : tests) total_max += t.weight;
+    double class_sum = 0.0;
+    for (const fs::path& student : students) {
+        const std::string who = student.filename().string().empty() ? student.string() : student.filename().string();
+        const fs::path dir = out / safeName(who);
+        fs::create_directories(dir, ec);
+        std::vector<TestGrade> grades;
+        double score = 0.0;
+        for (size_t i = 0; i < tests.size(); ++i) {
+            const RubricTest& t = tests[i];
+            const auto t0 = std::chrono::steady_clock::now();
+            TestGrade g;
+            g.name = t.name;
+            g.max_score = t.weight;
+            g.job.name = who + "/" + t.name;
+            g.job.preset = student.string();
+            g.job.max_score = t.weight;
+            const Substitution sub = substitute(scenes[i], student, dirs.shaders, dir / ("." + safeName(t.name)));
+            if (sub.used.empty()) {
+                std::string wanted;
+                for (const std::string& w : sub.wanted) wanted += (wanted.empty() ? "" : ", ") + w;
+                g.output = "no shader to grade: the folder has " +
+                           (wanted.empty() ? std::string("no file named as one of the playground's shaders")
+                                           : "none of " + wanted + ", nor a file named as one of the playground's shaders");
+                g.job.status = JobStatus::Error;
+            } else {
+                const std::string png = (dir / (safeName(t.name) + ".png")).string();
+                const std::string diff = (dir / (safeName(t.name) + ".diff.png")).string();
+                const std::string child_report = (dir / ("." + safeName(t.name) + ".json")).string();
+                std::vector<std::string> args = common(t.preset);
+                for (const std::string& s : sub.sets) args.insert(args.end(), {"--set", s});
+                if (!sub.shader_dir.empty()) args.insert(args.end(), {"--shader-dir", sub.shader_dir});
+                // The child compares with every pixel allowed to fail: the grade wants the figures, not exit 3.
+                args.insert(args.end(), {"--out", png, "--compare", references[i], "--diff", diff, "--fail",
+                                         number(t.thresholds.fail), "--fail-percent", "100", "--report", child_report});
+                const ChildRun r = runChild(args, opt.timeout_seconds, (dir / ".log").string());
+                std::string used;
+                for (const std::string& u : sub.used) used += (used.empty() ? "" : ", ") + u;
+                if (r.timed_out) {
+                    g.output = "the render did not finish in " + number(opt.timeout_seconds) +
+                               " s (a shader that loops forever?)";
+                    g.job.status = JobStatus::Error;
+                } else if (r.signal) {
+                    g.output = "the render crashed (signal " + std::to_string(r.signal) + ", " + strsignal(r.signal) +
+                               "): the driver may have failed on the shader";
+                    g.job.status = JobStatus::Error;
+                } else if (r.exit_code != 0 && r.exit_code != 3) {
+                    g.output = (r.exit_code == 2 ? "the shaders do not compile or the render failed:\n"
+                                                 : "the render failed:\n") + firstLines(r.err);
+                    g.job.status = JobStatus::Error;
+                } else {
+                    try {
+                        const BatchReport child = parseReportJson(readRegularFile(child_report, size_t(16) << 20));
+                        if (child.results.empty() || !child.results.front().compare)
+                            throw std::runtime_error("the render's report has no comparison");
+                        const CompareResult& c = *child.results.front().compare;
+                        if (c.verdict == CompareVerdict::SizeMismatch)
+                            throw std::runtime_error(child.results.front().message);
+                        const double share = shareWithin(c);
+                        g.score = std::round(t.weight * share * 100.0) / 100.0;
+                        g.output = "files: " + used + "\n" + number(100.0 * share) + "% of the pixels within " +
+                                   number(t.thresholds.fail) + "/255 of the reference (" + child.results.front().message +
+                                   ")\ndiff: " + diff;
+                        g.job.compare = c;
+                        g.job.output = png;
+                        g.job.diff = diff;
+                        g.job.reference = references[i];
+                        g.job.status = c.failingPercent() > t.thresholds.fail_percent ? JobStatus::Failed : JobStatus::Ok;
+                    } catch (const std::exception& e) {
+                        g.output = std::string("the comparison failed: ") + e.what();
+                        g.job.status = JobStatus::Error;
+                    }
+                }
+                fs::remove(child_report, ec);
+            }
+            fs::remove_all(dir / ("." + safeName(t.name)), ec);
+            g.job.score = g.score;
+            g.job.message = g.output;
+            g.job.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            score += g.score;
+            report.results.push_back(g.job);
+            grades.push_back(std::move(g));
+        }
+        fs::remove(dir / ".log", ec);
+        score = std::round(score * 100.0) / 100.0;
+        class_sum += score;
+        const std::string results = gradescopeJson(grades, score);
+        try {
+            writeFileAtomically((dir / "results.json").string(), results);
+            if (!opt.gradescope.empty()) writeFileAtomically(opt.gradescope, results);
+        } catch (const std::exception& e) {
+            std::cerr << "playground: " << e.what() << "\n";
+            return 2;
+        }
+        std::string line = who + ": " + number(score) + " / " + number(total_max);
+        for (const TestGrade& g : grades)
+            if (g.job.status == JobStatus::Error) line += "\n  " + g.name + ": 0: " + g.output.substr(0, g.output.find('\n'));
+        std::cout << line << std::endl;
+        std::string csv_name = who;
+        if (csv_name.find_first_of(",\"\n") != std::string::npos) {
+            std::string q = "\"";
+            for (char c : who) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+            csv_name = q + "\"";
+        }
+        csv += csv_name + "," + number(score) + "," + number(total_max) + "\n";
+    }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    try {
+        writeFileAtomically((out / "grades.csv").string(), csv);
+        if (!opt.report.empty()) writeFileAtomically(opt.report, reportFor(opt.report, report));
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return 2;
+    }
+    std::cout << students.size() << " graded, mean " << number(class_sum / double(students.size())) << " / "
+              << number(total_max) << "; " << summaryLine(report) << std::endl;
+    return 0;
+}
+
+}  // namespace sp

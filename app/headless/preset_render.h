@@ -1,0 +1,58 @@
+// Rendering presets headless, one after another in one GL context: the
+// renderer (its compiled program variants, meshes and textures) and the
+// offscreen target are kept from one preset to the next, so a batch pays for
+// each shader variant, mesh and texture once (bench/batch_bench.sh).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "batch/image_compare.h"
+#include "headless/headless_runner.h"
+
+namespace sp {
+
+class Renderer;
+class OffscreenTarget;
+
+// Bad input found while rendering (a preset, shader or asset problem, an argument out of range):
+// the message names the file and line or the option.
+struct BadInput : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Which frames of the preset's animation to draw: first..last at the fixed clock
+// t = frame / animation.fps; each of them is handed over, or only the last.
+struct FrameRange {
+    int first = 0, last = 0;
+    bool every = false;
+};
+
+// The preset with the command line's --set, --width and --height on top. Throws PresetError.
+Scene loadHeadlessScene(const HeadlessOptions& options, const std::string& preset_path);
+
+class PresetRenderer {
+public:
+    PresetRenderer(const HeadlessOptions& options, const ResourceDirs& dirs);  // dirs: read at construction
+    ~PresetRenderer();
+
+    // Loads the preset (with the options' --set, --width, --height), checks it, draws the frames and
+    // hands each wanted one to `emit` (frame number, image). --mesh-info and --probe print their JSON
+    // here. `preset_path` "" with --mesh-info SOURCE: a scene of that one mesh. Throws PresetError and
+    // BadInput for bad input, other exceptions for faults of the environment.
+    void render(const std::string& preset_path, const FrameRange& frames,
+                const std::function<void(int frame, RgbImage&& image)>& emit);
+
+    // The preset's animation length in frames (round(duration x fps)); 0 when it has no [animation].
+    int animationFrames(const std::string& preset_path);
+
+private:
+    const HeadlessOptions& opt_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<OffscreenTarget> target_;  // kept while the size and samples stay the same
+    int target_w_ = 0, target_h_ = 0, target_samples_ = -1;
+};
+
+}  // namespace sp
