@@ -97,80 +97,111 @@ int runCommandLine(int argc, char** argv) {
     app.add_flag("--headless", headless, "render without a window (EGL, no display needed)");
     app.add_option("--preset", opt.presets,
                    "the preset (TOML) to open or render; a shipped one by name (default.toml); headless: "
-                   "repeatable, a batch");
+                   "repeatable, a batch")
+        ->type_name("FILE.toml")->default_str("");
     app.add_option("--out", opt.out,
-                   "headless: the PNG to write; - writes it to stdout; with --frames a pattern such as frame_%04d.png");
+                   "headless: the PNG to write; - writes it to stdout; with --frames a pattern such as frame_%04d.png")
+        ->type_name("FILE.png");
     app.add_option("--save-preset", opt.save_preset,
-                   "headless: write the loaded preset (after --set) to this TOML file; without --out, render nothing");
-    app.add_option("--all", opt.all_dir, "headless: render every *.toml in this folder and its subfolders");
-    app.add_option("--list", opt.lists, "headless: render the presets this file lists, one path a line (- for stdin)");
+                   "headless: write the loaded preset (after --set) to this TOML file; without --out, render nothing")
+        ->type_name("FILE.toml");
+    app.add_option("--all", opt.all_dir, "headless: render every *.toml in this folder and its subfolders")
+        ->type_name("DIR");
+    app.add_option("--list", opt.lists, "headless: render the presets this file lists, one path a line (- for stdin)")
+        ->type_name("FILE")->default_str("");
     std::string shard;
     app.add_option("--shard", shard,
                    "headless batch: render slice I of N (I/N, I from 1; 0/N is N/N), entries k of the sorted "
-                   "list with k mod N = I - 1");
+                   "list with k mod N = I - 1")
+        ->type_name("I/N");
     app.add_option("--out-dir", opt.out_dir,
-                   "where a batch writes its PNGs (the relative path of each preset below --all is kept)");
-    app.add_option("--compare", opt.compare, "headless: compare the render with this reference PNG (exit 3 when it fails)");
+                   "where a batch writes its PNGs (the relative path of each preset below --all is kept)")
+        ->type_name("DIR");
+    app.add_option("--compare", opt.compare, "headless: compare the render with this reference PNG (exit 3 when it fails)")
+        ->type_name("REF.png");
     app.add_option("--compare-dir", opt.compare_dir,
-                   "headless batch: compare each render with DIR/<relative path>.png");
+                   "headless batch: compare each render with DIR/<relative path>.png")
+        ->type_name("DIR");
     app.add_option("--diff", opt.diff,
                    "with --compare: write the difference image (threshold = mid-grey) to this PNG; with "
-                   "--compare-dir: a folder for those of the images that differ");
+                   "--compare-dir: a folder for those of the images that differ")
+        ->type_name("OUT.png|DIR");
     app.add_option("--fail", opt.thresholds.fail, "a pixel fails when a channel differs by more than T/255")
-        ->check(CLI::Range(0.0, 255.0));
+        ->check(CLI::Range(0.0, 255.0))
+        ->type_name("T");
     app.add_option("--fail-percent", opt.thresholds.fail_percent,
                    "the image fails when more than P% of its pixels fail")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(CLI::Range(0.0, 100.0))
+        ->type_name("P");
     double warn = -1.0;
     app.add_option("--warn", warn, "a pixel warns when a channel differs by more than T/255 (default: --fail)")
-        ->check(CLI::Range(0.0, 255.0));
+        ->check(CLI::Range(0.0, 255.0))
+        ->type_name("T")->default_str("the --fail threshold");
     app.add_option("--warn-percent", opt.thresholds.warn_percent,
                    "a warning (printed, exit 0) when more than P% of the pixels warn")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(CLI::Range(0.0, 100.0))
+        ->type_name("P");
     app.add_flag("--update-references", opt.update_references,
                  "write each render as its reference (--compare FILE, --compare-dir DIR), atomically");
     app.add_option("--report", opt.report,
-                   "write a report of the run: FILE.json, or FILE.xml as JUnit XML (GitLab, Jenkins, GitHub)");
+                   "write a report of the run: FILE.json, or FILE.xml as JUnit XML (GitLab, Jenkins, GitHub)")
+        ->type_name("FILE.json|.xml");
     std::vector<std::string> merge;
     app.add_option("--merge-reports", merge,
-                   "merge the JSON reports of several runs (shards) into --report FILE (JSON on stdout without), and exit");
+                   "merge the JSON reports of several runs (shards) into --report FILE (JSON on stdout without), and exit")
+        ->type_name("REPORT.json")->default_str("");
     std::string grade_dir, grade_reference, gradescope;
     app.add_option("--grade", grade_dir,
-                   "grade the students' shaders in this folder (one subfolder each) against --reference");
+                   "grade the students' shaders in this folder (one subfolder each) against --reference")
+        ->type_name("DIR");
     app.add_option("--reference", grade_reference,
-                   "with --grade: the reference preset, or a rubric TOML of [[tests]] presets with weights");
+                   "with --grade: the reference preset, or a rubric TOML of [[tests]] presets with weights")
+        ->type_name("FILE.toml");
     app.add_option("--gradescope", gradescope,
-                   "with --grade of one submission: also write its Gradescope results.json here");
-    app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 1 << 20));
-    app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 1 << 20));
+                   "with --grade of one submission: also write its Gradescope results.json here")
+        ->type_name("FILE.json");
+    app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 1 << 20))
+        ->type_name("PIXELS")->default_str("");
+    app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 1 << 20))
+        ->type_name("PIXELS")->default_str("");
     app.add_option("--max-output-size", opt.max_output_side, "headless: the widest and tallest image allowed")
-        ->check(CLI::Range(1, 1 << 20));
+        ->check(CLI::Range(1, 1 << 20))
+        ->type_name("PIXELS");
     app.add_option("--max-output-samples", opt.max_output_samples,
                    "headless: most samples allowed, width x height x max(1, msaa)")
-        ->check(CLI::Range(1ll, 1ll << 40));
+        ->check(CLI::Range(1ll, 1ll << 40))
+        ->type_name("N");
     app.add_option("--timeout", opt.timeout_seconds,
                    "headless: seconds one preset (or one frame) may take to load, render and write; past it, exit 2")
-        ->check(CLI::Range(0.01, 86400.0));
+        ->check(CLI::Range(0.01, 86400.0))
+        ->type_name("SECONDS");
     int frames = 0;
     app.add_option("--frames", frames,
                    "headless: N frames of the animation (a sequence with an --out pattern, else the last is "
                    "written); window: close after N frames")
-        ->check(CLI::Range(1, 100000000));
+        ->check(CLI::Range(1, 100000000))
+        ->type_name("N")->default_str("the animation's");
     app.add_option("--frame", opt.frame, "headless: render frame K of the animation alone (t = K / fps)")
-        ->check(CLI::Range(0, 100000000));
-    app.add_option("--video", opt.video, "headless: encode the animation's frames to OUT.mp4 (.mkv, .webm, .gif) with ffmpeg");
-    app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)");
+        ->check(CLI::Range(0, 100000000))
+        ->type_name("K")->default_str("none");
+    app.add_option("--video", opt.video, "headless: encode the animation's frames to OUT.mp4 (.mkv, .webm, .gif) with ffmpeg")
+        ->type_name("OUT.mp4");
+    app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)")
+        ->type_name("KEY=VALUE")->default_str("");
     std::string shader_dir;
-    app.add_option("--shader-dir", shader_dir, "read shaders from this folder instead of shaders/");
+    app.add_option("--shader-dir", shader_dir, "read shaders from this folder instead of shaders/")
+        ->type_name("DIR");
     bool no_vsync = false, hide_ui = false;
     std::string screenshot;
     app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
-    app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing");
+    app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing")
+        ->type_name("FILE.png");
     app.add_flag("--hide-ui", hide_ui, "window: start with the panels hidden (H shows them)");
     float ui_scale = 0.0f;
     app.add_option("--ui-scale", ui_scale,
                    "window: scale the panels and their font (2 for a projector); default: the monitor's content scale")
-        ->check(CLI::Range(0.5, 4.0));
+        ->check(CLI::Range(0.5, 4.0))
+        ->type_name("SCALE")->default_str("the monitor's content scale");
     bool reload_timing = false;
     app.add_flag("--log-reload-timing", reload_timing,
                  "window: print when each reload was detected, built and first presented (for benchmarks)");
@@ -179,28 +210,34 @@ int runCommandLine(int argc, char** argv) {
                  "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
     std::string model_memory = "2G";
     app.add_option("--model-memory-limit", model_memory,
-                   "most memory one model import may take: 512M, 4G, or MiB as a plain number; past it the file is refused");
+                   "most memory one model import may take: 512M, 4G, or MiB as a plain number; past it the file is refused")
+        ->type_name("SIZE");
     app.add_option("--model-time-limit", opt.model_limits.seconds,
                    "most seconds one model import may take; past it the file is refused")
-        ->check(CLI::Range(0.1, 86400.0));
+        ->check(CLI::Range(0.1, 86400.0))
+        ->type_name("SECONDS");
     app.add_option("--mesh-info", opt.mesh_info_source,
                    "headless: print the mesh inspector's figures (counts, bounds, boundary / non-manifold edges, "
                    "degenerate triangles, duplicated positions, what the file gave, load phases) as JSON on stdout, "
                    "for every object of --preset, or for the model file (or built-in) given here")
-        ->expected(0, 1);
+        ->expected(0, 1)
+        ->type_name("[MODEL]")->default_str("");
     std::vector<std::string> probes;
     app.add_option("--probe", probes,
                    "headless: the pixel inspector at pixel X,Y of the image (origin top-left, as in the PNG): every "
                    "quantity of the fragment there and each formula with its numbers, as a JSON array on stdout, one "
-                   "object per probe (repeatable; --out is still written when given; implies --headless)");
+                   "object per probe (repeatable; --out is still written when given; implies --headless)")
+        ->type_name("X,Y")->default_str("");
     std::vector<std::string> splits;
     app.add_option("--split", splits,
                    "headless: render the left half as the preset and the right half with KEY=VALUE on top (repeatable), "
-                   "with a divider and a label on each half naming the difference");
+                   "with a divider and a label on each half naming the difference")
+        ->type_name("KEY=VALUE")->default_str("");
     std::string split_mode = "split";
     app.add_option("--split-mode", split_mode,
                    "with --split: split (one image, two halves) or side-by-side (two whole images, twice the width)")
-        ->check(CLI::IsMember({"split", "side-by-side"}));
+        ->check(CLI::IsMember({"split", "side-by-side"}))
+        ->type_name("MODE");
     bool reference = false;
     app.add_flag("--print-preset-reference", reference,
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");

@@ -195,6 +195,7 @@ struct Substitution {
     std::string shader_dir;          // "" when the student replaces no built-in shader
     std::vector<std::string> used;   // the student's files used, relative to their folder
     std::vector<std::string> wanted; // the files looked for, for the message when none is there
+    std::vector<std::string> kept;   // of those, the ones the folder lacks: the reference's are drawn
 };
 
 Substitution substitute(const Scene& scene, const fs::path& student, const std::string& shader_dir,
@@ -205,13 +206,16 @@ Substitution substitute(const Scene& scene, const fs::path& student, const std::
                                    {"shading.fragment", scene.shading.fragment}}) {
         if (rel.empty()) continue;
         s.wanted.push_back(rel);
+        bool found = false;
         for (const fs::path& candidate : {student / rel, student / fs::path(rel).filename()}) {
             if (fs::is_regular_file(candidate, ec)) {
                 s.sets.push_back(key + "=\"" + fs::absolute(candidate).lexically_normal().string() + "\"");
                 s.used.push_back(candidate.lexically_relative(student).string());
+                found = true;
                 break;
             }
         }
+        if (!found) s.kept.push_back(rel);
     }
     const std::set<std::string> builtins = builtinShaderNames(shader_dir);
     std::vector<fs::path> replaced;
@@ -390,7 +394,9 @@ int runGrader(const GradeOptions& opt, const ResourceDirs& dirs) {
                             throw std::runtime_error(child.results.front().message);
                         const double share = shareWithin(c);
                         g.score = std::round(t.weight * share * 100.0) / 100.0;
-                        g.output = "files: " + used + "\n" + number(100.0 * share) + "% of the pixels within " +
+                        std::string kept;
+                        for (const std::string& k : sub.kept) kept += (kept.empty() ? "" : ", ") + k;
+                        g.output = "files: " + used + (kept.empty() ? "" : " (not in the folder, the reference's: " + kept + ")") + "\n" + number(100.0 * share) + "% of the pixels within " +
                                    number(t.thresholds.fail) + "/255 of the reference (" + child.results.front().message +
                                    ")\ndiff: " + diff;
                         g.job.compare = c;

@@ -1,0 +1,193 @@
+// The headless test tool's bookkeeping without GL: image comparison and the
+// difference image, reports, the JSON reader, shards, frame patterns, the
+// option suggestion and the animation tracks.
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "batch/batch_report.h"
+#include "batch/image_compare.h"
+#include "batch/job_list.h"
+#include "batch/json_value.h"
+#include "cli/option_suggestion.h"
+#include "headless/output_files.h"
+#include "scene/animation.h"
+
+namespace sp {
+namespace {
+
+RgbImage flat(int w, int h, uint8_t v) { return RgbImage{w, h, std::vector<uint8_t>(size_t(w) * size_t(h) * 3, v)}; }
+
+TEST(ImageCompare, IdenticalImagesPassWithZeroDifference) {
+    const CompareResult r = compareImages(flat(8, 4, 100), flat(8, 4, 100), CompareThresholds{});
+    EXPECT_EQ(r.verdict, CompareVerdict::Pass);
+    EXPECT_EQ(r.max_diff, 0);
+    EXPECT_EQ(r.failing, 0);
+    EXPECT_EQ(r.worst_x, -1);
+    EXPECT_DOUBLE_EQ(shareWithin(r), 1.0);
+}
+
+TEST(ImageCompare, APixelFailsWhenAChannelDiffersByMoreThanT) {
+    RgbImage ref = flat(10, 10, 100), img = ref;
+    img.rgb[(3 * 10 + 7) * 3 + 1] = 104;  // (7, 3): green +4
+    img.rgb[(5 * 10 + 2) * 3 + 0] = 103;  // (2, 5): red +3, not over T = 3
+    CompareThresholds t;  // fail 3, 0%
+    CompareResult r = compareImages(img, ref, t);
+    EXPECT_EQ(r.verdict, CompareVerdict::Fail);
+    EXPECT_EQ(r.failing, 1);
+    EXPECT_EQ(r.max_diff, 4);
+    EXPECT_EQ(r.worst_x, 7);
+    EXPECT_EQ(r.worst_y, 3);
+    EXPECT_NEAR(r.mean_diff, 7.0 / 300.0, 1e-12);
+    EXPECT_DOUBLE_EQ(r.failingPercent(), 1.0);
+    // 1% of the pixels fail: allowed with --fail-percent 1, not with 0.99.
+    t.fail_percent = 1.0;
+    EXPECT_TRUE(compareImages(img, ref, t).passed());
+    t.fail_percent = 0.99;
+    EXPECT_FALSE(compareImages(img, ref, t).passed());
+    // A warning threshold under the failing one: passes, with a warning.
+    t = CompareThresholds{};
+    t.fail = 10;
+    t.warn = 2;
+    r = compareImages(img, ref, t);
+    EXPECT_EQ(r.verdict, CompareVerdict::Warn);
+    EXPECT_EQ(r.warning, 2);
+    EXPECT_TRUE(r.passed());
+}
+
+TEST(ImageCompare, ASizeMismatchIsItsOwnVerdict) {
+    const CompareResult r = compareImages(flat(8, 4, 1), flat(4, 8, 1), CompareThresholds{});
+    EXPECT_EQ(r.verdict, CompareVerdict::SizeMismatch);
+    EXPECT_FALSE(r.passed());
+    EXPECT_NE(describeComparison(r, CompareThresholds{}).find("8x4 but the reference is 4x8"), std::string::npos);
+}
+
+TEST(ImageCompare, TheDifferenceImageIsMidGreyAtTheThresholdOverAFadedRender) {
+    RgbImage ref = flat(3, 1, 200), img = ref;
+    img.rgb[3] = 203;  // pixel 1: d = 3 = T -> grey 0.5
+    img.rgb[6] = 212;  // pixel 2: d = 12 > 2T -> white
+    const RgbImage d = differenceImage(img, ref, 3.0);
+    EXPECT_EQ(d.rgb[0], 50);  // identical: the render at a quarter, 200 / 4
+    EXPECT_EQ(d.rgb[3], 128);
+    EXPECT_EQ(d.rgb[4], 128);
+    EXPECT_EQ(d.rgb[6], 255);
+}
+
+TEST(JsonValue, ParsesNestedValuesWithoutRecursionAndWritesThemBack) {
+    const json::Value v = json::parse(R"({"a": [1, 2.5, {"b": "x\"y\u00e9"}], "t": true, "n": null})");
+    ASSERT_TRUE(v.isObject());
+    ASSERT_TRUE(v.get("a")->isArray());
+    EXPECT_DOUBLE_EQ(v.get("a")->array[1].number, 2.5);
+    EXPECT_EQ(v.get("a")->array[2].get("b")->string, "x\"y\xc3\xa9");
+    EXPECT_TRUE(v.get("t")->boolean);
+    EXPECT_EQ(json::write(json::parse(json::write(v))), json::write(v));
+    EXPECT_THROW(json::parse("{\"a\": [1, 2}"), json::ParseError);
+    EXPECT_THROW(json::parse("[1] x"), json::ParseError);
+    // Deep nesting is refused at 64 levels, not a stack overflow.
+    EXPECT_THROW(json::parse(std::string(100000, '[')), json::ParseError);
+    EXPECT_NO_THROW(json::parse(std::string(60, '[') + std::string(60, ']')));
+}
+
+TEST(BatchReport, SummaryJsonAndJunitAgree) {
+    BatchReport r;
+    r.seconds = 7.06;
+    JobResult ok;
+    ok.name = ok.preset = "a.toml";
+    JobResult failed = ok;
+    failed.name = "sub/b&c.toml";
+    failed.status = JobStatus::Failed;
+    failed.message = "max 9/255 <worst>";
+    failed.compare = CompareResult{};
+    JobResult error = ok;
+    error.name = "c.toml";
+    error.status = JobStatus::Error;
+    error.message = "c.toml:2:9: output.width: must be in [1, 16384], got -1";
+    r.results = {ok, ok, failed, error};
+    EXPECT_EQ(summaryLine(r), "4 rendered, 2 ok, 1 failed comparison, 1 error in 7.1 s");
+    const BatchReport back = parseReportJson(reportJson(r));
+    ASSERT_EQ(back.results.size(), 4u);
+    EXPECT_EQ(back.results[2].status, JobStatus::Failed);
+    EXPECT_EQ(back.results[2].name, "sub/b&c.toml");
+    EXPECT_TRUE(back.results[2].compare.has_value());
+    EXPECT_EQ(back.results[3].message, error.message);
+    const std::string xml = reportJunitXml(r);
+    EXPECT_NE(xml.find("tests=\"4\" failures=\"1\" errors=\"1\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("classname=\"presets.sub\" name=\"b&amp;c.toml\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("message=\"max 9/255 &lt;worst&gt;\""), std::string::npos) << xml;
+    EXPECT_EQ(batchExitCode(r, false), 2);
+    r.results.pop_back();
+    EXPECT_EQ(batchExitCode(r, false), 3);
+}
+
+TEST(Shards, EveryPresetIsInExactlyOneShard) {
+    std::vector<PresetJob> jobs;
+    for (int i = 0; i < 23; ++i) jobs.push_back({"p" + std::to_string(100 + i) + ".toml", "", ""});
+    for (int n : {1, 2, 3, 8, 30}) {
+        std::multiset<std::string> seen;
+        for (int i = 1; i <= n; ++i)
+            for (const PresetJob& j : shardJobs(jobs, Shard{i, n})) seen.insert(j.preset);
+        EXPECT_EQ(seen.size(), jobs.size()) << n;
+        for (const PresetJob& j : jobs) EXPECT_EQ(seen.count(j.preset), 1u) << n;
+    }
+    // Counted from 0 (a Slurm array 0..N-1): 0/N is the slice N/N.
+    EXPECT_EQ(shardJobs(jobs, Shard{0, 4}).front().preset, shardJobs(jobs, Shard{4, 4}).front().preset);
+    EXPECT_TRUE(parseShard("3/8").has_value());
+    EXPECT_FALSE(parseShard("9/8").has_value());
+    EXPECT_FALSE(parseShard("1/0").has_value());
+    EXPECT_FALSE(parseShard("a/2").has_value());
+    EXPECT_FALSE(parseShard("2").has_value());
+}
+
+TEST(FramePattern, OneIntegerConversionNamesEachFrame) {
+    EXPECT_TRUE(isFramePattern("frame_%04d.png"));
+    EXPECT_EQ(framePath("frame_%04d.png", 7), "frame_0007.png");
+    EXPECT_EQ(framePath("f%d.png", 12345), "f12345.png");
+    EXPECT_EQ(framePath("100%%_%3d.png", 5), "100%_  5.png");
+    EXPECT_FALSE(isFramePattern("plain.png"));
+    EXPECT_FALSE(isFramePattern("%s.png"));
+    EXPECT_FALSE(isFramePattern("%d_%d.png"));
+    EXPECT_FALSE(isFramePattern("100%%.png"));
+}
+
+TEST(OptionSuggestion, ATypoGetsTheNearestOption) {
+    const std::vector<std::string> known = {"--preset", "--out", "--out-dir", "--compare", "--compare-dir", "--report"};
+    EXPECT_EQ(nearestOption("--preest", known), "--preset");
+    EXPECT_EQ(nearestOption("--comapre", known), "--compare");
+    EXPECT_EQ(nearestOption("--reprt", known), "--report");
+    EXPECT_EQ(nearestOption("--zzzzzzzzzz", known), "");
+    EXPECT_EQ(editDistance("kitten", "sitting"), 3);
+}
+
+TEST(Animation, TheTracksAtTimeT) {
+    Scene s;
+    s.camera.position = {0.0f, 1.0f, 4.0f};
+    s.animation.duration = 4.0f;
+    s.animation.fps = 10.0f;
+    s.animation.camera = CameraTrack::Turntable;
+    s.animation.turns = 1.0f;
+    s.animation.light = LightTrack{0, true, 2.0f};
+    s.lights = {Light{}};
+    s.lights[0].position = {3.0f, 2.0f, 0.0f};
+    s.animation.objects[0].rotate_per_second = {0.0f, 90.0f, 0.0f};
+    EXPECT_EQ(animationFrameCount(s.animation), 40);
+    EXPECT_DOUBLE_EQ(animationTime(s.animation, 15), 1.5);
+    // A quarter of the duration: the camera a quarter turn about +y, the light half a turn.
+    const Scene q = animatedScene(s, 1.0);
+    EXPECT_NEAR(q.camera.position[0], 4.0f, 1e-5);
+    EXPECT_NEAR(q.camera.position[1], 1.0f, 1e-5);
+    EXPECT_NEAR(q.camera.position[2], 0.0f, 1e-5);
+    EXPECT_NEAR(q.lights[0].position[0], -3.0f, 1e-5);
+    EXPECT_NEAR(q.lights[0].position[1], 2.0f, 1e-5);
+    EXPECT_NEAR(q.objects[0].transform.rotate[1], 90.0f, 1e-5);
+    EXPECT_DOUBLE_EQ(shaderTime(s.animation, 1.5), 1.5);
+    s.animation.time = false;
+    EXPECT_DOUBLE_EQ(shaderTime(s.animation, 1.5), 0.0);
+    // No duration: no animation.
+    s.animation.duration = 0.0f;
+    EXPECT_EQ(animatedScene(s, 1.0).camera.position, s.camera.position);
+    EXPECT_EQ(animationFrameCount(s.animation), 0);
+}
+
+}  // namespace
+}  // namespace sp
