@@ -116,7 +116,7 @@ add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp a
   app/window/magnifier.cpp app/window/preset_session.cpp app/window/key_commands.cpp app/window/renderer_views.cpp
   app/window/split_view.cpp app/window/window_panels.cpp app/window/mouse_input.cpp app/window/scene_sync.cpp
   app/window/live_reload.cpp app/window/frame_timing.cpp app/window/close_prompt.cpp
-  app/window/window_settings.cpp app/window/ui_scale.cpp app/window/vertex_tool.cpp)
+  app/window/window_settings.cpp app/window/ui_scale.cpp app/window/vertex_tool.cpp app/window/playback.cpp)
 target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
   PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::TOMLPP)
 

@@ -170,6 +170,8 @@ void drawShortcutsWindow(bool* open) {
         {"G", "gizmos: world axes and a line from each light to the selected object"},
         {"O", "the observer view: the camera's frustum seen from outside"},
         {"D", "panels docked beside the view / floating over it"},
+        {"Space", "[animation]: pause / play"},
+        {", .", "[animation]: one frame back / forward"},
         {"C", "the split view of the preset's [compare] on / off"},
         {"Z", "the magnifier under the cursor"},
         {"PgDn / PgUp", "next / previous lesson (presets/lessons.txt)"},

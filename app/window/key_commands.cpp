@@ -46,6 +46,9 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_F5: s.reload_all = true; continue;
             case GLFW_KEY_ESCAPE: s.close_requested = true; continue;  // the window asks first when changes are unsaved
             case GLFW_KEY_D: s.docked = !s.docked; continue;
+            case GLFW_KEY_SPACE: s.playback.playing = !s.playback.playing; continue;
+            case GLFW_KEY_COMMA: s.playback.step(s.scene.animation, -1); continue;
+            case GLFW_KEY_PERIOD: s.playback.step(s.scene.animation, +1); continue;
             default: continue;
         }
         s.dirty = true;

@@ -81,7 +81,7 @@ bool handleViewClick(WindowState& s, Renderer& renderer, const FrameInput& frame
         if (px < frame.origin_x) return false;
         FrameInput local = frame;
         local.origin_x = 0;
-        s.vertex.pick(renderer, s.scene, local, px - frame.origin_x, py);
+        s.vertex.pick(renderer, viewScene(s), local, px - frame.origin_x, py);
         return true;
     }
     if (s.inspector.armed()) {
@@ -93,7 +93,7 @@ bool handleViewClick(WindowState& s, Renderer& renderer, const FrameInput& frame
     if (px < frame.origin_x) return false;  // on the docked column
     FrameInput local = frame;
     local.origin_x = 0;
-    PickResult hit = renderer.pick(s.scene, local, px - frame.origin_x, py);
+    PickResult hit = renderer.pick(viewScene(s), local, px - frame.origin_x, py);
     if (hit.light >= 0) {
         s.selected_light = hit.light;
     } else if (hit.object >= 0) {

@@ -28,6 +28,7 @@ bool loadInto(WindowState& s, const std::string& given, const std::vector<Overri
         s.preset_locations = std::move(where);
         s.scene = scene;
         s.loaded = scene;
+        s.playback = Playback{};
         s.preset_path = path;
         s.presets.current = path;
         s.presets.message = "loaded " + path;

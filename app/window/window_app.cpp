@@ -2,6 +2,8 @@
 // own state and code in its own file (window_state.h lists them), and this file only orders them.
 #include "window/window_app.h"
 
+#include "scene/animation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <ctime>
@@ -224,7 +226,8 @@ int WindowApp::init() {
 bool WindowApp::waitForWork(const LoadingStatus& loading) {
     // While a model loads the loop keeps drawing (the progress bar moves), at most 30 times a
     // second: on 2 cores every frame llvmpipe draws is CPU the load does not get. Input wakes it.
-    const bool must_draw = opt_.frames > 0 || opt_.log_frame_times || renderer_->animated();
+    const bool playing = s_.scene.animation.duration > 0.0f && s_.playback.playing;
+    const bool must_draw = opt_.frames > 0 || opt_.log_frame_times || playing || renderer_->animated();
     const bool continuous = must_draw || loading.active;
     const bool wait = !continuous && !s_.dirty && !s_.reload_all && window_->time() >= active_until_;
     const double load_pause = loading.active && !must_draw ? 1.0 / 30.0 - (window_->time() - last_time_) : 0.0;
@@ -281,6 +284,12 @@ void WindowApp::drawPanels(const LoadingStatus& loading, bool& cancel_load) {
     s_.view_w = s_.fb_w;
     if (s_.show_ui) drawUi(s_, opt_.overrides);
     if (s_.show_shortcuts) drawShortcutsWindow(&s_.show_shortcuts);
+    if (s_.show_ui && s_.scene.animation.duration > 0.0f) {
+        const float to_ui = 1.0f / std::max(s_.fb_scale, 1e-3f);  // framebuffer pixels to ImGui's units
+        const bool seeked = drawTimeline(s_.playback, s_.scene.animation, (float(s_.view_x) + float(s_.view_w) * 0.5f) * to_ui,
+                                         float(s_.fb_h) * to_ui, float(s_.view_w) * to_ui, ui_scale_.scale());
+        if (seeked || s_.playback.playing) ui_layer_->invalidate();  // the frame counter moves
+    }
     drawSplitOverlay(s_, s_.fb_w, s_.fb_h);
     switch (prompt_.draw(prompt_keys_)) {
         case ClosePrompt::Answer::Save:
@@ -398,19 +407,25 @@ void WindowApp::drawScene(uint64_t index) {
     const double now = window_->time();
     if (target_) target_->bind();
     else glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // [animation]: the scene at the playback clock's time; the time uniform follows the same clock.
+    s_.playback.advance(s_.scene.animation, now);
+    const bool animation = s_.scene.animation.duration > 0.0f;
+    if (animation) s_.animated = animatedScene(s_.scene, s_.playback.t);
+    const Scene& scene = viewScene(s_);
     // The view's frame: the docked column is not drawn under (its pixels are the panels').
-    FrameInput frame{s_.view_w, fb_h, now, index};
+    FrameInput frame{s_.view_w, fb_h, shaderTime(s_.scene.animation, s_.playback.t), index};
     frame.origin_x = s_.view_x;
     // The selection is outlined only while the UI is shown: a screenshot is the scene alone.
     frame.selected_object = s_.show_ui && s_.outline && opt_.screenshot.empty() ? s_.selected : -1;
     updateCompare(s_);
-    if (!s_.right) renderer_->draw(s_.scene, frame);
-    else drawSplit(*renderer_, s_.scene, *s_.right, presetDir(s_), splitLayout(s_.scene.compare, frame));
+    if (!s_.right) renderer_->draw(scene, frame);
+    else drawSplit(*renderer_, scene, animation ? animatedScene(*s_.right, s_.playback.t) : *s_.right, presetDir(s_),
+                   splitLayout(s_.scene.compare, frame));
     s_.live.draw_calls = renderer_->drawCalls();
     if (target_) target_->present(0);
-    const bool probed = s_.right ? updateSplitInspector(*renderer_, s_, frame) : s_.inspector.update(*renderer_, s_.scene, frame);
+    const bool probed = s_.right ? updateSplitInspector(*renderer_, s_, frame) : s_.inspector.update(*renderer_, scene, frame);
     if (probed) ui_layer_->invalidate();
-    if (s_.vertex.update(s_.scene, s_.view_w, fb_h)) ui_layer_->invalidate();
+    if (s_.vertex.update(scene, s_.view_w, fb_h)) ui_layer_->invalidate();
     captureScreenshots(fb_h);
     // The magnifier, after the screenshots (they are the 3D frame alone), before the panels.
     if (s_.scene.debug.magnify >= 2) {

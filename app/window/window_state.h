@@ -13,6 +13,7 @@
 #include "scene/scene.h"
 #include "ui/panels.h"
 #include "window/inspector_tool.h"
+#include "window/playback.h"
 #include "window/vertex_tool.h"
 
 namespace sp {
@@ -62,6 +63,8 @@ struct WindowState {
     bool close_requested = false;              // Esc: close, after the unsaved-changes prompt if it must ask
     float ui_scale = 1.0f;                     // the View section's setting; the frame loop applies a change
     bool docked = false;                       // D: the panels in columns beside the view, which shrinks
+    Playback playback;                         // [animation]: Space, `,` `.`, the timeline (playback.h)
+    Scene animated;                            // the scene at the playback's time: what the view shows
     // The 3D view in framebuffer pixels (origin bottom-left): the whole frame, or what the docked columns leave.
     int view_x = 0, view_w = 0;
     struct {
@@ -72,6 +75,11 @@ struct WindowState {
         double x = 0, y = 0;                   // where it was pressed (window coordinates)
     } click;
 };
+
+// The scene the view shows: `animated` when the preset has an [animation], else the scene itself.
+inline const Scene& viewScene(const WindowState& s) {
+    return s.scene.animation.duration > 0.0f ? s.animated : s.scene;
+}
 
 // The selected object, or null when the scene has none.
 SceneObject* selectedObject(WindowState& s);

@@ -474,3 +474,44 @@ visible = false
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// [animation] in the window: it plays; Space freezes it; `.` steps one frame forward and `,` one back.
+TEST(Window, SpacePausesTheAnimationAndCommaPeriodStepFrames) {
+    const std::string preset = presetFile("turntable_keys.toml", R"(
+[mesh]
+source = "cube"
+[camera]
+position = [0, 1.5, 4]
+[animation]
+duration = 4
+fps = 8
+camera = "turntable"
+)");
+    PlaygroundWindow w({"--preset", preset, "--hide-ui"});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    const Image a = w.photograph();
+    settle(0.5);
+    EXPECT_NE(w.photograph().rgb, a.rgb) << "the turntable does not turn";
+    w.key("space");
+    settle();
+    const Image paused = w.photograph();
+    settle(0.5);
+    EXPECT_EQ(w.photograph().rgb, paused.rgb) << "Space did not pause";
+    w.key("period");
+    settle();
+    const Image next = w.photograph();
+    EXPECT_NE(next.rgb, paused.rgb) << "'.' did not step";
+    w.key("period");
+    settle();
+    EXPECT_NE(w.photograph().rgb, next.rgb) << "a second '.' did not step";
+    w.key("comma");
+    settle();
+    EXPECT_EQ(w.photograph().rgb, next.rgb) << "',' did not step back to the frame before";
+    EXPECT_EQ(w.close(), 0);
+}
+
+}  // namespace
+}  // namespace sp::test
