@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No path of this machine in the program (debug info, __FILE__): source files are named from the
+# project's root, generated ones from the build folder's, as reproducible builds do.
+add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/= -ffile-prefix-map=${PROJECT_BINARY_DIR}/=)
 
 # Sanitizer builds (issue #9): SP_SANITIZE=ON builds everything with ASan +
 # UBSan (scripts/test.sh runs the suite that way after the normal one);
@@ -67,8 +70,9 @@ add_library(sp_io STATIC
 target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE ${STB_LIBRARY} assimp::assimp
   PNG::PNG)
 target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
-# Where the source tree's shaders/, presets/ and assets/ are, for a build that is not installed.
-target_compile_definitions(sp_io PRIVATE SP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# Where the source tree's shaders/, presets/ and assets/ are, for a program run from the build tree:
+# a file beside it (io/resource_paths.cpp), never a path compiled in, and never installed.
+file(WRITE ${CMAKE_BINARY_DIR}/shader-playground-source "${CMAKE_CURRENT_SOURCE_DIR}\n")
 
 add_library(sp_gl STATIC app/gl/gl_objects.cpp app/gl/shader_program.cpp)
 target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
@@ -133,8 +137,43 @@ target_link_libraries(sp_cli PUBLIC sp_core PRIVATE sp_headless sp_window sp_pla
 add_executable(playground app/main.cpp)
 target_link_libraries(playground PRIVATE sp_cli sp_headless sp_window sp_platform sp_io)
 
-install(TARGETS playground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed as shader-playground: a bare `playground` in /usr/bin would clash. The build tree keeps
+# its name. The data goes to PREFIX/share/shader-playground, where the program looks beside itself.
+install(PROGRAMS $<TARGET_FILE:playground> DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME shader-playground)
+# `cmake --install --strip` strips targets only; this copy is a program file, so strip it here.
+install(CODE "if(CMAKE_INSTALL_DO_STRIP)
+  execute_process(COMMAND ${CMAKE_STRIP} \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/shader-playground\")
+endif()")
 install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)
+install(FILES packaging/shader-playground.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES packaging/shader-playground.png DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
+# The man page, made from --help and --version by Debian's help2man when it is there.
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/shader-playground.1
+    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --name "a real-time rendering playground for learning the classic pipeline"
+            --output ${CMAKE_BINARY_DIR}/shader-playground.1 $<TARGET_FILE:playground>
+    DEPENDS playground VERBATIM)
+  add_custom_target(sp_man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/shader-playground.1)
+  install(FILES ${CMAKE_BINARY_DIR}/shader-playground.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page (scripts/setup.sh installs it)")
+endif()
+
+# cpack -G DEB: a Debian package of the above, its dependencies found by dpkg-shlibdeps.
+set(CPACK_PACKAGE_NAME shader-playground)
+set(CPACK_PACKAGE_VENDOR "Shader Playground")
+set(CPACK_PACKAGE_CONTACT "Shader Playground developers <shader-playground@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "A real-time rendering playground for learning the classic pipeline")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
+# Loaded at run time (libepoxy opens EGL and GL; the UI font is a file), so dpkg-shlibdeps cannot see them.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl1, libgl1, libgl1-mesa-dri, fonts-dejavu-core")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
 
 option(SP_BUILD_TESTS "Build the tests" ON)
 if(SP_FUZZ)

@@ -36,6 +36,11 @@ endif()
 add_test(NAME preset_reference_matches_docs
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_preset_reference.sh $<TARGET_FILE:playground> ${PROJECT_SOURCE_DIR}/docs/presets.md)
 
+# The installed program and the Debian package (tests/install/check_install.sh).
+add_test(NAME install_and_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
 # Tests of the headless program: pixels against the formulas, exit codes, messages.
 add_executable(headless_tests
   headless/shading_test.cpp headless/cli_test.cpp headless/models_test.cpp headless/presets_test.cpp headless/custom_shader_test.cpp headless/texture_test.cpp

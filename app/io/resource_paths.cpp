@@ -1,6 +1,7 @@
 #include "io/resource_paths.h"
 
 #include <filesystem>
+#include <fstream>
 #include <cstdlib>
 #include <stdexcept>
 #include <vector>
@@ -23,7 +24,15 @@ ResourceDirs findResourceDirs(const std::string& shader_dir_override) {
     if (const char* env = std::getenv("SHADER_PLAYGROUND_ROOT")) candidates.emplace_back(env);
     fs::path exe_dir = executableDir();
     if (!exe_dir.empty()) candidates.push_back(exe_dir.parent_path() / "share" / "shader-playground");
-    candidates.emplace_back(SP_SOURCE_DIR);
+    // A build tree: CMake writes the source tree's path into shader-playground-source beside the program
+    // (or a folder up, for the benchmarks). Nothing of the build tree is compiled into the program, so an
+    // installed copy never looks there.
+    for (const fs::path& dir : {exe_dir, exe_dir.parent_path()}) {
+        if (dir.empty()) continue;
+        std::ifstream marker(dir / "shader-playground-source");
+        std::string line;
+        if (marker && std::getline(marker, line) && !line.empty() && line.size() < 4096) candidates.emplace_back(line);
+    }
     std::error_code ec;
     for (const fs::path& c : candidates) {
         if (fs::is_directory(c / "shaders", ec)) {
@@ -41,8 +50,8 @@ ResourceDirs findResourceDirs(const std::string& shader_dir_override) {
         fs::path root = fs::path(shader_dir_override).parent_path();
         return {root.string(), shader_dir_override, (root / "presets").string(), (root / "assets").string()};
     }
-    throw std::runtime_error("cannot find the shaders/ folder beside " + exe_dir.string() + " or in " SP_SOURCE_DIR
-                             "; reinstall, or pass --shader-dir");
+    throw std::runtime_error("cannot find the shaders/ folder in " + (exe_dir.parent_path() / "share" / "shader-playground").string() +
+                             " (nor a build tree's, nor $SHADER_PLAYGROUND_ROOT); reinstall, or pass --shader-dir");
 }
 
 std::string presetFolder(const std::string& preset_path) {

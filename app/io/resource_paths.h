@@ -1,5 +1,7 @@
-// Where shaders/, presets/ and assets/ are: beside the installed program
-// (PREFIX/share/shader-playground) or in the source tree it was built from.
+// Where shaders/, presets/ and assets/ are: $SHADER_PLAYGROUND_ROOT, beside the
+// installed program (PREFIX/share/shader-playground), or in the source tree a
+// build tree's program was built from (named by the file shader-playground-source
+// that CMake writes beside it; no path is compiled into the program).
 // Shaders are never copied into the build folder, so a user edits the files
 // the program really reads.
 #pragma once
