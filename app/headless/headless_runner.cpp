@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -169,13 +170,22 @@ public:
     }
 
     // From the watchdog's thread: the job under way timed out and the process ends.
-    void finishAtTimeout(const std::string& preset, const std::string& message) {
+    // Every preset not reported yet is in the report as an error: the one under way with `message`,
+    // those after it as not rendered, so that the report still names the whole set.
+    void finishAtTimeout(const std::vector<Job>& jobs, size_t current, const std::string& message) {
         if (!mutex_.try_lock_for(std::chrono::seconds(2))) return;
-        JobResult r;
-        r.preset = r.name = preset;
-        r.status = JobStatus::Error;
-        r.message = message;
-        report_.results.push_back(r);
+        std::set<std::string> reported;
+        for (const JobResult& r : report_.results) reported.insert(r.preset);
+        for (size_t i = 0; i < jobs.size(); ++i) {
+            if (reported.count(jobs[i].preset.preset)) continue;
+            JobResult r;
+            r.preset = jobs[i].preset.preset;
+            r.name = jobs[i].preset.name;
+            r.status = JobStatus::Error;
+            r.message = i == current ? message
+                                     : "not rendered: the batch ended when " + jobs[current].preset.preset + " timed out";
+            report_.results.push_back(r);
+        }
         if (rank(kExitBadInput) > rank(worst_)) worst_ = kExitBadInput;
         finishLocked();
     }
@@ -279,17 +289,14 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     RunReport run(opt, progress, jobs.size());
     PresetRenderer renderer(opt, dirs);
     Watchdog watchdog(kExitBadInput);
-    std::string current;  // the preset under way, for the watchdog's report
-    std::mutex current_mutex;
+    std::atomic<size_t> current{0};  // the job under way, for the watchdog's report
     watchdog.setLastWords([&] {
-        std::string name;
-        {
-            std::unique_lock<std::mutex> lock(current_mutex, std::try_to_lock);
-            if (lock.owns_lock()) name = current;
-        }
+        const size_t i = current.load();
+        if (i >= jobs.size()) return;
         std::ostringstream seconds;
         seconds << opt.timeout_seconds;
-        run.finishAtTimeout(name, name + ": render timed out after " + seconds.str() + " s (a shader may loop forever)");
+        run.finishAtTimeout(jobs, i, jobs[i].preset.preset + ": render timed out after " + seconds.str() +
+                                         " s (a shader may loop forever)");
     });
 
     // The PNG encoding, comparison and writing of one preset run on a worker thread while the next
@@ -298,7 +305,9 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     auto wait_pending = [&] {
         if (pending.valid()) pending.get();
     };
-    for (const Job& job : jobs) {
+    for (size_t job_index = 0; job_index < jobs.size(); ++job_index) {
+        const Job& job = jobs[job_index];
+        current = job_index;
         const auto start = std::chrono::steady_clock::now();
         auto seconds_since = [start] {
             return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -307,10 +316,6 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
         result.name = job.preset.name;
         result.preset = job.preset.preset;
         int code = kExitOk;
-        {
-            std::lock_guard<std::mutex> lock(current_mutex);
-            current = job.preset.preset;
-        }
         std::unique_ptr<VideoPipe> video;
         std::vector<std::string> frames_written;
         int frame_code = kExitOk;

@@ -201,6 +201,32 @@ TEST(Batch, SeveralPresetsAListAndShardsCoverTheSetOnce) {
     EXPECT_TRUE(fs::exists(t.path("stdin/p6.png")));
 }
 
+// A preset whose shader never finishes ends the batch at --timeout (the GL thread is stuck in the
+// driver), and the report still names every preset: the one that timed out, and those not rendered.
+TEST(Batch, ATimeoutStillWritesTheWholeReport) {
+    Tool t("timeout");
+    std::string loop = "#version 330 core\nout vec4 FragColor;\nvoid main() {\nfloat x = gl_FragCoord.x;\nwhile (true) {\n";
+    for (int i = 0; i < 64; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
+    loop += "  if (x > 2.0) break;\n}\nFragColor = vec4(x);\n}\n";
+    writeFile(t.path(""), "loop.frag", loop);
+    fs::create_directories(t.path("in"));
+    writeFile(t.path("in"), "a.toml", kFlat);
+    writeFile(t.path("in"), "b.toml", "[shading]\nmodel = \"custom\"\nvertex = \"" + sourceDir() +
+                                          "/presets/custom/wave.vert\"\nfragment = \"" + t.path("loop.frag") +
+                                          "\"\n[output]\nwidth = 128\nheight = 128\n");
+    writeFile(t.path("in"), "c.toml", kFlat);
+    MeasuredRun r = runPlaygroundMeasured({"--headless", "--all", t.path("in"), "--out-dir", t.path("out"), "--timeout",
+                                           "2", "--report", t.path("r.json")},
+                                          60);
+    EXPECT_EQ(r.exit_code, 2);
+    const json::Value rep = readJson(t.path("r.json"));
+    ASSERT_EQ(rep.get("results")->array.size(), 3u);
+    EXPECT_EQ(rep.get("results")->array[0].get("status")->string, "ok");
+    EXPECT_NE(rep.get("results")->array[1].get("error")->string.find("timed out after 2 s"), std::string::npos);
+    EXPECT_NE(rep.get("results")->array[2].get("error")->string.find("not rendered"), std::string::npos);
+    EXPECT_NE(r.out.find("3 rendered, 1 ok, 0 failed comparisons, 2 errors"), std::string::npos) << r.out;
+}
+
 TEST(Output, TheExtensionIsCheckedAndDashIsStdout) {
     Tool t("out");
     const std::string p = t.preset("flat.toml", kFlat);
