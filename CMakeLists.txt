@@ -108,11 +108,11 @@ target_link_libraries(sp_inspect PUBLIC sp_scene sp_render glm::glm)
 
 # The headless tool's bookkeeping, without GL: comparing images, reports, which presets a batch renders.
 add_library(sp_batch STATIC app/batch/image_compare.cpp app/batch/batch_report.cpp app/batch/json_value.cpp
-  app/batch/job_list.cpp)
-target_link_libraries(sp_batch PUBLIC sp_core PRIVATE sp_io)
+  app/batch/json_text.cpp app/batch/job_list.cpp)
+target_link_libraries(sp_batch PUBLIC sp_core sp_scene glm::glm PRIVATE sp_io)
 
 add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mesh_info_json.cpp
-  app/headless/json_text.cpp app/headless/inspection_json.cpp app/headless/preset_render.cpp
+  app/headless/inspection_json.cpp app/headless/preset_render.cpp
   app/headless/output_files.cpp app/headless/video_pipe.cpp app/headless/grader.cpp)
 target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect sp_batch PRIVATE sp_render sp_platform sp_io sp_ui)
 

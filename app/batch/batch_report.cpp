@@ -6,9 +6,12 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "batch/json_text.h"
 #include "batch/json_value.h"
 
 namespace sp {
+
+using json::quoted;
 
 namespace {
 
@@ -17,13 +20,6 @@ std::string num(double v, const char* fmt = "%.6g") {
     char buf[32];
     std::snprintf(buf, sizeof buf, fmt, v);
     return buf;
-}
-
-std::string quoted(const std::string& s) {
-    json::Value v;
-    v.type = json::Value::Type::String;
-    v.string = s;
-    return json::write(v);
 }
 
 // XML 1.0 text: the five entities, and control characters other than tab and newlines dropped.

@@ -1,5 +1,7 @@
 #include "batch/json_value.h"
 
+#include "batch/json_text.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,28 +10,6 @@ namespace sp::json {
 
 namespace {
 constexpr size_t kMaxDepth = 64;
-
-std::string quote(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
-            default:
-                if (c < 0x20) {
-                    char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\u%04x", c);
-                    out += buf;
-                } else {
-                    out += char(c);
-                }
-        }
-    }
-    return out + "\"";
-}
 
 std::string numberText(double v) {
     if (!std::isfinite(v)) return "null";
@@ -238,13 +218,13 @@ std::string write(const Value& root) {
             continue;
         }
         if (it.comma) out += ',';
-        if (it.key) out += quote(*it.key) + ":";
+        if (it.key) out += quoted(*it.key) + ":";
         const Value& v = *it.v;
         switch (v.type) {
             case Value::Type::Null: out += "null"; break;
             case Value::Type::Bool: out += v.boolean ? "true" : "false"; break;
             case Value::Type::Number: out += numberText(v.number); break;
-            case Value::Type::String: out += quote(v.string); break;
+            case Value::Type::String: out += quoted(v.string); break;
             case Value::Type::Array:
                 out += '[';
                 todo.push_back({nullptr, nullptr, ']', false});

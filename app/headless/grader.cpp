@@ -19,7 +19,7 @@
 #include <toml++/toml.h>
 
 #include "batch/batch_report.h"
-#include "batch/json_value.h"
+#include "batch/json_text.h"
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
 #include "scene/preset.h"
@@ -237,18 +237,8 @@ Substitution substitute(const Scene& scene, const fs::path& student, const std::
     return s;
 }
 
-std::string jsonText(const std::string& s) {
-    json::Value v;
-    v.type = json::Value::Type::String;
-    v.string = s;
-    return json::write(v);
-}
-
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return buf;
-}
+// Scores and seconds as the reports write numbers: the shortest decimal that reads back the same.
+std::string number(double v) { return json::number(v); }
 
 struct TestGrade {
     std::string name;
@@ -262,8 +252,8 @@ std::string gradescopeJson(const std::vector<TestGrade>& tests, double score) {
     std::string o = "{\n  \"score\": " + number(score) + ",\n  \"tests\": [";
     for (size_t i = 0; i < tests.size(); ++i) {
         const TestGrade& t = tests[i];
-        o += std::string(i ? "," : "") + "\n    {\"name\": " + jsonText(t.name) + ", \"score\": " + number(t.score) +
-             ", \"max_score\": " + number(t.max_score) + ", \"output\": " + jsonText(t.output) + "}";
+        o += std::string(i ? "," : "") + "\n    {\"name\": " + json::quoted(t.name) + ", \"score\": " + number(t.score) +
+             ", \"max_score\": " + number(t.max_score) + ", \"output\": " + json::quoted(t.output) + "}";
     }
     return o + "\n  ]\n}\n";
 }

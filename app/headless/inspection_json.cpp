@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "headless/json_text.h"
+#include "batch/json_text.h"
 
 namespace sp {
 

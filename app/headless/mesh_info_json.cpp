@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "headless/json_text.h"
+#include "batch/json_text.h"
 
 namespace sp {
 

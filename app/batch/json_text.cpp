@@ -1,4 +1,4 @@
-#include "headless/json_text.h"
+#include "batch/json_text.h"
 
 #include <cmath>
 #include <cstdio>

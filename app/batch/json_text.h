@@ -1,4 +1,4 @@
-// JSON text for the headless outputs (--mesh-info, --probe): a string quoted
+// JSON text for the headless outputs (--mesh-info, --probe, the reports): a string quoted
 // and escaped, a number as the presets write it (null when not finite).
 #pragma once
 
