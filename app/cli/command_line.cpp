@@ -383,6 +383,14 @@ int runCommandLine(int argc, char** argv) {
         "playground: --headless needs either --preset FILE with --out IMAGE.png (or --compare REF.png, --video "
         "OUT.mp4, --save-preset FILE.toml), or a batch: --all DIR, --list FILE or several --preset, with --out-dir "
         "DIR, --compare-dir DIR or --report FILE\n";
+    if (!opt.diff.empty() && opt.compare.empty() && opt.compare_dir.empty()) {
+        std::cerr << "playground: --diff needs --compare REF.png (or --compare-dir DIR): it shows what differs from the reference\n";
+        return kExitBadInput;
+    }
+    if (opt.update_references && opt.compare.empty() && opt.compare_dir.empty()) {
+        std::cerr << "playground: --update-references needs --compare REF.png or --compare-dir DIR: where the references go\n";
+        return kExitBadInput;
+    }
     if (batch) {
         if (!opt.out.empty()) {
             std::cerr << "playground: --out names one image; a batch writes into --out-dir DIR\n";

@@ -47,6 +47,7 @@ constexpr size_t kMaxRubricBytes = size_t(1) << 20;
 constexpr size_t kMaxTests = 256;
 constexpr size_t kMaxStudents = 10000;
 constexpr size_t kMaxMessageBytes = 4000;
+constexpr size_t kMaxShaderFileBytes = size_t(16) << 20;  // a student's file replacing one of shaders/
 
 // The reference: a rubric when it holds [[tests]], else one preset worth 100.
 std::vector<RubricTest> readRubric(const GradeOptions& opt) {
@@ -196,6 +197,7 @@ struct Substitution {
     std::vector<std::string> used;   // the student's files used, relative to their folder
     std::vector<std::string> wanted; // the files looked for, for the message when none is there
     std::vector<std::string> kept;   // of those, the ones the folder lacks: the reference's are drawn
+    std::string refused;             // a student file too large to take: the test scores 0 with this
 };
 
 Substitution substitute(const Scene& scene, const fs::path& student, const std::string& shader_dir,
@@ -222,14 +224,21 @@ Substitution substitute(const Scene& scene, const fs::path& student, const std::
     for (const auto& e : fs::directory_iterator(student, ec))
         if (e.is_regular_file(ec) && builtins.count(e.path().filename().string())) replaced.push_back(e.path());
     if (!replaced.empty()) {
-        // The playground's shaders, the student's files over them: links, nothing copied.
+        // The playground's shaders, the student's files over them. Copies, not links: an #include is
+        // resolved to the real file and must stay inside the shader folder.
         const fs::path overlay = work / "shaders";
         fs::remove_all(overlay, ec);
         fs::create_directories(overlay, ec);
-        for (const std::string& name : builtins) fs::create_symlink(fs::path(shader_dir) / name, overlay / name, ec);
+        for (const std::string& name : builtins)
+            fs::copy_file(fs::path(shader_dir) / name, overlay / name, fs::copy_options::overwrite_existing, ec);
         for (const fs::path& p : replaced) {
-            fs::remove(overlay / p.filename(), ec);
-            fs::create_symlink(fs::absolute(p), overlay / p.filename(), ec);
+            try {
+                checkRegularFile(p.string(), kMaxShaderFileBytes);
+            } catch (const FileRefused& e) {
+                s.refused = e.what();
+                break;
+            }
+            fs::copy_file(p, overlay / p.filename(), fs::copy_options::overwrite_existing, ec);
             s.used.push_back(p.filename().string());
         }
         s.shader_dir = overlay.string();
@@ -342,7 +351,10 @@ int runGrader(const GradeOptions& opt, const ResourceDirs& dirs) {
             g.job.preset = student.string();
             g.job.max_score = t.weight;
             const Substitution sub = substitute(scenes[i], student, dirs.shaders, dir / ("." + safeName(t.name)));
-            if (sub.used.empty()) {
+            if (!sub.refused.empty()) {
+                g.output = "not graded: " + sub.refused;
+                g.job.status = JobStatus::Error;
+            } else if (sub.used.empty()) {
                 std::string wanted;
                 for (const std::string& w : sub.wanted) wanted += (wanted.empty() ? "" : ", ") + w;
                 g.output = "no shader to grade: the folder has " +
@@ -440,7 +452,8 @@ int runGrader(const GradeOptions& opt, const ResourceDirs& dirs) {
         std::cerr << "playground: " << e.what() << "\n";
         return 2;
     }
-    std::cout << students.size() << " graded, mean " << number(class_sum / double(students.size())) << " / "
+    std::cout << students.size() << " graded, mean "
+              << number(std::round(100.0 * class_sum / double(students.size())) / 100.0) << " / "
               << number(total_max) << "; " << summaryLine(report) << std::endl;
     return 0;
 }

@@ -89,6 +89,8 @@ TEST(Compare, IdenticalShiftedNoisyAndResizedReferences) {
     r = runPlayground({"--headless", "--preset", p, "--compare", t.path("ref.png"), "--width", "32"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.out.find("the render is 32x48 but the reference is 64x48"), std::string::npos) << r.out << r.err;
+    // --diff and --update-references need a reference to compare with.
+    EXPECT_EQ(runPlayground({"--headless", "--preset", p, "--out", t.path("x.png"), "--diff", t.path("d.png")}).exit_code, 2);
     // No reference: bad input, saying how to make one.
     r = runPlayground({"--headless", "--preset", p, "--compare", t.path("none.png")});
     EXPECT_EQ(r.exit_code, 2);
@@ -387,6 +389,36 @@ TEST(Grade, GoodWrongBrokenLoopingAndEmptySubmissions) {
     const std::string csv = readText(t.path("grades/grades.csv"));
     EXPECT_NE(csv.find("good,100,100"), std::string::npos) << csv;
     EXPECT_EQ(countOccurrences(readText(t.path("grades.xml")), "<testcase "), 5);
+}
+
+// A student's file named as one of the playground's shaders replaces it: here lighting.glsl, the
+// Phong model itself, with a weaker highlight, a correct copy, and one that does not compile.
+TEST(Grade, AStudentsBuiltinShaderReplacesTheShippedOne) {
+    Tool t("grade_builtin");
+    const std::string lighting = readText(sourceDir() + "/shaders/lighting.glsl");
+    auto submit = [&](const std::string& who, const std::string& from, const std::string& to) {
+        std::string text = lighting;
+        if (!from.empty()) {
+            const size_t at = text.find(from);
+            ASSERT_NE(at, std::string::npos) << from;
+            text.replace(at, from.size(), to);
+        }
+        fs::create_directories(t.path("subs/" + who));
+        writeFile(t.path("subs/" + who), "lighting.glsl", text);
+    };
+    submit("same", "", "");
+    submit("weak", "t.specular += alpha_s * pow", "t.specular += 0.2 * alpha_s * pow");
+    submit("typo", "vec3 u_v = normalize(", "vec3 u_v = normalise(");
+    MeasuredRun r = runPlaygroundMeasured({"--grade", t.path("subs"), "--reference", sourceDir() + "/presets/default.toml",
+                                           "--out-dir", t.path("grades"), "--width", "160", "--height", "90"},
+                                          120);
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    auto score = [&](const std::string& who) { return readJson(t.path("grades/" + who + "/results.json")).get("score")->number; };
+    EXPECT_EQ(score("same"), 100);
+    EXPECT_LT(score("weak"), 100);
+    EXPECT_GT(score("weak"), 50);
+    EXPECT_EQ(score("typo"), 0);
+    EXPECT_NE(r.out.find("3 graded, mean "), std::string::npos) << r.out;
 }
 
 TEST(Grade, ARubricWeighsSeveralPresets) {
