@@ -354,8 +354,9 @@ int runCommandLine(int argc, char** argv) {
         return kExitBadInput;
     }
     opt.mesh_info_with_image = !opt.out.empty();
-    const bool batch = !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty();
+    // A batch: --all, --list, several --preset, or one preset with a batch's options (a batch of one).
     const bool batch_only = !opt.out_dir.empty() || !opt.compare_dir.empty() || opt.shard;
+    const bool batch = !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty() || batch_only;
     const bool headless_only = !opt.out.empty() || batch || batch_only || !opt.save_preset.empty() ||
                                !opt.compare.empty() || !opt.report.empty() || !opt.video.empty() || opt.frame >= 0;
     if (!headless) {
@@ -406,11 +407,6 @@ int runCommandLine(int argc, char** argv) {
             return kExitBadInput;
         }
     } else {
-        if (batch_only) {
-            std::cerr << "playground: --out-dir, --compare-dir and --shard are for a batch (--all, --list or several "
-                         "--preset); one preset writes --out and compares with --compare\n";
-            return kExitBadInput;
-        }
         if (opt.preset.empty() ||
             (opt.out.empty() && opt.save_preset.empty() && opt.compare.empty() && opt.video.empty())) {
             std::cerr << usage;
