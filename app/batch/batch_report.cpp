@@ -141,6 +141,8 @@ std::string reportJunitXml(const BatchReport& r) {
             folder = j.name.substr(0, slash);
             file = j.name.substr(slash + 1);
         }
+        // "./sub" and "/abs/sub" (presets named by --list or --preset) as "sub" and "abs.sub".
+        while (!folder.empty() && (folder.front() == '/' || folder.front() == '.')) folder.erase(0, 1);
         for (char& c : folder)
             if (c == '/') c = '.';
         o += "    <testcase classname=\"" + xml(folder.empty() ? "presets" : "presets." + folder) + "\" name=\"" +
