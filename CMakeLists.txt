@@ -150,9 +150,13 @@ install(FILES packaging/shader-playground.png DESTINATION ${CMAKE_INSTALL_DATADI
 # The man page, made from --help and --version by Debian's help2man when it is there.
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
+  # Run through a link named shader-playground: help2man names the page after the file it runs.
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/shader-playground.1
-    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --name "a real-time rendering playground for learning the classic pipeline"
-            --output ${CMAKE_BINARY_DIR}/shader-playground.1 $<TARGET_FILE:playground>
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:playground> ${CMAKE_BINARY_DIR}/man/shader-playground
+    COMMAND ${HELP2MAN} --no-info --no-discard-stderr --version-string ${PROJECT_VERSION}
+            --name "a real-time rendering playground for learning the classic pipeline"
+            --output ${CMAKE_BINARY_DIR}/shader-playground.1 ${CMAKE_BINARY_DIR}/man/shader-playground
     DEPENDS playground VERBATIM)
   add_custom_target(sp_man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/shader-playground.1)
   install(FILES ${CMAKE_BINARY_DIR}/shader-playground.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
