@@ -243,6 +243,9 @@ int runCommandLine(int argc, char** argv) {
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
     bool gl_info = false;
     app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
+    // Internal: a batch restarted after a preset that hung (headless/headless_runner.cpp); not in --help.
+    app.add_option("--resume-state", opt.resume_state)->group("");
+    for (int i = 0; i < argc; ++i) opt.argv.emplace_back(argv[i]);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

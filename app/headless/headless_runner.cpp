@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -12,8 +13,10 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "batch/batch_report.h"
+#include "batch/json_value.h"
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
 #include "core/watchdog.h"
@@ -169,6 +172,52 @@ public:
         return finishLocked();
     }
 
+    // From the watchdog's thread, before the batch restarts after job `current` timed out: the entries so
+    // far (waiting up to 2 s for the one being written), that job's error, the exit code and the time,
+    // for the restarted process to go on from (restoreState). False when they could not be written.
+    bool saveState(size_t current, const Job& job, const std::string& message, const std::string& path) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+        for (;;) {
+            if (!mutex_.try_lock_for(std::chrono::milliseconds(100))) return false;
+            if (report_.results.size() >= current || std::chrono::steady_clock::now() > deadline) break;
+            mutex_.unlock();
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        std::lock_guard<std::timed_mutex> lock(mutex_, std::adopt_lock);
+        if (report_.results.size() != current) return false;
+        JobResult r;
+        r.preset = job.preset.preset;
+        r.name = job.preset.name;
+        r.status = JobStatus::Error;
+        r.message = message;
+        BatchReport state = report_;
+        state.results.push_back(r);
+        state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const int worst = rank(kExitBadInput) > rank(worst_) ? int(kExitBadInput) : worst_;
+        try {
+            writeFileAtomically(path, "{\"worst\": " + std::to_string(worst) + ", \"report\": " + reportJson(state) + "}");
+        } catch (const std::exception&) {
+            return false;
+        }
+        progress_ << "[" << (current + 1) << "/" << total_ << "] " << job.preset.preset << " -> FAILED (timed out)"
+                  << std::endl;
+        return true;
+    }
+
+    // In the restarted process: the entries, exit code and time saved above. Returns how many jobs they cover.
+    size_t restoreState(const std::string& path) {
+        const json::Value v = json::parse(readRegularFile(path, size_t(256) << 20));
+        const json::Value* report = v.get("report");
+        const json::Value* worst = v.get("worst");
+        if (!report || !worst) throw std::runtime_error("--resume-state " + path + ": not a saved batch");
+        BatchReport saved = parseReportJson(json::write(*report));
+        std::lock_guard<std::timed_mutex> lock(mutex_);
+        report_.results = std::move(saved.results);
+        worst_ = int(worst->number);
+        start_ -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(saved.seconds));
+        return report_.results.size();
+    }
+
     // From the watchdog's thread: the job under way timed out and the process ends.
     // Every preset not reported yet is in the report as an error: the one under way with `message`,
     // those after it as not rendered, so that the report still names the whole set.
@@ -292,13 +341,52 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     PresetRenderer renderer(opt, dirs);
     Watchdog watchdog(kExitBadInput);
     std::atomic<size_t> current{0};  // the job under way, for the watchdog's report
+    // A batch that resumes after a preset that hung: the entries before it come from the saved state.
+    size_t first_job = 0;
+    if (!opt.resume_state.empty()) {
+        try {
+            first_job = run.restoreState(opt.resume_state);
+        } catch (const std::exception& e) {
+            std::cerr << "playground: " << e.what() << "\n";
+            return kExitEnvironment;
+        }
+        std::error_code ec;
+        fs::remove(opt.resume_state, ec);
+    }
     watchdog.setLastWords([&] {
         const size_t i = current.load();
         if (i >= jobs.size()) return;
         std::ostringstream seconds;
         seconds << opt.timeout_seconds;
-        run.finishAtTimeout(jobs, i, jobs[i].preset.preset + ": render timed out after " + seconds.str() +
-                                         " s (a shader may loop forever)");
+        const std::string message = jobs[i].preset.preset + ": render timed out after " + seconds.str() +
+                                    " s (a shader may loop forever)";
+        // The GL thread is stuck in the driver, so the batch goes on in a fresh process: this program
+        // again, with the same arguments and the state so far, from the next preset. (Not with --list -:
+        // stdin was read already, and the restarted process would find another list.)
+        const bool from_stdin = std::find(opt.lists.begin(), opt.lists.end(), "-") != opt.lists.end();
+        if (batch && !from_stdin && !opt.argv.empty() && i + 1 < jobs.size()) {
+            const std::string state =
+                (fs::temp_directory_path() / (".shader-playground-batch-" + std::to_string(::getpid()) + ".json")).string();
+            if (run.saveState(i, jobs[i], message, state)) {
+                std::vector<std::string> args;
+                for (size_t k = 0; k < opt.argv.size(); ++k) {
+                    if (opt.argv[k] == "--resume-state") {
+                        ++k;  // the previous restart's state
+                        continue;
+                    }
+                    args.push_back(opt.argv[k]);
+                }
+                args.insert(args.end(), {"--resume-state", state});
+                std::vector<char*> argv;
+                for (auto& a : args) argv.push_back(a.data());
+                argv.push_back(nullptr);
+                std::cout.flush();
+                ::execv("/proc/self/exe", argv.data());
+                std::error_code ec;
+                fs::remove(state, ec);  // execv failed: end here with the whole report
+            }
+        }
+        run.finishAtTimeout(jobs, i, message);
     });
 
     // The PNG encoding, comparison and writing of one preset run on a worker thread while the next
@@ -307,7 +395,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     auto wait_pending = [&] {
         if (pending.valid()) pending.get();
     };
-    for (size_t job_index = 0; job_index < jobs.size(); ++job_index) {
+    for (size_t job_index = first_job; job_index < jobs.size(); ++job_index) {
         const Job& job = jobs[job_index];
         current = job_index;
         const auto start = std::chrono::steady_clock::now();

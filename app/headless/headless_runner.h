@@ -41,6 +41,10 @@ struct HeadlessOptions {
     CompareThresholds thresholds;
     bool update_references = false;
     std::string report;        // --report FILE.json | FILE.xml
+    // The command line as given: a batch whose preset hangs the driver goes on in a fresh process with
+    // these arguments and --resume-state FILE (the entries so far), from the preset after it.
+    std::vector<std::string> argv;
+    std::string resume_state;
     std::vector<Override> overrides;
     ModelImportLimits model_limits;  // --model-memory-limit, --model-time-limit
     // The output budget, checked before anything is allocated: each side at

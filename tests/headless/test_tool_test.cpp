@@ -203,30 +203,37 @@ TEST(Batch, SeveralPresetsAListAndShardsCoverTheSetOnce) {
     EXPECT_TRUE(fs::exists(t.path("stdin/p6.png")));
 }
 
-// A preset whose shader never finishes ends the batch at --timeout (the GL thread is stuck in the
-// driver), and the report still names every preset: the one that timed out, and those not rendered.
-TEST(Batch, ATimeoutStillWritesTheWholeReport) {
+// A preset whose shader never finishes stops the GL thread inside the driver: at --timeout the batch
+// goes on in a fresh process from the next preset, and the report names every preset.
+TEST(Batch, APresetThatHangsDoesNotStopTheBatch) {
     Tool t("timeout");
     std::string loop = "#version 330 core\nout vec4 FragColor;\nvoid main() {\nfloat x = gl_FragCoord.x;\nwhile (true) {\n";
     for (int i = 0; i < 64; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
     loop += "  if (x > 2.0) break;\n}\nFragColor = vec4(x);\n}\n";
-    writeFile(t.path(""), "loop.frag", loop);
+    writeFile(t.dir, "loop.frag", loop);
     fs::create_directories(t.path("in"));
+    const std::string hang = "[shading]\nmodel = \"custom\"\nvertex = \"" + sourceDir() + "/presets/custom/wave.vert\"\n"
+                             "fragment = \"" + t.path("loop.frag") + "\"\n[output]\nwidth = 128\nheight = 128\n";
     writeFile(t.path("in"), "a.toml", kFlat);
-    writeFile(t.path("in"), "b.toml", "[shading]\nmodel = \"custom\"\nvertex = \"" + sourceDir() +
-                                          "/presets/custom/wave.vert\"\nfragment = \"" + t.path("loop.frag") +
-                                          "\"\n[output]\nwidth = 128\nheight = 128\n");
+    writeFile(t.path("in"), "b.toml", hang);
     writeFile(t.path("in"), "c.toml", kFlat);
+    writeFile(t.path("in"), "d.toml", hang);
+    writeFile(t.path("in"), "e.toml", kBall);
     MeasuredRun r = runPlaygroundMeasured({"--headless", "--all", t.path("in"), "--out-dir", t.path("out"), "--timeout",
                                            "2", "--report", t.path("r.json")},
-                                          60);
-    EXPECT_EQ(r.exit_code, 2);
+                                          90);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
     const json::Value rep = readJson(t.path("r.json"));
-    ASSERT_EQ(rep.get("results")->array.size(), 3u);
-    EXPECT_EQ(rep.get("results")->array[0].get("status")->string, "ok");
-    EXPECT_NE(rep.get("results")->array[1].get("error")->string.find("timed out after 2 s"), std::string::npos);
-    EXPECT_NE(rep.get("results")->array[2].get("error")->string.find("not rendered"), std::string::npos);
-    EXPECT_NE(r.out.find("3 rendered, 1 ok, 0 failed comparisons, 2 errors"), std::string::npos) << r.out;
+    const auto& results = rep.get("results")->array;
+    ASSERT_EQ(results.size(), 5u) << readText(t.path("r.json"));
+    const char* want[] = {"ok", "error", "ok", "error", "ok"};
+    for (size_t i = 0; i < 5; ++i) EXPECT_EQ(results[i].get("status")->string, want[i]) << i;
+    EXPECT_NE(results[1].get("error")->string.find("b.toml: render timed out after 2 s"), std::string::npos);
+    EXPECT_NE(results[3].get("error")->string.find("d.toml: render timed out after 2 s"), std::string::npos);
+    EXPECT_TRUE(fs::exists(t.path("out/c.png")));
+    EXPECT_TRUE(fs::exists(t.path("out/e.png")));
+    EXPECT_NE(r.out.find("5 rendered, 3 ok, 0 failed comparisons, 2 errors"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("[5/5]"), std::string::npos) << r.out;
 }
 
 TEST(Output, TheExtensionIsCheckedAndDashIsStdout) {
