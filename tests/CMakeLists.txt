@@ -36,10 +36,13 @@ endif()
 add_test(NAME preset_reference_matches_docs
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_preset_reference.sh $<TARGET_FILE:playground> ${PROJECT_SOURCE_DIR}/docs/presets.md)
 
-# The installed program and the Debian package (tests/install/check_install.sh).
-add_test(NAME install_and_package
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(install_and_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# The installed program and the Debian package (tests/install/check_install.sh). Not in the sanitizer
+# build: nobody installs that one, and ASan writes each module's source path into its globals' metadata.
+if(NOT SP_SANITIZE)
+  add_test(NAME install_and_package
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install_and_package PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
 
 # Tests of the headless program: pixels against the formulas, exit codes, messages.
 add_executable(headless_tests
