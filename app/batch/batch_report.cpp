@@ -242,8 +242,7 @@ BatchReport parseReportJson(const std::string& text) {
     return r;
 }
 
-int batchExitCode(const BatchReport& r, bool environment) {
-    if (environment) return 1;
+int batchExitCode(const BatchReport& r) {
     if (r.count(JobStatus::Error)) return 2;
     // A reference of another size is a failed comparison in the report, and bad input to the exit code.
     for (const JobResult& j : r.results)

@@ -52,8 +52,9 @@ bool isReportPath(const std::string& path);
 // A JSON report (as reportJson writes it) read back; throws std::runtime_error naming what is wrong.
 BatchReport parseReportJson(const std::string& text);
 
-// The exit code of a batch: 1 for an environment fault, else 2 for bad input,
-// (an error, or a reference of another size), else 3 for a failed comparison, else 0. `environment`: whether any job's error was one.
-int batchExitCode(const BatchReport& r, bool environment);
+// The exit code of a batch read back from its report (--merge-reports): 2 for bad input (an error,
+// or a reference of another size), else 3 for a failed comparison, else 0. A report does not say
+// which errors were faults of the environment, so a merged batch never exits 1.
+int batchExitCode(const BatchReport& r);
 
 }  // namespace sp

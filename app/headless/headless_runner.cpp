@@ -271,14 +271,10 @@ private:
 };
 
 // The frames the run draws of a preset.
-FrameRange frameRange(const HeadlessOptions& opt, PresetRenderer& renderer, const std::string& preset, bool sequence) {
+FrameRange frameRange(const HeadlessOptions& opt, bool sequence) {
     if (opt.frame >= 0) return {opt.frame, opt.frame, false};
     if (!sequence) return {0, std::max(opt.frames, 1) - 1, false};
-    int n = opt.frames;
-    if (n <= 0) n = renderer.animationFrames(preset);
-    if (n <= 0)
-        throw BadInput(preset + ": a frame sequence needs --frames N or an [animation] with a duration");
-    return {0, n - 1, true};
+    return {0, opt.frames > 0 ? opt.frames - 1 : FrameRange::kAnimationEnd, true};
 }
 
 }  // namespace
@@ -418,8 +414,10 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
             watchdog.arm(opt.timeout_seconds, (job.preset.preset.empty() ? job_name : job.preset.preset) +
                                                   ": render timed out after " + seconds.str() +
                                                   " s (a shader may loop forever)");
-            const FrameRange range = frameRange(opt, renderer, job.preset.preset, sequence);
-            renderer.render(job.preset.preset, range, [&](int frame, RgbImage&& image) {
+            const FrameRange range = frameRange(opt, sequence);
+            int frames_drawn = 0;
+            renderer.render(job.preset.preset, range, [&](int frame, double fps, RgbImage&& image) {
+                ++frames_drawn;
                 if (!sequence) {
                     last = std::move(image);
                     return;
@@ -427,10 +425,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
                 watchdog.arm(opt.timeout_seconds, job.preset.preset + ": frame " + std::to_string(frame) +
                                                       " timed out after " + seconds.str() + " s");
                 if (!opt.video.empty()) {
-                    if (!video) {
-                        const Scene scene = loadHeadlessScene(opt, job.preset.preset);
-                        video = std::make_unique<VideoPipe>(opt.video, image.width, image.height, scene.animation.fps);
-                    }
+                    if (!video) video = std::make_unique<VideoPipe>(opt.video, image.width, image.height, fps);
                     video->write(image.rgb);
                 }
                 if (!opt.out.empty()) {
@@ -454,7 +449,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
                 if (video) video->finish();
                 if (frame_code != kExitOk) throw BadInput(frame_error);
                 result.output = !opt.video.empty() ? opt.video : frames_written.empty() ? "" : frames_written.front();
-                result.message = std::to_string(range.last - range.first + 1) + " frames" +
+                result.message = std::to_string(frames_drawn) + " frames" +
                                  (opt.out.empty() ? "" : " to " + opt.out) + (opt.video.empty() ? "" : " in " + opt.video);
             }
         } catch (const PresetError& e) {
@@ -529,7 +524,7 @@ int mergeReports(const std::vector<std::string>& inputs, const std::string& repo
         }
         std::cout << summaryLine(merged) << "\n";
     }
-    return batchExitCode(merged, false);
+    return batchExitCode(merged);
 }
 
 }  // namespace sp

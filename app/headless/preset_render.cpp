@@ -121,13 +121,8 @@ PresetRenderer::PresetRenderer(const HeadlessOptions& options, const ResourceDir
 
 PresetRenderer::~PresetRenderer() = default;
 
-int PresetRenderer::animationFrames(const std::string& preset_path) {
-    const Scene scene = loadScene(opt_, preset_path);
-    return animationFrameCount(scene.animation);
-}
-
-void PresetRenderer::render(const std::string& preset_path, const FrameRange& frames,
-                            const std::function<void(int frame, RgbImage&& image)>& emit) {
+void PresetRenderer::render(const std::string& preset_path, const FrameRange& wanted,
+                            const std::function<void(int frame, double fps, RgbImage&& image)>& emit) {
     const HeadlessOptions& opt = opt_;
     Renderer& renderer = *renderer_;
     PresetLocations where;
@@ -225,6 +220,13 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& fr
         return RgbImage{out_width, height, target.readRgb()};
     };
     const Scene base = scene, base_right = right;
+    FrameRange frames = wanted;
+    if (frames.last == FrameRange::kAnimationEnd) {
+        frames.last = animationFrameCount(base.animation) - 1;
+        if (frames.last < frames.first)
+            throw BadInput(preset_path + ": a frame sequence needs --frames N or an [animation] with a duration");
+    }
+    const double fps = base.animation.fps;
     for (int i = frames.first; i <= frames.last; ++i) {
         // A fixed clock: frame i is at t = i / fps, so the same preset gives the same pixels every run,
         // and frame K is the same drawn alone or in a sequence.
@@ -249,7 +251,7 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& fr
             glFlush();
             continue;
         }
-        if (i < frames.last) emit(i, readFrame());
+        if (i < frames.last) emit(i, fps, readFrame());
     }
     std::vector<uint8_t> rgb = readFrame().rgb;
     if (!opt.probes.empty()) {
@@ -264,7 +266,7 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& fr
         }
         std::cout << inspectionsJson(inspections) << std::flush;
     }
-    emit(frames.last, RgbImage{out_width, height, std::move(rgb)});
+    emit(frames.last, fps, RgbImage{out_width, height, std::move(rgb)});
 }
 
 }  // namespace sp

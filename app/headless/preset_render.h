@@ -25,7 +25,9 @@ struct BadInput : std::runtime_error {
 
 // Which frames of the preset's animation to draw: first..last at the fixed clock
 // t = frame / animation.fps; each of them is handed over, or only the last.
+// last = kAnimationEnd: up to the preset's own last frame, round(duration x fps) - 1.
 struct FrameRange {
+    static constexpr int kAnimationEnd = -1;
     int first = 0, last = 0;
     bool every = false;
 };
@@ -39,14 +41,11 @@ public:
     ~PresetRenderer();
 
     // Loads the preset (with the options' --set, --width, --height), checks it, draws the frames and
-    // hands each wanted one to `emit` (frame number, image). --mesh-info and --probe print their JSON
+    // hands each wanted one to `emit` (frame number, the preset's animation.fps, image). --mesh-info and --probe print their JSON
     // here. `preset_path` "" with --mesh-info SOURCE: a scene of that one mesh. Throws PresetError and
     // BadInput for bad input, other exceptions for faults of the environment.
     void render(const std::string& preset_path, const FrameRange& frames,
-                const std::function<void(int frame, RgbImage&& image)>& emit);
-
-    // The preset's animation length in frames (round(duration x fps)); 0 when it has no [animation].
-    int animationFrames(const std::string& preset_path);
+                const std::function<void(int frame, double fps, RgbImage&& image)>& emit);
 
 private:
     const HeadlessOptions& opt_;

@@ -115,9 +115,9 @@ TEST(BatchReport, SummaryJsonAndJunitAgree) {
     EXPECT_NE(xml.find("tests=\"4\" failures=\"1\" errors=\"1\""), std::string::npos) << xml;
     EXPECT_NE(xml.find("classname=\"presets.sub\" name=\"b&amp;c.toml\""), std::string::npos) << xml;
     EXPECT_NE(xml.find("message=\"max 9/255 &lt;worst&gt;\""), std::string::npos) << xml;
-    EXPECT_EQ(batchExitCode(r, false), 2);
+    EXPECT_EQ(batchExitCode(r), 2);
     r.results.pop_back();
-    EXPECT_EQ(batchExitCode(r, false), 3);
+    EXPECT_EQ(batchExitCode(r), 3);
 }
 
 TEST(Shards, EveryPresetIsInExactlyOneShard) {
