@@ -289,12 +289,12 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     const bool sequence = !batch && (isFramePattern(opt.out) || !opt.video.empty());
     std::vector<Job> jobs;
     try {
-        if (!opt.out.empty()) checkPngPath("--out", opt.out, !batch);
+        if (!opt.out.empty()) checkPngPath("--out", opt.out, batch ? PngPathUse::Written : PngPathUse::WrittenOrStdout);
         if (sequence && opt.out == "-") throw BadInput("--out -: a frame sequence needs a pattern such as frame_%04d.png");
         if (!opt.video.empty() && !isVideoPath(opt.video))
             throw BadInput("--video " + opt.video + ": the name must end in .mp4, .mkv, .webm or .gif");
-        if (!opt.compare.empty() && opt.compare != "-") checkPngPath("--compare", opt.compare, false);
-        if (!batch && !opt.diff.empty()) checkPngPath("--diff", opt.diff, false);
+        if (!opt.compare.empty() && opt.compare != "-") checkPngPath("--compare", opt.compare, PngPathUse::Reference);
+        if (!batch && !opt.diff.empty()) checkPngPath("--diff", opt.diff, PngPathUse::Written);
         if (!opt.report.empty() && !isReportPath(opt.report))
             throw BadInput("--report " + opt.report + ": the name must end in .json (JSON) or .xml (JUnit XML)");
         if (sequence && (!opt.compare.empty() || opt.update_references))

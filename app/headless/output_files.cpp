@@ -15,13 +15,18 @@ namespace sp {
 
 namespace fs = std::filesystem;
 
-void checkPngPath(const std::string& option, const std::string& path, bool dash_ok) {
-    if (path == "-" && dash_ok) return;
+void checkPngPath(const std::string& option, const std::string& path, PngPathUse use) {
+    if (path == "-" && use == PngPathUse::WrittenOrStdout) return;
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower((unsigned char)c));
     if (ext == ".png") return;
+    if (use == PngPathUse::Reference)
+        throw BadInput(option + " " + path + ": a reference is a PNG image, so its name must end in .png" +
+                       (ext.empty() ? std::string()
+                                    : "; " + ext + " is not read (references must be lossless, as this program writes "
+                                                   "them with --update-references)"));
     throw BadInput(option + " " + path + ": the image is written as PNG, so its name must end in .png" +
-                   (dash_ok ? " (or be - for stdout)" : "") +
+                   (use == PngPathUse::WrittenOrStdout ? " (or be - for stdout)" : "") +
                    (ext.empty() ? std::string() : "; " + ext + " is not a format this program writes"));
 }
 

@@ -11,9 +11,13 @@
 
 namespace sp {
 
-// --out's and --out-dir's format: a name ending in .png (any case), or "-" (stdout) where `dash_ok`.
+// What a PNG path is for: an image this program writes (PNG only, as its name must say), one it may
+// also write to stdout ("-"), or a reference it reads (PNG only: a lossy JPEG would fail every pixel).
+enum class PngPathUse { Written, WrittenOrStdout, Reference };
+
+// --out's, --diff's and --compare's format: a name ending in .png (any case), or "-" where allowed.
 // Throws BadInput ("--out a.jpg: ...").
-void checkPngPath(const std::string& option, const std::string& path, bool dash_ok);
+void checkPngPath(const std::string& option, const std::string& path, PngPathUse use);
 
 // A frame sequence's --out: a pattern with one printf-style integer conversion (%d, %4d, %04d);
 // "%%" is a literal percent sign.

@@ -243,6 +243,10 @@ TEST(Output, TheExtensionIsCheckedAndDashIsStdout) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--out " + t.path("a.jpg") + ": the image is written as PNG"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(t.path("a.jpg")));
+    // A reference is read, not written: the message says what a reference must be.
+    r = runPlayground({"--headless", "--preset", p, "--compare", t.path("ref.jpg")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--compare " + t.path("ref.jpg") + ": a reference is a PNG image"), std::string::npos) << r.err;
     r = runPlayground({"--headless", "--preset", p, "--out", "-"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     ASSERT_GT(r.out.size(), 8u);
