@@ -96,7 +96,9 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, con
     // The fence is passed when the GPU (llvmpipe's threads) has finished the draw.
     GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     const GLuint64 timeout_ns = GLuint64(trial_seconds_ * 1e9);
+    const auto start = std::chrono::steady_clock::now();
     const GLenum waited = glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, timeout_ns);
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     glDeleteSync(fence);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previous_fbo));
     glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(previous_read_fbo));
@@ -110,6 +112,22 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, con
         std::ostringstream s;
         s << "program rejected: it did not finish drawing a 64x64 test frame in " << trial_seconds_
           << " s (a shader may loop forever); drawing with the last good program";
+        return s.str();
+    }
+    // A frame's cost grows with its pixels: project the test frame's time to the window's frame.
+    // Only a test frame that took a tenth of the limit is projected, so that a scheduling hiccup
+    // of a few milliseconds on a loaded machine never rejects an ordinary program.
+    const double pixels = last_frame_pixels_ > 0.0
+                              ? last_frame_pixels_
+                              : double(trial_scene_->output.width) * double(trial_scene_->output.height);
+    const double projected = took * pixels / (64.0 * 64.0);
+    if (took >= 0.1 * trial_seconds_ && projected > 10.0 * trial_seconds_) {
+        std::ostringstream s;
+        s.setf(std::ios::fixed);
+        s.precision(2);
+        s << "program rejected: a 64x64 test frame took " << took << " s, so a frame of " << std::lround(pixels)
+          << " pixels would take about " << std::lround(projected) << " s (a shader may loop forever); "
+          << "drawing with the last good program";
         return s.str();
     }
     return std::nullopt;
@@ -604,6 +622,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
 }
 
 void Renderer::draw(const Scene& scene, const FrameInput& frame) {
+    last_frame_pixels_ = double(frame.width) * double(frame.height);
     glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
     const Vec3& bg = scene.background.color;
     glClearColor(bg[0], bg[1], bg[2], 1.0f);

@@ -172,7 +172,11 @@ public:
     // The window's watchdog: from now on every newly built program first draws
     // the current mesh into a 64x64 target, and a fence is waited on for at
     // most `seconds`; a program that does not finish is rejected ("a shader may
-    // loop forever") and the last good one keeps drawing. docs/reliability.md
+    // loop forever") and the last good one keeps drawing. So is one that does
+    // finish but slowly enough that a frame of the window's size would take over
+    // 10 x `seconds` (the test frame's time x the pixel ratio): llvmpipe ends a
+    // runaway loop after 65,535 turns, which can bring a 64x64 frame in just
+    // under the limit and leave the window minutes a frame. docs/reliability.md
     // says what this can and cannot stop on llvmpipe and on a GPU driver.
     void enableProgramTrials(double seconds);
 
@@ -301,6 +305,7 @@ private:
     double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
     std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
     std::unique_ptr<OffscreenTarget> trial_target_;
+    double last_frame_pixels_ = 0.0;         // the last draw()'s width x height: what a trial projects to
 };
 
 }  // namespace sp

@@ -273,7 +273,9 @@ TEST(HostileReload, RunawayShaderIsRejectedAndTheLastGoodProgramKeepsDrawing) {
     PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
     ASSERT_TRUE(w.ok()) << w.readLog();
     ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
-    // About 5 s at 64x64 on llvmpipe (which ends the loop after ~65,535 turns): past the 2 s watchdog.
+    // llvmpipe ends the loop after 65,535 turns: the 64x64 test frame takes about 2 s here, sometimes
+    // past the 2 s watchdog (rejected: it did not finish) and sometimes just under it (rejected: a
+    // frame of the window's size would take minutes). Either way the program must not be drawn.
     std::string loop = "float x = gl_FragCoord.x;\nwhile (true) {\n";
     for (int i = 0; i < 16; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
     loop += "  if (x > 2.0) break;\n}\n";
@@ -285,8 +287,11 @@ TEST(HostileReload, RunawayShaderIsRejectedAndTheLastGoodProgramKeepsDrawing) {
         settle(0.5);
         log = w.readLog();
     }
-    EXPECT_NE(log.find("solid.frag: program rejected: it did not finish drawing a 64x64 test frame in 2 s"),
-              std::string::npos) << log;
+    const bool timed_out =
+        log.find("solid.frag: program rejected: it did not finish drawing a 64x64 test frame in 2 s") != std::string::npos;
+    const bool too_slow = log.find("solid.frag: program rejected: a 64x64 test frame took ") != std::string::npos &&
+                          log.find(" pixels would take about ") != std::string::npos;
+    EXPECT_TRUE(timed_out || too_slow) << log;
     EXPECT_GT(w.residentKiB(), 0);
     EXPECT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}, 20.0), 0.0) << "the last good program stopped drawing\n" << w.readLog();
     writeFile(p.dir, "colour.glsl", ShaderProject::colourFile(0.1f, 0.8f, 0.2f));
