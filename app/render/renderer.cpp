@@ -115,22 +115,24 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, con
         return s.str();
     }
     // A frame's cost grows with its pixels: project the test frame's time to the window's frame.
-    // Only a test frame that took a tenth of the limit is projected, so that a scheduling hiccup
-    // of a few milliseconds on a loaded machine never rejects an ordinary program.
-    const double pixels = last_frame_pixels_ > 0.0
-                              ? last_frame_pixels_
-                              : double(trial_scene_->output.width) * double(trial_scene_->output.height);
-    const double projected = took * pixels / (64.0 * 64.0);
-    if (took >= 0.1 * trial_seconds_ && projected > 10.0 * trial_seconds_) {
-        std::ostringstream s;
-        s.setf(std::ios::fixed);
-        s.precision(2);
-        s << "program rejected: a 64x64 test frame took " << took << " s, so a frame of " << std::lround(pixels)
-          << " pixels would take about " << std::lround(projected) << " s (a shader may loop forever); "
-          << "drawing with the last good program";
-        return s.str();
-    }
-    return std::nullopt;
+    return slowTrialRejection(took, trial_seconds_,
+                              last_frame_pixels_ > 0.0
+                                  ? last_frame_pixels_
+                                  : double(trial_scene_->output.width) * double(trial_scene_->output.height));
+}
+
+std::optional<std::string> slowTrialRejection(double took, double limit, double frame_pixels) {
+    // Only a test frame that took a tenth of the limit is projected, so that a scheduling hiccup of a
+    // few milliseconds on a loaded machine never rejects an ordinary program (about 1 ms a test frame).
+    const double projected = took * frame_pixels / (64.0 * 64.0);
+    if (took < 0.1 * limit || projected <= 10.0 * limit) return std::nullopt;
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(2);
+    s << "program rejected: a 64x64 test frame took " << took << " s, so a frame of " << std::lround(frame_pixels)
+      << " pixels would take about " << std::lround(projected) << " s (a shader may loop forever); "
+      << "drawing with the last good program";
+    return s.str();
 }
 
 ProgramVariant Renderer::unlitVariant(const Scene& scene) const {

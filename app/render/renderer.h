@@ -101,6 +101,12 @@ struct PickResult {
     int light = -1;
 };
 
+// The window watchdog's second check (Renderer::enableProgramTrials): a program whose 64x64 test
+// frame finished in `took` seconds, against a limit of `limit` seconds, projected to a frame of
+// `frame_pixels` pixels (took x frame_pixels / 4096). The rejection message when the test frame
+// took at least a tenth of the limit and the projection is over 10 x the limit; nullopt otherwise.
+std::optional<std::string> slowTrialRejection(double took, double limit, double frame_pixels);
+
 class Renderer {
 public:
     explicit Renderer(ResourcePaths paths, ModelImportLimits model_limits = {});

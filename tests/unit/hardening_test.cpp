@@ -21,6 +21,7 @@
 #include "io/image_loader.h"
 #include "io/model_loader.h"
 #include "render/program_cache.h"
+#include "render/renderer.h"
 #include "scene/preset.h"
 
 namespace sp {
@@ -394,3 +395,25 @@ TEST(ModelSandbox, TheSpawnedChildImportsAndKeepsTheBudgets) {
 
 }  // namespace
 }  // namespace sp
+
+// The window watchdog's projection (docs/reliability.md, "Runaway shaders"): test frame time x
+// frame pixels / 4096 against 10 x the limit, only for a test frame that took a tenth of the limit.
+TEST(ProgramTrial, ASlowTestFrameIsProjectedToTheWindowsFrame) {
+    using sp::slowTrialRejection;
+    const double window = 1280.0 * 720.0;  // 225 test frames
+    // llvmpipe's runaway loop, just under the 2 s limit: about 439 s a window frame.
+    std::optional<std::string> r = slowTrialRejection(1.95, 2.0, window);
+    ASSERT_TRUE(r.has_value());
+    EXPECT_NE(r->find("program rejected: a 64x64 test frame took 1.95 s, so a frame of 921600 pixels would take "
+                      "about 439 s (a shader may loop forever)"),
+              std::string::npos) << *r;
+    // The 20 s boundary: 0.2 s x 409,600 / 4096 is 20 s exactly (kept); one column more is over.
+    EXPECT_FALSE(slowTrialRejection(0.2, 2.0, 640.0 * 640.0).has_value());
+    EXPECT_TRUE(slowTrialRejection(0.2, 2.0, 641.0 * 640.0).has_value());
+    // A heavy but drawable shader: 30 ms x 225 = 6.75 s a frame, under 20 s.
+    EXPECT_FALSE(slowTrialRejection(0.03, 2.0, window).has_value());
+    // Under a tenth of the limit nothing is projected, however large the frame: a hiccup is no verdict.
+    EXPECT_FALSE(slowTrialRejection(0.19, 2.0, 3840.0 * 2160.0 * 4.0).has_value());
+    // At the test frame's own size nothing slower than the limit is left to catch.
+    EXPECT_FALSE(slowTrialRejection(1.99, 2.0, 64.0 * 64.0).has_value());
+}

@@ -273,11 +273,13 @@ TEST(HostileReload, RunawayShaderIsRejectedAndTheLastGoodProgramKeepsDrawing) {
     PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
     ASSERT_TRUE(w.ok()) << w.readLog();
     ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
-    // llvmpipe ends the loop after 65,535 turns: the 64x64 test frame takes about 2 s here, sometimes
-    // past the 2 s watchdog (rejected: it did not finish) and sometimes just under it (rejected: a
-    // frame of the window's size would take minutes). Either way the program must not be drawn.
+    // llvmpipe ends the loop after 65,535 turns. With 16 statements the 64x64 test frame took about
+    // 2 s here, sometimes past the 2 s watchdog (rejected: it did not finish) and sometimes just under
+    // it (rejected: a frame of the window's size would take minutes); 32 take about twice that, so a
+    // machine with 8 times the cores still needs over 0.2 s, which the projection catches. Either
+    // way the program must not be drawn.
     std::string loop = "float x = gl_FragCoord.x;\nwhile (true) {\n";
-    for (int i = 0; i < 16; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
+    for (int i = 0; i < 32; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
     loop += "  if (x > 2.0) break;\n}\n";
     writeFile(p.dir, "solid.frag", "#version 330 core\n#include \"colour.glsl\"\nlayout(location = 0) out vec4 FragColor;\n"
                                    "void main() {\n" + loop + "FragColor = vec4(vec3(x), 1.0); }\n");
