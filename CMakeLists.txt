@@ -46,95 +46,18 @@ find_path(STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 # tests/unit/hardening_test.cpp checks where stbi_load_from_file comes from).
 link_libraries(-Wl,--push-state,--no-as-needed ${STB_LIBRARY} -Wl,--pop-state)
 
-# One library per concern; target_link_libraries states who may use whom.
-add_library(sp_core STATIC app/core/atomic_file.cpp app/core/bounded_read.cpp app/core/watchdog.cpp)
-target_link_libraries(sp_core PUBLIC Threads::Threads)
-target_include_directories(sp_core PUBLIC app)
+# One library per folder of app/, each declared in its own CMakeLists.txt and linking only the layers
+# below it. docs/architecture.md has the order; tests/unit/layering_test.cpp checks every #include and
+# every target_link_libraries of app/ against it.
+foreach(layer core scene geometry texture io gl platform render inspect batch ui headless window cli)
+  add_subdirectory(app/${layer})
+endforeach()
 
-add_library(sp_scene STATIC app/scene/scene.cpp app/scene/file_material.cpp app/scene/schema.cpp app/scene/preset.cpp
-  app/scene/animation.cpp)
-target_link_libraries(sp_scene PUBLIC sp_core PRIVATE PkgConfig::TOMLPP)
-
-add_library(sp_geometry STATIC app/geometry/mesh_data.cpp app/geometry/builtin_meshes.cpp
-  app/geometry/tangent_space.cpp app/geometry/mesh_analysis.cpp)
-target_link_libraries(sp_geometry PUBLIC sp_core glm::glm)
-
-# Images made in code (checker, uv_grid, bricks, noise, the gradient sky).
-add_library(sp_texture STATIC app/texture/procedural_textures.cpp)
-target_link_libraries(sp_texture PUBLIC sp_core glm::glm)
-
-add_library(sp_io STATIC
-  app/io/glsl_include.cpp app/io/lesson_list.cpp app/io/model_loader.cpp app/io/model_import_sandbox.cpp app/io/mesh_source.cpp
-  app/io/png_writer.cpp app/io/resource_paths.cpp app/io/file_watcher.cpp
-  app/io/file_listing.cpp app/io/image_loader.cpp app/io/obj_reader.cpp app/io/load_progress.cpp)
-target_link_libraries(sp_io PUBLIC sp_core sp_scene sp_geometry sp_texture Threads::Threads PRIVATE ${STB_LIBRARY} assimp::assimp
-  PNG::PNG)
-target_include_directories(sp_io PRIVATE ${STB_INCLUDE_DIR})
 # Where the source tree's shaders/, presets/ and assets/ are, for a program run from the build tree:
 # a file beside it (io/resource_paths.cpp), never a path compiled in, and never installed.
 file(WRITE ${CMAKE_BINARY_DIR}/shader-playground-source "${CMAKE_CURRENT_SOURCE_DIR}\n")
 
-add_library(sp_gl STATIC app/gl/gl_objects.cpp app/gl/shader_program.cpp)
-target_link_libraries(sp_gl PUBLIC sp_io PkgConfig::EPOXY)
-
-add_library(sp_render STATIC
-  app/render/transforms.cpp app/render/gpu_mesh.cpp app/render/program_cache.cpp
-  app/render/offscreen_target.cpp app/render/renderer.cpp app/render/gizmos.cpp app/render/split_frame.cpp app/render/texture_set.cpp app/render/skybox.cpp
-  app/render/texture_previews.cpp app/render/raster_state.cpp app/render/renderer_probe.cpp)
-target_link_libraries(sp_render PUBLIC sp_gl sp_scene sp_geometry sp_io sp_texture)
-
-# Sanitizer builds check for leaks while the GL driver is loaded (leak_check.h).
-add_library(sp_leak_check STATIC app/platform/leak_check.cpp)
-target_include_directories(sp_leak_check PUBLIC app)
-
-add_library(sp_platform STATIC app/platform/egl_context.cpp app/platform/allocator_tuning.cpp)
-target_link_libraries(sp_platform PUBLIC sp_core PkgConfig::EPOXY PRIVATE sp_leak_check)
-
-add_library(sp_platform_window STATIC app/platform/glfw_window.cpp)
-target_link_libraries(sp_platform_window PUBLIC sp_core PkgConfig::EPOXY PRIVATE PkgConfig::GLFW sp_leak_check)
-
-# Panels edit scene structs; the orbit camera is plain maths on CameraSettings.
-add_library(sp_ui STATIC
-  app/ui/orbit_camera.cpp app/ui/lighting_panels.cpp app/ui/scene_panels.cpp app/ui/tools_panels.cpp
-  app/ui/texture_panels.cpp app/ui/objects_panel.cpp app/ui/schema_widgets.cpp
-  app/ui/split_overlay.cpp app/ui/offscreen_imgui.cpp app/ui/inspector_panel.cpp app/ui/formula_text.cpp
-  app/ui/ui_fonts.cpp)
-target_link_libraries(sp_ui PUBLIC sp_scene sp_inspect glm::glm PkgConfig::IMGUI)
-
-# The pixel inspector's formulas and evaluation: no GL (the probe itself is the renderer's).
-add_library(sp_inspect STATIC app/inspect/formulas.cpp app/inspect/fragment_inspector.cpp)
-target_include_directories(sp_inspect PUBLIC app)
-target_link_libraries(sp_inspect PUBLIC sp_scene sp_render glm::glm)
-
-# The headless tool's bookkeeping, without GL: comparing images, reports, which presets a batch renders.
-add_library(sp_batch STATIC app/batch/image_compare.cpp app/batch/batch_report.cpp app/batch/json_value.cpp
-  app/batch/json_text.cpp app/batch/job_list.cpp)
-target_link_libraries(sp_batch PUBLIC sp_core sp_scene glm::glm PRIVATE sp_io)
-
-add_library(sp_headless STATIC app/headless/headless_runner.cpp app/headless/mesh_info_json.cpp
-  app/headless/inspection_json.cpp app/headless/preset_render.cpp
-  app/headless/output_files.cpp app/headless/video_pipe.cpp app/headless/grader.cpp)
-target_link_libraries(sp_headless PUBLIC sp_scene sp_inspect sp_batch PRIVATE sp_render sp_platform sp_io sp_ui)
-
-add_library(sp_window STATIC app/window/window_app.cpp app/window/ui_layer.cpp app/window/inspector_tool.cpp
-  app/window/magnifier.cpp app/window/preset_session.cpp app/window/key_commands.cpp app/window/renderer_views.cpp
-  app/window/split_view.cpp app/window/window_panels.cpp app/window/mouse_input.cpp app/window/scene_sync.cpp
-  app/window/live_reload.cpp app/window/frame_timing.cpp app/window/close_prompt.cpp
-  app/window/window_settings.cpp app/window/ui_scale.cpp app/window/vertex_tool.cpp app/window/playback.cpp)
-target_link_libraries(sp_window PUBLIC sp_scene PRIVATE sp_headless sp_render sp_platform_window sp_ui sp_io
-  PkgConfig::IMGUI PkgConfig::GLFW PkgConfig::TOMLPP)
-
-# The version and git revision, regenerated at every build (cmake/version_info.cmake).
-add_custom_target(sp_version_info
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
-          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/version_info.cpp -P ${PROJECT_SOURCE_DIR}/cmake/version_info.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
-add_library(sp_cli STATIC app/cli/command_line.cpp app/cli/option_suggestion.cpp
-  ${CMAKE_BINARY_DIR}/generated/version_info.cpp)
-add_dependencies(sp_cli sp_version_info)
-target_link_libraries(sp_cli PUBLIC sp_core PRIVATE sp_headless sp_window sp_platform sp_scene CLI11::CLI11)
-
-add_executable(playground app/main.cpp)
+add_executable(playground app/cli/main.cpp)
 target_link_libraries(playground PRIVATE sp_cli sp_headless sp_window sp_platform sp_io)
 
 # Installed as shader-playground: a bare `playground` in /usr/bin would clash. The build tree keeps

@@ -3,7 +3,7 @@
 // A failed build returns diagnostics {file, line, message} and no program:
 // the caller keeps whatever program it was drawing with (hot reload relies
 // on this). Compiler messages are mapped back to files and lines through the
-// source map that io/glsl_include.h keeps.
+// source map that gl/glsl_include.h keeps.
 #pragma once
 
 #include <optional>
@@ -13,7 +13,7 @@
 #include <epoxy/gl.h>
 
 #include "gl/gl_objects.h"
-#include "io/glsl_include.h"
+#include "gl/glsl_include.h"
 
 namespace sp::gl {
 

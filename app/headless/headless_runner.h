@@ -14,6 +14,7 @@
 
 #include "batch/image_compare.h"
 #include "batch/job_list.h"
+#include "core/exit_codes.h"
 #include "io/model_loader.h"
 #include "io/resource_paths.h"
 #include "scene/preset.h"
@@ -67,8 +68,6 @@ struct HeadlessOptions {
 
 // "X,Y" as two non-negative pixel coordinates; nullopt when it is not that.
 std::optional<std::pair<int, int>> parsePixel(const std::string& text);
-
-enum ExitCode { kExitOk = 0, kExitEnvironment = 1, kExitBadInput = 2, kExitCompareFailed = 3 };
 
 // `dirs`: where shaders/, presets/ and assets/ are (io/resource_paths.h).
 int runHeadless(const HeadlessOptions& options, const ResourceDirs& dirs);

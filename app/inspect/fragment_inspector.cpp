@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "inspect/formulas.h"
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 namespace sp {
 

@@ -1,4 +1,4 @@
-// The pixel inspector's CPU half: a probed fragment (probe_sample.h) and the
+// The pixel inspector's CPU half: a probed fragment (render/probe_sample.h) and the
 // scene evaluated again by the course's formulas (formulas.h), term by term,
 // with each formula written out with its numbers. The final colour is what
 // the shaders compute from the same inputs, so it can be checked against the
@@ -19,7 +19,7 @@
 
 #include <glm/glm.hpp>
 
-#include "inspect/probe_sample.h"
+#include "render/probe_sample.h"
 #include "scene/scene.h"
 
 namespace sp {

@@ -5,7 +5,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 namespace sp {
 

@@ -14,11 +14,10 @@
 
 #include "geometry/builtin_meshes.h"
 #include "io/mesh_source.h"
-#include "scene/preset.h"
 #include "io/model_loader.h"
 #include "render/offscreen_target.h"
 #include "render/raster_state.h"
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 namespace sp {
 

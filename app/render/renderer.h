@@ -20,7 +20,7 @@
 
 #include "geometry/mesh_analysis.h"
 #include "gl/shader_program.h"
-#include "inspect/probe_sample.h"
+#include "render/probe_sample.h"
 #include "io/asset_error.h"
 #include "io/load_progress.h"
 #include "io/model_loader.h"

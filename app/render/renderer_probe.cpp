@@ -15,7 +15,7 @@
 
 #include "render/raster_state.h"
 #include "render/renderer.h"
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 namespace sp {
 

@@ -872,17 +872,6 @@ std::string presetValueLabel(const Scene& scene, const std::string& key, const s
     return v;
 }
 
-bool savesAsTopLevelObject(const Scene& scene) {
-    if (scene.objects.size() != 1) return false;
-    const SceneObject& o = scene.objects.front();
-    return o.name.empty() && o.visible && o.instances == InstanceSettings{} && o.shading.keys.empty() &&
-           o.depth.keys.empty();
-}
-
-std::string objectKeyPrefix(const Scene& scene, size_t index) {
-    return savesAsTopLevelObject(scene) ? std::string() : "objects." + std::to_string(index) + ".";
-}
-
 std::string savePresetToString(const Scene& s) {
     const schema::Schema& S = schema::presetSchema();
     std::ostringstream out;

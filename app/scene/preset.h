@@ -62,13 +62,7 @@ Scene loadPresetFromString(const std::string& toml_text, const std::string& file
 Scene loadPresetFile(const std::string& path, const std::vector<Override>& overrides = {},
                      PresetLocations* locations = nullptr);
 
-// Whether the scene is one object that saves in the form of a preset without
-// [[objects]] (its tables at the top level): no name, visible, no instances,
-// no overrides.
-bool savesAsTopLevelObject(const Scene& scene);
-// The key path of object `index`'s keys in messages: "" for a scene saved
-// without [[objects]] ("mesh.source"), else "objects.INDEX." .
-std::string objectKeyPrefix(const Scene& scene, size_t index);
+// savesAsTopLevelObject and objectKeyPrefix (how a scene's object keys are named) are in scene/scene.h.
 
 // The value of one dotted key path ("shading.model", "objects.1.material.color",
 // "objects.floor.mesh.source", "lights.0.color") as a preset writes it ("\"phong\"",

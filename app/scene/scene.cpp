@@ -6,6 +6,17 @@
 
 namespace sp {
 
+bool savesAsTopLevelObject(const Scene& scene) {
+    if (scene.objects.size() != 1) return false;
+    const SceneObject& o = scene.objects.front();
+    return o.name.empty() && o.visible && o.instances == InstanceSettings{} && o.shading.keys.empty() &&
+           o.depth.keys.empty();
+}
+
+std::string objectKeyPrefix(const Scene& scene, size_t index) {
+    return savesAsTopLevelObject(scene) ? std::string() : "objects." + std::to_string(index) + ".";
+}
+
 bool isBuiltinMesh(const std::string& source) {
     static const char* const kBuiltins[] = {"sphere", "cube",  "plane",   "quad",
                                             "triangle", "torus", "cylinder"};

@@ -338,6 +338,15 @@ DepthSettings effectiveDepth(const Scene& scene, const SceneObject& object);
 std::string objectLabel(const SceneObject& object, size_t index);
 
 // Whether a mesh source names a built-in rather than a file.
+// Whether the scene is one object that saves in the form of a preset without
+// [[objects]] (its tables at the top level): no name, visible, no instances,
+// no overrides.
+bool savesAsTopLevelObject(const Scene& scene);
+// The key path of object `index`'s keys in messages: "" for a scene saved
+// without [[objects]] ("mesh.source"), else "objects.INDEX." . Here, not in the
+// TOML front end (preset.h), because the renderer names keys in its messages too.
+std::string objectKeyPrefix(const Scene& scene, size_t index);
+
 bool isBuiltinMesh(const std::string& source);
 // Whether a texture slot names a built-in (checker, uv_grid, bricks, noise).
 bool isBuiltinTexture(const std::string& source);

@@ -4,7 +4,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "ui/orbit_camera.h"
+#include "geometry/orbit_camera.h"
 #include "ui/panels.h"
 #include "ui/schema_widgets.h"
 #include "ui/widgets.h"

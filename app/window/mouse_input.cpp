@@ -6,7 +6,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "ui/orbit_camera.h"
+#include "geometry/orbit_camera.h"
 
 namespace sp {
 

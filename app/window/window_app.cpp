@@ -19,7 +19,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "core/atomic_file.h"
-#include "headless/headless_runner.h"
+#include "core/exit_codes.h"
 #include "io/file_listing.h"
 #include "io/image_loader.h"
 #include "io/png_writer.h"

@@ -7,7 +7,7 @@
 #include <imgui.h>
 
 #include "inspect/fragment_inspector.h"
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 #include "scene/file_material.h"
 #include "ui/inspector_panel.h"
 #include "ui/panels.h"

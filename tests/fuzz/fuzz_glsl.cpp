@@ -7,7 +7,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "io/glsl_include.h"
+#include "gl/glsl_include.h"
 #include "render/program_cache.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -6,7 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/gizmos.h"
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 namespace sp {
 namespace {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gl/shader_program.h"
-#include "io/glsl_include.h"
+#include "gl/glsl_include.h"
 
 namespace sp {
 namespace {

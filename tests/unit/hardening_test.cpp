@@ -17,7 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
 #include "gl/shader_program.h"
-#include "io/glsl_include.h"
+#include "gl/glsl_include.h"
 #include "io/image_loader.h"
 #include "io/model_loader.h"
 #include "render/program_cache.h"

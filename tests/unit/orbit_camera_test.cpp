@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
-#include "ui/orbit_camera.h"
+#include "geometry/orbit_camera.h"
 
 namespace sp {
 namespace {

@@ -1,7 +1,7 @@
 // The model, view and projection matrices against hand-worked cases.
 #include <gtest/gtest.h>
 
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 namespace sp {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/transforms.h"
+#include "geometry/transforms.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

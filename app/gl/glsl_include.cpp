@@ -1,4 +1,4 @@
-#include "io/glsl_include.h"
+#include "gl/glsl_include.h"
 
 #include <algorithm>
 #include <climits>
