@@ -11,6 +11,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libimgui-dev libstb-dev libepoxy-dev
   libassimp-dev libtomlplusplus-dev libcli11-dev
+  # JSON in and out (reports, --probe, --mesh-info, --merge-reports): strict reading, valid UTF-8 written
+  nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl1 libegl-mesa0 libgl1-mesa-dri libgl-dev libegl-dev
   assimp-testmodels

@@ -6,26 +6,34 @@
 #include <ctime>
 #include <stdexcept>
 
-#include "batch/json_text.h"
-#include "batch/json_value.h"
+#include "batch/json.h"
+#include "core/utf8.h"
 
 namespace sp {
 
-using json::quoted;
+using json::Json;
 
 namespace {
 
 std::string num(double v, const char* fmt = "%.6g") {
-    if (!std::isfinite(v)) return "null";
+    if (!std::isfinite(v)) return "0";  // XML attributes: a number a reader can take
     char buf[32];
     std::snprintf(buf, sizeof buf, fmt, v);
     return buf;
 }
 
-// XML 1.0 text: the five entities, and control characters other than tab and newlines dropped.
-std::string xml(const std::string& s) {
+// XML 1.0 text: well-formed UTF-8 (core/utf8.h), the five entities, control characters other than tab
+// and newlines dropped, and U+FFFE and U+FFFF (no XML character) dropped.
+std::string xml(const std::string& text) {
+    const std::string s = validUtf8(text);
     std::string out;
-    for (unsigned char c : s) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c == 0xEF && i + 2 < s.size() && static_cast<unsigned char>(s[i + 1]) == 0xBF &&
+            (static_cast<unsigned char>(s[i + 2]) & 0xFE) == 0xBE) {
+            i += 2;
+            continue;
+        }
         switch (c) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;
@@ -76,51 +84,62 @@ std::string summaryLine(const BatchReport& r) {
            plural(r.count(JobStatus::Error), "error", "errors") + " in " + secs + " s";
 }
 
-std::string reportJson(const BatchReport& r) {
-    std::string o = "{\n  \"tool\": \"shader-playground\",\n";
-    o += "  \"summary\": {\"rendered\": " + std::to_string(r.results.size()) +
-         ", \"ok\": " + std::to_string(r.count(JobStatus::Ok)) +
-         ", \"failed\": " + std::to_string(r.count(JobStatus::Failed)) +
-         ", \"errors\": " + std::to_string(r.count(JobStatus::Error)) + ", \"seconds\": " + num(r.seconds) +
-         ", \"line\": " + quoted(summaryLine(r)) + "},\n";
-    if (r.thresholds)
-        o += "  \"thresholds\": {\"fail\": " + num(r.thresholds->fail) +
-             ", \"fail_percent\": " + num(r.thresholds->fail_percent) +
-             ", \"warn\": " + num(r.thresholds->warnThreshold()) +
-             ", \"warn_percent\": " + num(r.thresholds->warn_percent) + "},\n";
-    o += "  \"results\": [";
-    for (size_t i = 0; i < r.results.size(); ++i) {
-        const JobResult& j = r.results[i];
-        o += i ? ",\n    {" : "\n    {";
-        o += "\"name\": " + quoted(j.name) + ", \"preset\": " + quoted(j.preset) +
-             ", \"status\": " + quoted(toString(j.status)) + ", \"seconds\": " + num(j.seconds, "%.4f") +
-             ", \"output\": " + (j.output.empty() ? std::string("null") : quoted(j.output)) +
-             ", \"message\": " + quoted(j.message);
-        if (j.status == JobStatus::Error) o += ", \"error\": " + quoted(j.message);
-        if (!j.reference.empty()) o += ", \"reference\": " + quoted(j.reference);
-        if (j.compare) {
-            const CompareResult& c = *j.compare;
-            o += ", \"compare\": {\"verdict\": " + quoted(verdictName(c.verdict)) +
-                 ", \"width\": " + std::to_string(c.width) + ", \"height\": " + std::to_string(c.height) +
-                 ", \"reference_width\": " + std::to_string(c.ref_width) +
-                 ", \"reference_height\": " + std::to_string(c.ref_height) +
-                 ", \"max_diff\": " + std::to_string(c.max_diff) + ", \"mean_diff\": " + num(c.mean_diff) +
-                 ", \"failing_pixels\": " + std::to_string(c.failing) +
-                 ", \"failing_percent\": " + num(c.failingPercent()) +
-                 ", \"warning_pixels\": " + std::to_string(c.warning) + ", \"pixels\": " + std::to_string(c.pixels) +
-                 ", \"worst\": " +
-                 (c.worst_x < 0 ? std::string("null")
-                                : "{\"x\": " + std::to_string(c.worst_x) + ", \"y\": " + std::to_string(c.worst_y) + "}") +
-                 ", \"warning\": " + (j.warning ? "true" : "false") + "}";
-        }
-        if (!j.diff.empty()) o += ", \"diff\": " + quoted(j.diff);
-        if (j.reference_updated) o += ", \"reference_updated\": true";
-        if (j.score >= 0.0) o += ", \"score\": " + num(j.score) + ", \"max_score\": " + num(j.max_score);
-        o += "}";
+namespace {
+
+Json resultJson(const JobResult& j) {
+    Json o = {{"name", j.name}, {"preset", j.preset}, {"status", toString(j.status)},
+              {"seconds", json::rounded(j.seconds, "%.4f")}, {"output", j.output.empty() ? Json() : Json(j.output)},
+              {"message", j.message}};
+    if (j.status == JobStatus::Error) o["error"] = j.message;
+    if (!j.reference.empty()) o["reference"] = j.reference;
+    if (j.compare) {
+        const CompareResult& c = *j.compare;
+        o["compare"] = {{"verdict", verdictName(c.verdict)},
+                        {"width", c.width},
+                        {"height", c.height},
+                        {"reference_width", c.ref_width},
+                        {"reference_height", c.ref_height},
+                        {"max_diff", c.max_diff},
+                        {"mean_diff", json::rounded(c.mean_diff, "%.6g")},
+                        {"failing_pixels", c.failing},
+                        {"failing_percent", json::rounded(c.failingPercent(), "%.6g")},
+                        {"warning_pixels", c.warning},
+                        {"pixels", c.pixels},
+                        {"worst", c.worst_x < 0 ? Json() : Json{{"x", c.worst_x}, {"y", c.worst_y}}},
+                        {"warning", j.warning}};
     }
-    o += r.results.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    if (!j.diff.empty()) o["diff"] = j.diff;
+    if (j.reference_updated) o["reference_updated"] = true;
+    if (j.score >= 0.0) {
+        o["score"] = json::rounded(j.score, "%.6g");
+        o["max_score"] = json::rounded(j.max_score, "%.6g");
+    }
     return o;
 }
+
+}  // namespace
+
+Json reportValue(const BatchReport& r) {
+    Json o = {{"tool", "shader-playground"},
+              {"summary",
+               {{"rendered", r.results.size()},
+                {"ok", r.count(JobStatus::Ok)},
+                {"failed", r.count(JobStatus::Failed)},
+                {"errors", r.count(JobStatus::Error)},
+                {"seconds", json::rounded(r.seconds, "%.6g")},
+                {"line", summaryLine(r)}}}};
+    if (r.thresholds)
+        o["thresholds"] = {{"fail", json::rounded(r.thresholds->fail, "%.6g")},
+                           {"fail_percent", json::rounded(r.thresholds->fail_percent, "%.6g")},
+                           {"warn", json::rounded(r.thresholds->warnThreshold(), "%.6g")},
+                           {"warn_percent", json::rounded(r.thresholds->warn_percent, "%.6g")}};
+    Json results = Json::array();
+    for (const JobResult& j : r.results) results.push_back(resultJson(j));
+    o["results"] = std::move(results);
+    return o;
+}
+
+std::string reportJson(const BatchReport& r) { return json::write(reportValue(r)) + "\n"; }
 
 std::string reportJunitXml(const BatchReport& r) {
     const int failures = r.count(JobStatus::Failed), errors = r.count(JobStatus::Error);
@@ -179,68 +198,84 @@ std::string reportFor(const std::string& path, const BatchReport& r) {
 
 bool isReportPath(const std::string& path) { return endsWith(path, ".xml") || endsWith(path, ".json"); }
 
-BatchReport parseReportJson(const std::string& text) {
-    const json::Value root = json::parse(text);
-    const json::Value* results = root.get("results");
-    if (!results || !results->isArray()) throw std::runtime_error("not a playground report: no \"results\" array");
-    BatchReport r;
-    if (const json::Value* s = root.get("summary"))
-        if (const json::Value* secs = s->get("seconds"); secs && secs->type == json::Value::Type::Number)
-            r.seconds = secs->number;
-    auto text_of = [](const json::Value& o, const char* key) {
-        const json::Value* v = o.get(key);
-        return v && v->type == json::Value::Type::String ? v->string : std::string();
-    };
-    auto number_of = [](const json::Value& o, const char* key, double fallback) {
-        const json::Value* v = o.get(key);
-        return v && v->type == json::Value::Type::Number ? v->number : fallback;
-    };
-    for (const json::Value& e : results->array) {
-        if (!e.isObject()) throw std::runtime_error("a \"results\" entry is not an object");
-        JobResult j;
-        j.name = text_of(e, "name");
-        j.preset = text_of(e, "preset");
-        const std::string status = text_of(e, "status");
-        if (status == "ok") j.status = JobStatus::Ok;
-        else if (status == "failed") j.status = JobStatus::Failed;
-        else if (status == "error") j.status = JobStatus::Error;
-        else throw std::runtime_error("entry \"" + j.name + "\": status \"" + status + "\" is not ok, failed or error");
-        j.message = text_of(e, "message");
-        j.output = text_of(e, "output");
-        j.seconds = number_of(e, "seconds", 0.0);
-        j.reference = text_of(e, "reference");
-        j.diff = text_of(e, "diff");
-        j.score = number_of(e, "score", -1.0);
-        j.max_score = number_of(e, "max_score", 0.0);
-        if (const json::Value* c = e.get("compare"); c && c->isObject()) {
-            CompareResult cr;
-            const std::string verdict = text_of(*c, "verdict");
-            cr.verdict = verdict == "fail"            ? CompareVerdict::Fail
-                         : verdict == "warn"          ? CompareVerdict::Warn
-                         : verdict == "size_mismatch" ? CompareVerdict::SizeMismatch
-                                                      : CompareVerdict::Pass;
-            cr.width = int(number_of(*c, "width", 0));
-            cr.height = int(number_of(*c, "height", 0));
-            cr.ref_width = int(number_of(*c, "reference_width", 0));
-            cr.ref_height = int(number_of(*c, "reference_height", 0));
-            cr.max_diff = int(number_of(*c, "max_diff", 0));
-            cr.mean_diff = number_of(*c, "mean_diff", 0);
-            cr.failing = (long long)number_of(*c, "failing_pixels", 0);
-            cr.warning = (long long)number_of(*c, "warning_pixels", 0);
-            cr.pixels = (long long)number_of(*c, "pixels", 0);
-            if (const json::Value* w = c->get("worst"); w && w->isObject()) {
-                cr.worst_x = int(number_of(*w, "x", -1));
-                cr.worst_y = int(number_of(*w, "y", -1));
-            }
-            if (const json::Value* w = c->get("warning"); w && w->type == json::Value::Type::Bool) j.warning = w->boolean;
-            j.compare = cr;
-        }
-        if (const json::Value* u = e.get("reference_updated"); u && u->type == json::Value::Type::Bool)
-            j.reference_updated = u->boolean;
-        r.results.push_back(std::move(j));
+namespace {
+
+std::string textOf(const Json& o, const char* key) {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+double numberOf(const Json& o, const char* key, double fallback) {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_number() ? it->get<double>() : fallback;
+}
+
+bool flagOf(const Json& o, const char* key) {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_boolean() && it->get<bool>();
+}
+
+CompareResult compareFromJson(const Json& c) {
+    CompareResult cr;
+    const std::string verdict = textOf(c, "verdict");
+    cr.verdict = verdict == "fail"            ? CompareVerdict::Fail
+                 : verdict == "warn"          ? CompareVerdict::Warn
+                 : verdict == "size_mismatch" ? CompareVerdict::SizeMismatch
+                                              : CompareVerdict::Pass;
+    cr.width = int(numberOf(c, "width", 0));
+    cr.height = int(numberOf(c, "height", 0));
+    cr.ref_width = int(numberOf(c, "reference_width", 0));
+    cr.ref_height = int(numberOf(c, "reference_height", 0));
+    cr.max_diff = int(numberOf(c, "max_diff", 0));
+    cr.mean_diff = numberOf(c, "mean_diff", 0);
+    cr.failing = (long long)numberOf(c, "failing_pixels", 0);
+    cr.warning = (long long)numberOf(c, "warning_pixels", 0);
+    cr.pixels = (long long)numberOf(c, "pixels", 0);
+    if (const auto w = c.find("worst"); w != c.end() && w->is_object()) {
+        cr.worst_x = int(numberOf(*w, "x", -1));
+        cr.worst_y = int(numberOf(*w, "y", -1));
     }
+    return cr;
+}
+
+JobResult resultFromJson(const Json& e) {
+    if (!e.is_object()) throw std::runtime_error("a \"results\" entry is not an object");
+    JobResult j;
+    j.name = textOf(e, "name");
+    j.preset = textOf(e, "preset");
+    const std::string status = textOf(e, "status");
+    if (status == "ok") j.status = JobStatus::Ok;
+    else if (status == "failed") j.status = JobStatus::Failed;
+    else if (status == "error") j.status = JobStatus::Error;
+    else throw std::runtime_error("entry \"" + j.name + "\": status \"" + status + "\" is not ok, failed or error");
+    j.message = textOf(e, "message");
+    j.output = textOf(e, "output");
+    j.seconds = numberOf(e, "seconds", 0.0);
+    j.reference = textOf(e, "reference");
+    j.diff = textOf(e, "diff");
+    j.score = numberOf(e, "score", -1.0);
+    j.max_score = numberOf(e, "max_score", 0.0);
+    if (const auto c = e.find("compare"); c != e.end() && c->is_object()) {
+        j.compare = compareFromJson(*c);
+        j.warning = flagOf(*c, "warning");
+    }
+    j.reference_updated = flagOf(e, "reference_updated");
+    return j;
+}
+
+}  // namespace
+
+BatchReport reportFromJson(const json::Json& root) {
+    const auto results = root.is_object() ? root.find("results") : root.end();
+    if (results == root.end() || !results->is_array())
+        throw std::runtime_error("not a playground report: no \"results\" array");
+    BatchReport r;
+    if (const auto s = root.find("summary"); s != root.end() && s->is_object()) r.seconds = numberOf(*s, "seconds", 0.0);
+    for (const Json& e : *results) r.results.push_back(resultFromJson(e));
     return r;
 }
+
+BatchReport parseReportJson(const std::string& text) { return reportFromJson(json::parse(text)); }
 
 int batchExitCode(const BatchReport& r) {
     if (r.count(JobStatus::Error)) return 2;

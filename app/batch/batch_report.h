@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "batch/image_compare.h"
+#include "batch/json.h"
 
 namespace sp {
 
@@ -49,8 +50,12 @@ std::string reportFor(const std::string& path, const BatchReport& r);
 // Whether `path` names a report format: .json or .xml.
 bool isReportPath(const std::string& path);
 
-// A JSON report (as reportJson writes it) read back; throws std::runtime_error naming what is wrong.
+// The report as a JSON value, and its text (reportJson).
+json::Json reportValue(const BatchReport& r);
+// A JSON report (as reportJson writes it) read back; throws json::ParseError (line, column) for text
+// that is not JSON, std::runtime_error naming what is wrong for JSON that is not a report.
 BatchReport parseReportJson(const std::string& text);
+BatchReport reportFromJson(const json::Json& root);
 
 // The exit code of a batch read back from its report (--merge-reports): 2 for bad input (an error,
 // or a reference of another size), else 3 for a failed comparison, else 0. A report does not say

@@ -2,8 +2,6 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,12 +17,11 @@
 #include <toml++/toml.h>
 
 #include "batch/batch_report.h"
-#include "batch/json_text.h"
+#include "batch/json.h"
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
+#include "core/subprocess.h"
 #include "scene/preset.h"
-
-extern char** environ;
 
 namespace sp {
 
@@ -136,36 +133,23 @@ struct ChildRun {
 };
 
 ChildRun runChild(const std::vector<std::string>& args, double timeout_s, const std::string& log) {
-    std::vector<char*> argv;
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
+    std::string why;
+    std::optional<Subprocess> child = Subprocess::spawn(
+        {"/proc/self/exe", args, {ChildFd::read("/dev/null", 0), ChildFd::write("/dev/null", 1), ChildFd::write(log, 2)}, false},
+        &why);
+    if (!child) throw std::runtime_error("cannot start a render: " + why);
     ChildRun r;
-    if (rc != 0) throw std::runtime_error(std::string("cannot start a render: ") + std::strerror(rc));
     // The child's own watchdog ends a looping shader at --timeout; this one is for a driver that hangs.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s + 15.0);
-    int status = 0;
-    for (;;) {
-        const pid_t done = ::waitpid(pid, &status, WNOHANG);
-        if (done == pid) break;
-        if (std::chrono::steady_clock::now() > deadline) {
-            ::kill(pid, SIGKILL);
-            ::waitpid(pid, &status, 0);
-            r.timed_out = true;
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                 std::chrono::duration<double>(timeout_s + 15.0));
+    std::optional<ExitStatus> status = child->waitUntil(deadline);
+    if (!status) {
+        child->kill(SIGKILL);
+        status = child->wait();
+        r.timed_out = true;
     }
-    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    r.exit_code = status->code;
+    r.signal = status->signal;
     try {
         r.err = readRegularFile(log, size_t(1) << 20);
     } catch (const std::exception&) {
@@ -247,7 +231,7 @@ Substitution substitute(const Scene& scene, const fs::path& student, const std::
 }
 
 // Scores and seconds as the reports write numbers: the shortest decimal that reads back the same.
-std::string number(double v) { return json::number(v); }
+std::string number(double v) { return json::write(json::number(v)); }
 
 struct TestGrade {
     std::string name;
@@ -258,13 +242,11 @@ struct TestGrade {
 
 // Gradescope's results.json: https://gradescope-autograders.readthedocs.io (Autograder Specifications).
 std::string gradescopeJson(const std::vector<TestGrade>& tests, double score) {
-    std::string o = "{\n  \"score\": " + number(score) + ",\n  \"tests\": [";
-    for (size_t i = 0; i < tests.size(); ++i) {
-        const TestGrade& t = tests[i];
-        o += std::string(i ? "," : "") + "\n    {\"name\": " + json::quoted(t.name) + ", \"score\": " + number(t.score) +
-             ", \"max_score\": " + number(t.max_score) + ", \"output\": " + json::quoted(t.output) + "}";
-    }
-    return o + "\n  ]\n}\n";
+    json::Json list = json::Json::array();
+    for (const TestGrade& t : tests)
+        list.push_back({{"name", t.name}, {"score", json::number(t.score)}, {"max_score", json::number(t.max_score)},
+                        {"output", t.output}});
+    return json::write({{"score", json::number(score)}, {"tests", std::move(list)}}) + "\n";
 }
 
 std::string safeName(const std::string& s) {

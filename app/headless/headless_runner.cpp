@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "batch/batch_report.h"
-#include "batch/json_value.h"
+#include "batch/json.h"
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
 #include "core/watchdog.h"
@@ -195,7 +195,7 @@ public:
         state.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const int worst = rank(kExitBadInput) > rank(worst_) ? int(kExitBadInput) : worst_;
         try {
-            writeFileAtomically(path, "{\"worst\": " + std::to_string(worst) + ", \"report\": " + reportJson(state) + "}");
+            writeFileAtomically(path, json::write({{"worst", worst}, {"report", reportValue(state)}}) + "\n");
         } catch (const std::exception&) {
             return false;
         }
@@ -206,14 +206,15 @@ public:
 
     // In the restarted process: the entries, exit code and time saved above. Returns how many jobs they cover.
     size_t restoreState(const std::string& path) {
-        const json::Value v = json::parse(readRegularFile(path, size_t(256) << 20));
-        const json::Value* report = v.get("report");
-        const json::Value* worst = v.get("worst");
-        if (!report || !worst) throw std::runtime_error("--resume-state " + path + ": not a saved batch");
-        BatchReport saved = parseReportJson(json::write(*report));
+        const json::Json v = json::parse(readRegularFile(path, size_t(256) << 20));
+        const auto report = v.is_object() ? v.find("report") : v.end();
+        const auto worst = v.is_object() ? v.find("worst") : v.end();
+        if (report == v.end() || worst == v.end() || !worst->is_number_integer())
+            throw std::runtime_error("--resume-state " + path + ": not a saved batch");
+        BatchReport saved = reportFromJson(*report);
         std::lock_guard<std::timed_mutex> lock(mutex_);
         report_.results = std::move(saved.results);
-        worst_ = int(worst->number);
+        worst_ = worst->get<int>();
         start_ -= std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(saved.seconds));
         return report_.results.size();
     }
@@ -503,6 +504,9 @@ int mergeReports(const std::vector<std::string>& inputs, const std::string& repo
             const BatchReport r = parseReportJson(readRegularFile(in, size_t(256) << 20));
             merged.results.insert(merged.results.end(), r.results.begin(), r.results.end());
             merged.seconds += r.seconds;  // machine time: the shards' own times added
+        } catch (const json::ParseError& e) {
+            std::cerr << "--merge-reports " << in << ":" << e.line << ":" << e.column << ": " << e.reason << "\n";
+            return kExitBadInput;
         } catch (const std::exception& e) {
             std::cerr << "--merge-reports " << in << ": " << e.what() << "\n";
             return kExitBadInput;

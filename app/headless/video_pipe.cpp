@@ -2,9 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -16,8 +14,6 @@
 #include <sstream>
 
 #include "platform/gl_context.h"
-
-extern char** environ;
 
 namespace sp {
 
@@ -90,31 +86,22 @@ VideoPipe::VideoPipe(const std::string& path, int width, int height, double fps)
 
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw EnvironmentError(std::string("--video: pipe: ") + std::strerror(errno));
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, log_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const int rc = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
+    std::string why;
+    ffmpeg_ = Subprocess::spawn(
+        {ffmpeg, args, {ChildFd::dup(fds[0], 0), ChildFd::write("/dev/null", 1), ChildFd::write(log_, 2)}, false}, &why);
     ::close(fds[0]);
-    if (rc != 0) {
+    if (!ffmpeg_) {
         ::close(fds[1]);
-        pid_ = -1;
-        throw EnvironmentError("--video: cannot start " + ffmpeg + ": " + std::strerror(rc));
+        throw EnvironmentError("--video: cannot start " + ffmpeg + ": " + why);
     }
     fd_ = fds[1];
 }
 
 VideoPipe::~VideoPipe() {
     if (fd_ >= 0) ::close(fd_);
-    if (pid_ > 0) {
-        ::kill(pid_, SIGTERM);
-        int status;
-        ::waitpid(pid_, &status, 0);
+    if (ffmpeg_) {
+        ffmpeg_->kill(SIGTERM);
+        ffmpeg_->wait();
     }
     std::error_code ec;
     if (!temp_.empty()) fs::remove(temp_, ec);
@@ -139,12 +126,9 @@ void VideoPipe::write(const std::vector<uint8_t>& rgb) {
 void VideoPipe::finish() {
     ::close(fd_);
     fd_ = -1;
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error("--video " + path_ + ": ffmpeg failed: " + tail(log_));
+    const ExitStatus status = ffmpeg_->wait();
+    ffmpeg_.reset();
+    if (!status.success()) throw std::runtime_error("--video " + path_ + ": ffmpeg failed: " + tail(log_));
     std::error_code ec;
     fs::rename(temp_, path_, ec);
     if (ec) throw std::runtime_error("--video " + path_ + ": " + ec.message());

@@ -4,11 +4,12 @@
 // succeeds, so a failed run leaves no half-written film over an old one.
 #pragma once
 
-#include <sys/types.h>
-
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/subprocess.h"
 
 namespace sp {
 
@@ -35,7 +36,7 @@ private:
     std::string path_, temp_, log_;
     int width_, height_;
     int fd_ = -1;
-    pid_t pid_ = -1;
+    std::optional<Subprocess> ffmpeg_;
 };
 
 }  // namespace sp

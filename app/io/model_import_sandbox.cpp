@@ -29,12 +29,11 @@
 #include <optional>
 #include <mutex>
 #include <poll.h>
-#include <spawn.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "core/bounded_read.h"
+#include "core/subprocess.h"
 #include "io/model_loader.h"
 
 
@@ -314,43 +313,20 @@ std::string limitText(double v) {
 }
 
 // Starts `program --import-child 3 MEMORY SECONDS PATH` with the reply pipe as
-// fd 3 and stderr on `err_fd`; -1 when no program is set or it cannot start.
-pid_t spawnChild(int reply_fd, int err_fd, const std::string& path, const ModelImportLimits& limits) {
+// fd 3 and stderr on `err_fd`; nullopt when no program is set or it cannot start.
+std::optional<Subprocess> spawnChild(int reply_fd, int err_fd, const std::string& path, const ModelImportLimits& limits) {
     std::string program;
     {
         std::lock_guard<std::mutex> lock(g_program_mutex);
         program = g_program;
     }
-    if (program.empty()) return -1;
-    const std::string fd_text = std::to_string(kChildReplyFd), memory = std::to_string(limits.memory_bytes),
-                      seconds = limitText(limits.seconds);
-    std::vector<char*> argv = {const_cast<char*>(program.c_str()), const_cast<char*>(kImportChildFlag),
-                               const_cast<char*>(fd_text.c_str()), const_cast<char*>(memory.c_str()),
-                               const_cast<char*>(seconds.c_str()), const_cast<char*>(path.c_str()), nullptr};
-    posix_spawn_file_actions_t actions;
-    posix_spawnattr_t attr;
-    if (posix_spawn_file_actions_init(&actions) != 0) return -1;
-    if (posix_spawnattr_init(&attr) != 0) {
-        posix_spawn_file_actions_destroy(&actions);
-        return -1;
-    }
-    // dup2 onto the same number clears close-on-exec (POSIX.1-2017, glibc 2.29 on), so fd 3 is
-    // the pipe in the child whatever number it had here.
-    posix_spawn_file_actions_adddup2(&actions, reply_fd, kChildReplyFd);
-    posix_spawn_file_actions_adddup2(&actions, err_fd, 2);
-    // The loader thread may block signals; the child starts with none blocked and SIGPIPE default.
-    sigset_t none, defaults;
-    sigemptyset(&none);
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGPIPE);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setsigdefault(&attr, &defaults);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-    pid_t pid = -1;
-    const int rc = ::posix_spawn(&pid, program.c_str(), &actions, &attr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attr);
-    return rc == 0 ? pid : -1;
+    if (program.empty()) return std::nullopt;
+    // The loader thread may block signals: the child starts with none blocked and SIGPIPE default.
+    return Subprocess::spawn({program,
+                              {program, kImportChildFlag, std::to_string(kChildReplyFd), std::to_string(limits.memory_bytes),
+                               limitText(limits.seconds), path},
+                              {ChildFd::dup(reply_fd, kChildReplyFd), ChildFd::dup(err_fd, 2)},
+                              true});
 }
 
 }  // namespace
@@ -389,10 +365,10 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
         ::close(fds[1]);
         throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
     }
-    pid_t pid = spawnChild(fds[1], err[1], path, limits);
-    if (pid < 0) {
+    std::optional<Subprocess> child = spawnChild(fds[1], err[1], path, limits);
+    if (!child) {
         const size_t base = dataSegmentBytes();
-        pid = ::fork();
+        const pid_t pid = ::fork();
         if (pid < 0) {
             for (int f : {fds[0], fds[1], err[0], err[1]}) ::close(f);
             throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
@@ -402,6 +378,7 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
             ::dup2(err[1], 2);  // the child's messages (assimp's, a sanitizer's) go to the parent
             runChild(fds[1], path, limits, base);
         }
+        child = Subprocess::adopt(pid);
     }
     ::close(fds[1]);
     ::close(err[1]);
@@ -476,22 +453,20 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
         failure = e.what();
     }
     ::close(fds[0]);
-    if (timed_out || cancelled || !failure.empty()) ::kill(pid, SIGKILL);
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    if (timed_out || cancelled || !failure.empty()) child->kill(SIGKILL);
+    const ExitStatus status = child->wait();
     const std::string child_err = drain(err[0]);
     ::close(err[0]);
     if (cancelled) throw LoadCancelled(path);
     if (timed_out)
         throw AssetError(path, "import took longer than the model time limit of " + secondsText(limits.seconds) +
                                    " s and was stopped (--model-time-limit raises it)");
-    if (failure.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+    if (failure.empty() && !status.success())
         failure = "the importer did not finish";
     if (!failure.empty() && reportsOutOfMemory(child_err)) throw AssetError(path, memory_text);
     if (!failure.empty()) {
-        if (WIFSIGNALED(status) && WTERMSIG(status) != SIGKILL) {
-            const int sig = WTERMSIG(status);
+        if (status.signal != 0 && status.signal != SIGKILL) {
+            const int sig = status.signal;
             if (sig == SIGXCPU) throw AssetError(path, "import used more CPU time than the model time limit allows");
             throw AssetError(path, std::string("the model importer crashed on this file (signal ") +
                                        std::to_string(sig) + ", " + strsignal(sig) + "); the file is broken or unsupported" +

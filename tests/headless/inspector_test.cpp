@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "batch/json.h"
 #include "reference_shading.h"
 #include "test_support.h"
 
@@ -18,60 +19,53 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The few fields of one --probe entry these tests read, scanned from the JSON text.
+// The few fields of one --probe entry these tests read, from the output parsed by a strict JSON reader.
 struct Probe {
     std::string hit, shading_model, evaluated_at, text;
     bool evaluated = false;
     std::vector<double> final_255, framebuffer, barycentric, p, n, sum;
+    json::Json entry;
 };
 
-std::vector<double> numbersAfter(const std::string& entry, const std::string& key) {
+// A number, a list of numbers, or a term's "value"; empty for null or a missing key.
+std::vector<double> numbersOf(const json::Json& entry, const std::string& key) {
     std::vector<double> out;
-    size_t at = entry.find("\"" + key + "\": ");
-    if (at == std::string::npos) return out;
-    at += key.size() + 4;
-    if (entry.compare(at, 4, "null") == 0) return out;
-    if (entry[at] == '{') {  // a term: its "value"
-        at = entry.find("\"value\": ", at);
-        if (at == std::string::npos) return out;
-        at += 9;
-    }
-    if (entry[at] != '[') return {std::strtod(entry.c_str() + at, nullptr)};
-    const size_t end = entry.find(']', at);
-    std::string list = entry.substr(at + 1, end - at - 1);
-    for (size_t i = 0; i < list.size();) {
-        char* stop = nullptr;
-        out.push_back(std::strtod(list.c_str() + i, &stop));
-        i = size_t(stop - list.c_str());
-        while (i < list.size() && (list[i] == ',' || list[i] == ' ')) ++i;
-    }
+    if (!entry.contains(key)) return out;
+    json::Json v = entry.at(key);
+    if (v.is_object() && v.contains("value")) v = v.at("value");
+    if (v.is_number()) return {v.get<double>()};
+    if (v.is_array())
+        for (const json::Json& x : v) out.push_back(x.get<double>());
     return out;
 }
 
-std::string stringAfter(const std::string& entry, const std::string& key) {
-    size_t at = entry.find("\"" + key + "\": \"");
-    if (at == std::string::npos) return {};
-    at += key.size() + 5;
-    return entry.substr(at, entry.find('"', at) - at);
+std::string stringOf(const json::Json& entry, const std::string& key) {
+    return entry.contains(key) && entry.at(key).is_string() ? entry.at(key).get<std::string>() : std::string();
 }
 
-std::vector<Probe> parseProbes(const std::string& json) {
+std::vector<Probe> parseProbes(const std::string& text) {
     std::vector<Probe> out;
-    // Entries are "  {\n ... \n  }" at the top level of the array.
-    for (size_t at = json.find("\n  {\n"); at != std::string::npos; at = json.find("\n  {\n", at + 1)) {
-        const size_t end = json.find("\n  }", at);
+    json::Json all;
+    try {
+        all = json::parse(text);
+    } catch (const json::ParseError& e) {
+        ADD_FAILURE() << "--probe's output is not JSON: " << e.what() << "\n" << text;
+        return out;
+    }
+    for (const json::Json& e : all) {
         Probe p;
-        p.text = json.substr(at, end - at);
-        p.hit = stringAfter(p.text, "hit");
-        p.shading_model = stringAfter(p.text, "shading_model");
-        p.evaluated_at = stringAfter(p.text, "evaluated_at");
-        p.evaluated = p.text.find("\"evaluated\": true") != std::string::npos;
-        p.final_255 = numbersAfter(p.text, "final_255");
-        p.framebuffer = numbersAfter(p.text, "framebuffer");
-        p.barycentric = numbersAfter(p.text, "barycentric");
-        p.p = numbersAfter(p.text, "p");
-        p.n = numbersAfter(p.text, "n");
-        p.sum = numbersAfter(p.text, "sum");
+        p.entry = e;
+        p.text = json::write(e);
+        p.hit = stringOf(e, "hit");
+        p.shading_model = stringOf(e, "shading_model");
+        p.evaluated_at = stringOf(e, "evaluated_at");
+        p.evaluated = e.value("evaluated", false);
+        p.final_255 = numbersOf(e, "final_255");
+        p.framebuffer = numbersOf(e, "framebuffer");
+        p.barycentric = numbersOf(e, "barycentric");
+        p.p = numbersOf(e, "p");
+        p.n = numbersOf(e, "n");
+        p.sum = numbersOf(e, "sum");
         out.push_back(p);
     }
     return out;
@@ -169,17 +163,11 @@ color = [1.0, 0.9, 0.8]
 }
 
 // A matrix of the probe's "matrices", by rows.
-glm::mat4 matrixAfter(const std::string& text, const std::string& key) {
+glm::mat4 matrixOf(const json::Json& entry, const std::string& key) {
     glm::mat4 m(0.0f);
-    size_t at = text.find("\"" + key + "\": [[");
-    if (at == std::string::npos) return m;
-    at += key.size() + 4;
-    for (int i = 0; i < 16; ++i) {
-        while (at < text.size() && (text[at] == '[' || text[at] == ']' || text[at] == ',' || text[at] == ' ')) ++at;
-        char* stop = nullptr;
-        m[i % 4][i / 4] = std::strtof(text.c_str() + at, &stop);  // row i / 4, column i % 4
-        at = size_t(stop - text.c_str());
-    }
+    const json::Json& rows = entry.at("matrices").at(key);
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m[c][r] = rows.at(size_t(r)).at(size_t(c)).get<float>();
     return m;
 }
 
@@ -207,7 +195,7 @@ height = 200
     const std::vector<Probe> probes = probe(preset, {{150, 100}});
     ASSERT_EQ(probes.size(), 1u);
     ASSERT_EQ(probes[0].hit, "object");
-    const std::string& t = probes[0].text;
+    const json::Json& t = probes[0].entry;
     const glm::mat4 model = glm::translate(glm::mat4(1.0f), {0.2f, -0.1f, 0.3f}) *
                             glm::rotate(glm::mat4(1.0f), glm::radians(10.0f), {0, 0, 1}) *
                             glm::rotate(glm::mat4(1.0f), glm::radians(35.0f), {0, 1, 0}) *
@@ -218,15 +206,14 @@ height = 200
     const std::pair<const char*, glm::mat4> want[] = {
         {"model", model}, {"view", view}, {"projection", projection}, {"mvp", projection * view * model}};
     for (const auto& [key, m] : want) {
-        const glm::mat4 got = matrixAfter(t, key);
+        const glm::mat4 got = matrixOf(t, key);
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], m[c][r], 1e-5) << key << " row " << r << " column " << c;
     }
     // The first vertex's window position, by GLM, against the trace.
-    const size_t v = t.find("\"vertices\": [");
-    ASSERT_NE(v, std::string::npos);
-    const std::string first = t.substr(v, t.find('}', v) - v);
-    const std::vector<double> local = numbersAfter(first, "local"), window = numbersAfter(first, "window");
+    ASSERT_TRUE(t.contains("vertices"));
+    const json::Json& first = t.at("vertices").at(0);
+    const std::vector<double> local = numbersOf(first, "local"), window = numbersOf(first, "window");
     ASSERT_EQ(local.size(), 3u);
     ASSERT_EQ(window.size(), 3u);
     const glm::vec3 projected =

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "batch/json_value.h"
+#include "batch/json.h"
 #include "test_support.h"
 
 namespace sp::test {
@@ -29,7 +29,7 @@ struct Tool {
     std::string path(const std::string& name) const { return dir + "/" + name; }
 };
 
-json::Value readJson(const std::string& path) { return json::parse(readText(path)); }
+json::Json readJson(const std::string& path) { return json::parse(readText(path)); }
 
 TEST(Compare, IdenticalShiftedNoisyAndResizedReferences) {
     Tool t("compare");
@@ -56,14 +56,14 @@ TEST(Compare, IdenticalShiftedNoisyAndResizedReferences) {
                        "--report", t.path("r.json")});
     EXPECT_EQ(r.exit_code, 3) << r.err << r.out;
     EXPECT_NE(r.out.find("1 failed comparison"), std::string::npos) << r.out;
-    const json::Value rep = readJson(t.path("r.json"));
-    const json::Value& e = rep.get("results")->array.at(0);
-    EXPECT_EQ(e.get("status")->string, "failed");
-    const json::Value* c = e.get("compare");
-    ASSERT_TRUE(c);
-    EXPECT_GT(c->get("max_diff")->number, 3);
-    EXPECT_GT(c->get("failing_pixels")->number, 10);
-    EXPECT_GE(c->get("worst")->get("x")->number, 0);
+    const json::Json rep = readJson(t.path("r.json"));
+    const json::Json& e = rep.at("results").at(0);
+    EXPECT_EQ(e.at("status").get<std::string>(), "failed");
+    ASSERT_TRUE(e.contains("compare"));
+    const json::Json& c = e.at("compare");
+    EXPECT_GT(c.at("max_diff").get<double>(), 3);
+    EXPECT_GT(c.at("failing_pixels").get<double>(), 10);
+    EXPECT_GE(c.at("worst").at("x").get<double>(), 0);
     Image diff = loadPng(t.path("diff.png"));
     ASSERT_EQ(diff.width, 64);
     // Where the images agree the diff is the render at a quarter: darker than it.
@@ -134,15 +134,15 @@ TEST(Batch, AllRecursesAndTheReportsNameEveryPreset) {
     EXPECT_TRUE(fs::exists(t.path("out/a.png")));
     EXPECT_TRUE(fs::exists(t.path("out/sub/b.png")));
     EXPECT_NE(r.out.find("3 rendered, 2 ok, 0 failed comparisons, 1 error in "), std::string::npos) << r.out;
-    const json::Value rep = readJson(t.path("r.json"));
-    ASSERT_EQ(rep.get("results")->array.size(), 3u);
+    const json::Json rep = readJson(t.path("r.json"));
+    ASSERT_EQ(rep.at("results").size(), 3u);
     std::set<std::string> names;
-    for (const auto& e : rep.get("results")->array) names.insert(e.get("name")->string);
+    for (const auto& e : rep.at("results")) names.insert(e.at("name").get<std::string>());
     EXPECT_EQ(names, (std::set<std::string>{"a.toml", "sub/b.toml", "sub/deeper/c.toml"}));
-    const json::Value& bad = rep.get("results")->array[2];
-    EXPECT_EQ(bad.get("status")->string, "error");
-    EXPECT_NE(bad.get("error")->string.find("c.toml:2:9: output.width"), std::string::npos);
-    EXPECT_EQ(rep.get("summary")->get("errors")->number, 1);
+    const json::Json& bad = rep.at("results")[2];
+    EXPECT_EQ(bad.at("status").get<std::string>(), "error");
+    EXPECT_NE(bad.at("error").get<std::string>().find("c.toml:2:9: output.width"), std::string::npos);
+    EXPECT_EQ(rep.at("summary").at("errors").get<double>(), 1);
 
     // References in the same layout: all pass; then one differs and the JUnit report says so.
     fs::remove(t.path("in/sub/deeper/c.toml"));
@@ -179,8 +179,8 @@ TEST(Batch, SeveralPresetsAListAndShardsCoverTheSetOnce) {
         RunResult r = runPlayground({"--headless", "--list", t.path("list.txt"), "--shard", std::to_string(i) + "/3",
                                      "--out-dir", t.path("out"), "--report", rep});
         EXPECT_EQ(r.exit_code, 0) << r.err;
-        const json::Value report = readJson(rep);
-        for (const auto& e : report.get("results")->array) rendered.insert(e.get("preset")->string);
+        const json::Json report = readJson(rep);
+        for (const auto& e : report.at("results")) rendered.insert(e.at("preset").get<std::string>());
         reports.push_back(rep);
     }
     EXPECT_EQ(rendered.size(), all.size());
@@ -223,13 +223,13 @@ TEST(Batch, APresetThatHangsDoesNotStopTheBatch) {
                                            "2", "--report", t.path("r.json")},
                                           90);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    const json::Value rep = readJson(t.path("r.json"));
-    const auto& results = rep.get("results")->array;
+    const json::Json rep = readJson(t.path("r.json"));
+    const auto& results = rep.at("results");
     ASSERT_EQ(results.size(), 5u) << readText(t.path("r.json"));
     const char* want[] = {"ok", "error", "ok", "error", "ok"};
-    for (size_t i = 0; i < 5; ++i) EXPECT_EQ(results[i].get("status")->string, want[i]) << i;
-    EXPECT_NE(results[1].get("error")->string.find("b.toml: render timed out after 2 s"), std::string::npos);
-    EXPECT_NE(results[3].get("error")->string.find("d.toml: render timed out after 2 s"), std::string::npos);
+    for (size_t i = 0; i < 5; ++i) EXPECT_EQ(results[i].at("status").get<std::string>(), want[i]) << i;
+    EXPECT_NE(results[1].at("error").get<std::string>().find("b.toml: render timed out after 2 s"), std::string::npos);
+    EXPECT_NE(results[3].at("error").get<std::string>().find("d.toml: render timed out after 2 s"), std::string::npos);
     EXPECT_TRUE(fs::exists(t.path("out/c.png")));
     EXPECT_TRUE(fs::exists(t.path("out/e.png")));
     EXPECT_NE(r.out.find("5 rendered, 3 ok, 0 failed comparisons, 2 errors"), std::string::npos) << r.out;
@@ -380,10 +380,10 @@ TEST(Grade, GoodWrongBrokenLoopingAndEmptySubmissions) {
                                           240);
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
     auto score = [&](const std::string& who) {
-        const json::Value v = readJson(t.path("grades/" + who + "/results.json"));
-        EXPECT_EQ(v.get("tests")->array.size(), 1u);
-        EXPECT_EQ(v.get("tests")->array[0].get("max_score")->number, 100);
-        return v.get("score")->number;
+        const json::Json v = readJson(t.path("grades/" + who + "/results.json"));
+        EXPECT_EQ(v.at("tests").size(), 1u);
+        EXPECT_EQ(v.at("tests")[0].at("max_score").get<double>(), 100);
+        return v.at("score").get<double>();
     };
     EXPECT_EQ(score("good"), 100);
     const double wrong = score("wrong");
@@ -392,10 +392,10 @@ TEST(Grade, GoodWrongBrokenLoopingAndEmptySubmissions) {
     EXPECT_EQ(score("broken"), 0);
     EXPECT_EQ(score("looping"), 0);
     EXPECT_EQ(score("empty"), 0);
-    const json::Value broken = readJson(t.path("grades/broken/results.json"));
-    EXPECT_NE(broken.get("tests")->array[0].get("output")->string.find("undeclared_name"), std::string::npos);
-    const json::Value looping = readJson(t.path("grades/looping/results.json"));
-    EXPECT_NE(looping.get("tests")->array[0].get("output")->string.find("did not finish in 3 s"), std::string::npos);
+    const json::Json broken = readJson(t.path("grades/broken/results.json"));
+    EXPECT_NE(broken.at("tests")[0].at("output").get<std::string>().find("undeclared_name"), std::string::npos);
+    const json::Json looping = readJson(t.path("grades/looping/results.json"));
+    EXPECT_NE(looping.at("tests")[0].at("output").get<std::string>().find("did not finish in 3 s"), std::string::npos);
     EXPECT_TRUE(fs::exists(t.path("grades/wrong/custom_shader.diff.png")));
     const std::string csv = readText(t.path("grades/grades.csv"));
     EXPECT_NE(csv.find("good,100,100"), std::string::npos) << csv;
@@ -424,7 +424,7 @@ TEST(Grade, AStudentsBuiltinShaderReplacesTheShippedOne) {
                                            "--out-dir", t.path("grades"), "--width", "160", "--height", "90"},
                                           120);
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-    auto score = [&](const std::string& who) { return readJson(t.path("grades/" + who + "/results.json")).get("score")->number; };
+    auto score = [&](const std::string& who) { return readJson(t.path("grades/" + who + "/results.json")).at("score").get<double>(); };
     EXPECT_EQ(score("same"), 100);
     EXPECT_LT(score("weak"), 100);
     EXPECT_GT(score("weak"), 50);
@@ -446,11 +446,11 @@ TEST(Grade, ARubricWeighsSeveralPresets) {
                                            t.path("results.json")},
                                           120);
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-    const json::Value v = readJson(t.path("results.json"));
-    EXPECT_EQ(v.get("score")->number, 100);
-    ASSERT_EQ(v.get("tests")->array.size(), 2u);
-    EXPECT_EQ(v.get("tests")->array[1].get("name")->string, "few stripes");
-    EXPECT_EQ(v.get("tests")->array[1].get("max_score")->number, 70);
+    const json::Json v = readJson(t.path("results.json"));
+    EXPECT_EQ(v.at("score").get<double>(), 100);
+    ASSERT_EQ(v.at("tests").size(), 2u);
+    EXPECT_EQ(v.at("tests")[1].at("name").get<std::string>(), "few stripes");
+    EXPECT_EQ(v.at("tests")[1].at("max_score").get<double>(), 70);
     // A rubric with a mistake names its line.
     writeFile(t.dir, "bad.toml", "[[tests]]\npreset = \"x.toml\"\nweight = -2\n");
     MeasuredRun bad = runPlaygroundMeasured({"--grade", subs, "--reference", t.path("bad.toml"), "--out-dir", t.path("g2")}, 60);

@@ -9,7 +9,8 @@
 #include "batch/batch_report.h"
 #include "batch/image_compare.h"
 #include "batch/job_list.h"
-#include "batch/json_value.h"
+#include "batch/json.h"
+#include "core/utf8.h"
 #include "cli/option_suggestion.h"
 #include "headless/output_files.h"
 #include "scene/animation.h"
@@ -74,19 +75,105 @@ TEST(ImageCompare, TheDifferenceImageIsMidGreyAtTheThresholdOverAFadedRender) {
     EXPECT_EQ(d.rgb[6], 255);
 }
 
-TEST(JsonValue, ParsesNestedValuesWithoutRecursionAndWritesThemBack) {
-    const json::Value v = json::parse(R"({"a": [1, 2.5, {"b": "x\"y\u00e9"}], "t": true, "n": null})");
-    ASSERT_TRUE(v.isObject());
-    ASSERT_TRUE(v.get("a")->isArray());
-    EXPECT_DOUBLE_EQ(v.get("a")->array[1].number, 2.5);
-    EXPECT_EQ(v.get("a")->array[2].get("b")->string, "x\"y\xc3\xa9");
-    EXPECT_TRUE(v.get("t")->boolean);
+TEST(Json, ParsesNestedValuesWithoutRecursionAndWritesThemBack) {
+    const json::Json v = json::parse(R"({"a": [1, 2.5, {"b": "x\"y\u00e9"}], "t": true, "n": null})");
+    ASSERT_TRUE(v.is_object());
+    ASSERT_TRUE(v.at("a").is_array());
+    EXPECT_DOUBLE_EQ(v.at("a")[1].get<double>(), 2.5);
+    EXPECT_EQ(v.at("a")[2].at("b").get<std::string>(), "x\"y\xc3\xa9");
+    EXPECT_TRUE(v.at("t").get<bool>());
+    EXPECT_EQ(json::write(v), R"({"a": [1, 2.5, {"b": "x\"yé"}], "t": true, "n": null})");
     EXPECT_EQ(json::write(json::parse(json::write(v))), json::write(v));
     EXPECT_THROW(json::parse("{\"a\": [1, 2}"), json::ParseError);
     EXPECT_THROW(json::parse("[1] x"), json::ParseError);
     // Deep nesting is refused at 64 levels, not a stack overflow.
     EXPECT_THROW(json::parse(std::string(100000, '[')), json::ParseError);
     EXPECT_NO_THROW(json::parse(std::string(60, '[') + std::string(60, ']')));
+}
+
+// What a strict reader refuses is refused here too, with the line and column.
+TEST(Json, ReadingIsStrictAndSaysWhere) {
+    auto error = [](const std::string& text) -> std::string {
+        try {
+            json::parse(text);
+        } catch (const json::ParseError& e) {
+            return e.what();
+        }
+        return "accepted";
+    };
+    EXPECT_EQ(error("{\"a\": 1,\n \"a\": 2}"), "line 2, column 4: the key \"a\" appears twice in one object");
+    EXPECT_EQ(error("[\"\\q\"]").rfind("line 1, column ", 0), 0u) << error("[\"\\q\"]");
+    EXPECT_NE(error("[01]"), "accepted");
+    EXPECT_NE(error("[1.]"), "accepted");
+    EXPECT_NE(error("[1e400]"), "accepted");                 // not a finite number
+    EXPECT_NE(error("[\"caf\xe9\"]"), "accepted");            // Latin-1 is not UTF-8
+    EXPECT_NE(error("[\"\xed\xa0\xbd\xed\xb8\x80\"]"), "accepted");  // CESU-8's surrogates are not UTF-8
+    EXPECT_NE(error("{\"a\": 1} {}"), "accepted");
+    EXPECT_EQ(error("{\n  \"x\": tru\n}").rfind("line 2, column ", 0), 0u) << error("{\n  \"x\": tru\n}");
+    EXPECT_EQ(error(""), "line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', "
+                         "'{', or a literal");
+    // A UTF-8 byte order mark is skipped, as the JSON RFC allows a reader to.
+    EXPECT_EQ(error("\xef\xbb\xbf{\"a\": 1}"), "accepted");
+    // The same key in two objects is fine; so is a surrogate pair written as escapes.
+    EXPECT_EQ(error("[{\"a\": 1}, {\"a\": 2}]"), "accepted");
+    EXPECT_EQ(json::parse("[\"\\ud83d\\ude00\"]")[0].get<std::string>(), "\xf0\x9f\x98\x80");
+}
+
+// What the program writes, a strict reader takes back: invalid UTF-8 as U+FFFD, finite numbers only.
+TEST(Json, WritingIsAlwaysValid) {
+    const json::Json v = {{"latin1", "caf\xe9.toml"}, {"emoji", "\xf0\x9f\x98\x80"}, {"ctl", "a\tb\x01"},
+                          {"inf", json::number(INFINITY)}, {"big", json::rounded(3e29, "%.6g")},
+                          {"f", json::number(0.1f)}, {"one", json::number(1.0)}, {"v", json::vec3({0.25f, -2.0f, 1e-7f})}};
+    const std::string text = json::write(v);
+    const json::Json back = json::parse(text);
+    EXPECT_EQ(back.at("latin1").get<std::string>(), "caf\xef\xbf\xbd.toml");
+    EXPECT_EQ(back.at("emoji").get<std::string>(), "\xf0\x9f\x98\x80");
+    EXPECT_EQ(back.at("ctl").get<std::string>(), "a\tb\x01");
+    EXPECT_TRUE(back.at("inf").is_null());
+    EXPECT_DOUBLE_EQ(back.at("big").get<double>(), 3e29);
+    EXPECT_NE(text.find("\"f\": 0.1,"), std::string::npos) << text;  // the float's shortest decimal
+    EXPECT_NE(text.find("\"one\": 1,"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"v\": [0.25, -2, 1e-07]"), std::string::npos) << text;
+    EXPECT_EQ(json::quoted("a\"b\\"), "\"a\\\"b\\\\\"");
+    // Short containers stay on one line; a long one gets a member a line.
+    EXPECT_EQ(json::write(json::Json::array({1, 2})), "[1, 2]");
+    const json::Json long_list = json::Json::array({std::string(70, 'a'), std::string(70, 'b')});
+    EXPECT_EQ(json::write(long_list), "[\n  \"" + std::string(70, 'a') + "\",\n  \"" + std::string(70, 'b') + "\"\n]");
+}
+
+TEST(Utf8, IllFormedSequencesBecomeOneReplacementEach) {
+    EXPECT_EQ(validUtf8("plain"), "plain");
+    EXPECT_EQ(validUtf8("caf\xe9"), "caf\xef\xbf\xbd");
+    EXPECT_EQ(validUtf8("\xe2\x82\xac"), "\xe2\x82\xac");           // the euro sign
+    EXPECT_EQ(validUtf8("\xe2\x82"), "\xef\xbf\xbd");               // truncated: one U+FFFD
+    EXPECT_EQ(validUtf8("\xc0\xaf"), "\xef\xbf\xbd\xef\xbf\xbd");   // overlong
+    EXPECT_EQ(validUtf8("\xed\xa0\x80"), "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd");  // a surrogate
+    EXPECT_EQ(validUtf8("\xf4\x90\x80\x80").substr(0, 3), "\xef\xbf\xbd");       // past U+10FFFF
+    EXPECT_TRUE(isValidUtf8("\xf0\x9f\x98\x80"));
+    EXPECT_FALSE(isValidUtf8("\xff"));
+}
+
+// A report of presets named in Latin-1 and with control characters parses with a strict reader, as
+// JSON and as XML (every byte of the XML is UTF-8 and no XML-forbidden character is left).
+TEST(BatchReport, NamesOfAnyBytesGiveValidReports) {
+    BatchReport r;
+    JobResult j;
+    j.name = "caf\xe9/\x01z\xef\xbf\xbf.toml";
+    j.preset = "presets/" + j.name;
+    j.status = JobStatus::Error;
+    j.message = "bad \xff byte";
+    r.results.push_back(j);
+    r.seconds = 3e29;
+    const json::Json back = json::parse(reportJson(r));
+    EXPECT_EQ(back.at("results")[0].at("name").get<std::string>(), "caf\xef\xbf\xbd/\x01z\xef\xbf\xbf.toml");
+    EXPECT_DOUBLE_EQ(back.at("summary").at("seconds").get<double>(), 3e29);
+    const BatchReport again = parseReportJson(reportJson(r));
+    EXPECT_EQ(again.results.at(0).status, JobStatus::Error);
+    const std::string xml = reportJunitXml(r);
+    EXPECT_TRUE(isValidUtf8(xml));
+    EXPECT_EQ(xml.find('\x01'), std::string::npos);
+    EXPECT_EQ(xml.find("\xef\xbf\xbf"), std::string::npos);
+    EXPECT_NE(xml.find("caf\xef\xbf\xbd"), std::string::npos);
 }
 
 TEST(BatchReport, SummaryJsonAndJunitAgree) {
