@@ -260,7 +260,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     const int only_light = debugViewLight(view);
     const glm::vec3 b = r.barycentric;
     // toon_target = diffuse: the bands are in the diffuse factor (the term views show them too).
-    const int cel = prog.toon_diffuse ? prog.toon_levels : 0;
+    const int cel = (prog.toon_target == ToonTarget::Diffuse) ? prog.toon_levels : 0;
     // The lights' terms as they enter this fragment's colour.
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -406,7 +406,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
                                           formatVector(before) + " + " + formatNumber(r.k) + " x " +
                                           formatVector(s.sky) + " = " + formatVector(c)};
         }
-        if (prog.toon_levels > 0 && prog.toon_diffuse) {
+        if (prog.toon_levels > 0 && (prog.toon_target == ToonTarget::Diffuse)) {
             r.toon_levels = prog.toon_levels;
             r.after_toon = {c, "toon_target = diffuse: the diffuse factor was quantized, floor((n . u_l)+ N) / N with N = " +
                                    std::to_string(prog.toon_levels) + "; the colour is not"};

@@ -141,8 +141,8 @@ void GizmoRenderer::draw(const CachedProgram& program, const std::vector<GizmoLi
     glBindBuffer(GL_ARRAY_BUFFER, buffer_.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
     glUseProgram(program.id());
-    glUniformMatrix4fv(program.location("u_view_projection"), 1, GL_FALSE, glm::value_ptr(vp));
-    const GLint alpha = program.location("u_alpha");
+    glUniformMatrix4fv(program.location(UniformId::GizmoViewProjection), 1, GL_FALSE, glm::value_ptr(vp));
+    const GLint alpha = program.location(UniformId::GizmoAlpha);
     glDisable(GL_CULL_FACE);
     glDepthMask(GL_FALSE);
     // Through surfaces, faint; then in front of them, full.

@@ -12,21 +12,16 @@
 #include <glm/glm.hpp>
 
 #include "geometry/mesh_data.h"
+#include "render/variant_flags.h"
 #include "scene/file_material.h"
 #include "scene/scene.h"
 
 namespace sp {
 
-// What the fragment's program was specialized for (render/program_cache.h's ProgramVariant).
-struct ProbeProgram {
+// What the fragment's program was specialized for: the variant's own flags (render/variant_flags.h),
+// copied whole, and the shading model it was drawn as.
+struct ProbeProgram : VariantFlags {
     ShadingModel model = ShadingModel::Phong;  // Custom: drawn by the probe as Phong (geometry only)
-    bool vertex_color = false;
-    bool diffuse_map = false, specular_map = false, normal_mapping = false;
-    ParallaxMode parallax = ParallaxMode::Off;
-    int environment = 0;  // 0 none, 1 the background colour, 2 the skybox
-    int toon_levels = 0;
-    bool toon_diffuse = false;  // toon_target = diffuse: the diffuse factor is quantized, not the colour
-    bool fog = false;
 };
 
 // A texture slot's size and levels, for the mip level of the derivatives.

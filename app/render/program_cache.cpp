@@ -13,47 +13,13 @@ namespace sp {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> ProgramVariant::defines() const {
-    const schema::Schema& S = schema::presetSchema();
-    std::vector<std::string> d = {
-        "#define NUM_LIGHTS " + std::to_string(num_lights),
-        "#define USE_VERTEX_COLOR " + std::to_string(vertex_color ? 1 : 0),
-        "#define TOON_LEVELS " + std::to_string(toon_levels),
-        "#define FOG_ENABLED " + std::to_string(fog ? 1 : 0),
-        "#define HAS_DIFFUSE_MAP " + std::to_string(diffuse_map ? 1 : 0),
-        "#define HAS_SPECULAR_MAP " + std::to_string(specular_map ? 1 : 0),
-        "#define NORMAL_MAPPING " + std::to_string(normal_mapping ? 1 : 0),
-        "#define ENVIRONMENT_NONE 0",
-        "#define ENVIRONMENT_BACKGROUND 1",
-        "#define ENVIRONMENT_SKYBOX 2",
-        "#define ENVIRONMENT " + std::to_string(environment),
-        "#define INSTANCED " + std::to_string(instanced ? 1 : 0),
-        "#define DEBUG_LIGHT " + std::to_string(debug_light),
-        "#define PROBE " + std::to_string(probe),
-    };
-    for (const auto& list : {S.debug_views.defines(int(debug)), S.parallax_modes.defines(int(parallax)),
-                             S.toon_targets.defines(int(toon_target))})
-        d.insert(d.end(), list.begin(), list.end());
-    // The wrap modes are a uniform (texture_wrap), compared with their names.
-    for (const auto& [name, value] : S.wrap_modes.values)
-        d.push_back("#define " + S.wrap_modes.defineOf(value) + " " + std::to_string(value));
-    return d;
-}
-
 std::string ProgramVariant::name() const {
     const char* kinds[] = {"flat", "gouraud", "phong", "unlit", "custom", "skybox", "id", "normal lines", "gizmo"};
     std::string n = kinds[static_cast<int>(kind)];
     if (kind == ProgramKind::Skybox || kind == ProgramKind::Gizmo) return n;
     if (kind == ProgramKind::Custom)
         n += " " + fs::path(vertex_path).filename().string() + " + " + fs::path(fragment_path).filename().string();
-    return n + " (lights " + std::to_string(num_lights) + (vertex_color ? ", vertex colour" : "") +
-           (toon_levels ? ", toon " + std::to_string(toon_levels) + (toon_target == ToonTarget::Diffuse ? " diffuse" : "") : "") + (fog ? ", fog" : "") +
-           (debug != DebugView::Shaded ? std::string(", debug ") + toString(debug) : "") +
-           (diffuse_map ? ", diffuse map" : "") + (specular_map ? ", specular map" : "") +
-           (normal_mapping ? ", normal map" : "") +
-           (parallax != ParallaxMode::Off ? std::string(", parallax ") + toString(parallax) : "") +
-           (environment ? ", environment" : "") + (instanced ? ", instanced" : "") +
-           (probe ? ", probe " + std::to_string(probe) : "") + ")";
+    return n + " (" + flagNames(*this) + ")";
 }
 
 std::string ProgramVariant::key() const {
@@ -101,18 +67,6 @@ ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const s
     v.instanced = object.instances.total() > 1;
     if (scene.environment.reflect > 0.0f) v.environment = bound.skybox ? 2 : 1;
     return v;
-}
-
-bool isRendererUniform(const std::string& name) {
-    static const std::set<std::string> kNames = {
-        "model", "view", "projection", "normal_matrix", "camera_position", "camera_near", "camera_far",
-        "material_color", "material_ambient", "material_diffuse", "material_specular", "material_shininess",
-        "fog_color", "fog_distance", "time", "resolution", "light_position", "light_color",
-        "light_attenuation_distance", "model_handedness", "uv_scale", "uv_offset", "diffuse_map", "normal_map",
-        "height_map", "specular_map", "environment_map", "mip_level_map", "normal_strength", "parallax_height_scale", "parallax_steps",
-        "environment_color", "environment_reflect", "texture_wrap", "texture_border_color", "background_color",
-        "instance_count", "instance_spacing", "pick_id"};
-    return kNames.count(name) > 0;
 }
 
 namespace {
@@ -179,14 +133,6 @@ std::map<std::string, CustomUniform> parseUniformAnnotations(const std::string& 
         out[u.name] = u;
     }
     return out;
-}
-
-GLint CachedProgram::location(const std::string& uniform) const {
-    auto it = locations_.find(uniform);
-    if (it != locations_.end()) return it->second;
-    GLint loc = glGetUniformLocation(program_.id(), uniform.c_str());
-    locations_.emplace(uniform, loc);
-    return loc;
 }
 
 std::vector<std::pair<GLenum, std::string>> ProgramCache::stageFiles(const ProgramVariant& v) const {

@@ -20,34 +20,22 @@
 #include <vector>
 
 #include "gl/shader_program.h"
+#include "render/uniform_table.h"
+#include "render/variant_flags.h"
 #include "scene/scene.h"
 
 namespace sp {
 
 enum class ProgramKind { Flat, Gouraud, Phong, Unlit, Custom, Skybox, Id, NormalLines, Gizmo };
 
-struct ProgramVariant {
+// A program: its kind and files, and the flags it is specialized for (render/variant_flags.h).
+struct ProgramVariant : VariantFlags {
     ProgramKind kind = ProgramKind::Phong;
-    int num_lights = 1;
-    bool vertex_color = false;
-    int toon_levels = 0;
-    ToonTarget toon_target = ToonTarget::Color;
-    bool fog = false;
-    DebugView debug = DebugView::Shaded;
-    int debug_light = -1;     // a light_N view: light N's index among the enabled lights; -1 none
-    bool diffuse_map = false;
-    bool specular_map = false;
-    bool normal_mapping = false;
-    ParallaxMode parallax = ParallaxMode::Off;
-    int environment = 0;      // 0 none, 1 background colour, 2 skybox
-    bool instanced = false;   // [objects.instances]: offsets from gl_InstanceID
-    int probe = 0;            // the pixel inspector's passes 1 and 2 (shaders/probe.glsl); 0 in every frame
     std::string vertex_path, fragment_path;  // Custom only, resolved
     std::string preset_dir;                  // Custom only: a folder its includes may come from
 
-    // "#define NUM_LIGHTS 2", ...; enums by the schema's names:
-    // "#define DEBUG_VIEW_UV 3" ... "#define DEBUG_VIEW DEBUG_VIEW_UV".
-    std::vector<std::string> defines() const;
+    // The flags' #defines (variant_flags.h's table).
+    std::vector<std::string> defines() const { return flagDefines(*this); }
     // Whether the program reads vertex tangents (attribute 3): normal mapping,
     // parallax, the tangents view; a custom program may.
     bool readsTangents() const {
@@ -86,20 +74,20 @@ struct CustomUniform {
 // Reads `// ui:` annotations from GLSL text: name -> {min, max, defaults, color}.
 std::map<std::string, CustomUniform> parseUniformAnnotations(const std::string& glsl);
 
-// The uniforms every program may use, set by the renderer from the scene.
-bool isRendererUniform(const std::string& name);
-
-// A linked program and the locations of its uniforms, looked up once.
+// A linked program and the locations of its uniforms: the renderer's (render/uniform_table.h) resolved
+// once, when it is made, into an array by UniformId.
 class CachedProgram {
 public:
-    explicit CachedProgram(gl::Program program) : program_(std::move(program)) {}
+    explicit CachedProgram(gl::Program program)
+        : program_(std::move(program)), locations_(resolveUniformLocations(program_.id())) {}
     GLuint id() const { return program_.id(); }
-    GLint location(const std::string& uniform) const;
+    GLint location(UniformId uniform) const { return locations_[size_t(uniform)]; }
+    const UniformLocations& locations() const { return locations_; }
     std::vector<CustomUniform> custom_uniforms;
 
 private:
     gl::Program program_;
-    mutable std::unordered_map<std::string, GLint> locations_;
+    UniformLocations locations_;
 };
 
 class ProgramCache {

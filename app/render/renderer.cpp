@@ -490,55 +490,8 @@ void Renderer::prepareParts(const Scene& scene, size_t i, const std::string& pre
 
 void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const SceneObject& object,
                            const FrameInput& frame, const Surface* surface) const {
-    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
-    const glm::mat4 model = modelMatrix(object.transform);
-    const glm::mat4 view = viewMatrix(scene.camera);
-    const glm::mat4 projection = projectionMatrix(scene.camera, aspect);
-    const glm::mat3 normal_matrix = normalMatrix(model);
-    auto mat4 = [&](const char* n, const glm::mat4& m) { glUniformMatrix4fv(p.location(n), 1, GL_FALSE, glm::value_ptr(m)); };
-    auto vec3 = [&](const char* n, const Vec3& v) { glUniform3fv(p.location(n), 1, v.data()); };
-    auto f1 = [&](const char* n, float v) { glUniform1f(p.location(n), v); };
-    mat4("model", model);
-    mat4("view", view);
-    mat4("projection", projection);
-    glUniformMatrix3fv(p.location("normal_matrix"), 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    vec3("camera_position", scene.camera.position);
-    f1("camera_near", scene.camera.near);
-    f1("camera_far", scene.camera.far);
-    const MaterialSettings& mat = surface ? surface->material : object.material;
-    vec3("material_color", mat.color);
-    f1("material_ambient", mat.ambient);
-    f1("material_diffuse", mat.diffuse);
-    f1("material_specular", mat.specular);
-    f1("material_shininess", mat.shininess);
-    vec3("fog_color", scene.fog.color);
-    f1("fog_distance", scene.fog.distance);
-    f1("time", float(frame.time_seconds));
-    glUniform2f(p.location("resolution"), float(frame.width), float(frame.height));
-    f1("model_handedness", glm::determinant(glm::mat3(model)) < 0.0f ? -1.0f : 1.0f);
-    glUniform3i(p.location("instance_count"), object.instances.count[0], object.instances.count[1],
-                object.instances.count[2]);
-    vec3("instance_spacing", object.instances.spacing);
-
-    // Textures: units as in render/texture_set.h.
-    const TextureSettings& ts = surface ? surface->texture : object.texture;
-    const NormalMapSettings& normal_map = surface ? surface->normal_map : object.normal_map;
-    glUniform2fv(p.location("uv_scale"), 1, ts.uv_scale.data());
-    glUniform2fv(p.location("uv_offset"), 1, ts.uv_offset.data());
-    glUniform1i(p.location("diffuse_map"), kUnitDiffuse);
-    glUniform1i(p.location("normal_map"), kUnitNormal);
-    glUniform1i(p.location("height_map"), kUnitHeight);
-    glUniform1i(p.location("specular_map"), kUnitSpecular);
-    glUniform1i(p.location("environment_map"), kUnitEnvironment);
-    glUniform1i(p.location("mip_level_map"), kUnitMipLevels);
-    f1("normal_strength", normal_map.strength);
-    f1("parallax_height_scale", object.parallax.height_scale);
-    glUniform1i(p.location("parallax_steps"), object.parallax.steps);
-    vec3("environment_color", scene.background.color);
-    vec3("background_color", scene.background.color);
-    f1("environment_reflect", scene.environment.reflect);
-    glUniform2i(p.location("texture_wrap"), int(ts.wrap_s), int(ts.wrap_t));
-    glUniform4fv(p.location("texture_border_color"), 1, ts.border_color.data());
+    // Every uniform of the renderer's table (render/uniform_table.h) that the program uses.
+    setDrawUniforms(p.locations(), uniformInputs(scene, object, frame.width, frame.height, frame.time_seconds, surface));
 
     // A custom program's own uniforms: the scene's [uniforms] value, else the annotation's default.
     for (const CustomUniform& u : p.custom_uniforms) {
@@ -556,21 +509,6 @@ void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const Sce
             case GL_BOOL: glUniform1i(u.location, v[0] != 0.0f ? 1 : 0); break;
             default: break;
         }
-    }
-
-    // Only enabled lights reach the shader; NUM_LIGHTS is their count.
-    std::vector<float> positions, colors, distances;
-    for (const Light& l : scene.lights) {
-        if (!l.enabled) continue;
-        positions.insert(positions.end(), l.position.begin(), l.position.end());
-        colors.insert(colors.end(), l.color.begin(), l.color.end());
-        distances.push_back(l.attenuation_distance);
-    }
-    if (!distances.empty()) {
-        GLsizei n = GLsizei(distances.size());
-        glUniform3fv(p.location("light_position"), n, positions.data());
-        glUniform3fv(p.location("light_color"), n, colors.data());
-        glUniform1fv(p.location("light_attenuation_distance"), n, distances.data());
     }
 }
 
@@ -752,7 +690,7 @@ void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, con
         marker.material.color = light.enabled ? Vec3{light.color[0] / peak, light.color[1] / peak, light.color[2] / peak}
                                               : Vec3{0.25f, 0.25f, 0.25f};
         setUniforms(*unlit, scene, marker, frame);
-        if (id_program) glUniform1ui(unlit->location("pick_id"), GLuint(0x10000 + l + 1));
+        if (id_program) glUniform1ui(unlit->location(UniformId::PickId), GLuint(0x10000 + l + 1));
         marker_mesh_->drawTriangles();
     }
 }
@@ -812,7 +750,7 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
             // A shift of 2 pixels in normalized device coordinates: x' = x + t w in clip space.
             const glm::vec3 t(4.0f * float(dx) / float(frame.width), 4.0f * float(dy) / float(frame.height), 0.0f);
             const glm::mat4 shifted = glm::translate(glm::mat4(1.0f), t) * projection;
-            glUniformMatrix4fv(unlit->location("projection"), 1, GL_FALSE, glm::value_ptr(shifted));
+            glUniformMatrix4fv(unlit->location(UniformId::Projection), 1, GL_FALSE, glm::value_ptr(shifted));
             og.mesh->drawTriangles(copies);
         }
     glDisable(GL_STENCIL_TEST);
@@ -829,7 +767,7 @@ void Renderer::drawNormalLines(const Scene& scene, const FrameInput& frame) {
         if (!p) continue;
         glUseProgram(p->id());
         setUniforms(*p, scene, obj, frame);
-        glUniform1f(p->location("normal_line_length"), scene.debug.normal_lines);
+        glUniform1f(p->location(UniformId::NormalLineLength), scene.debug.normal_lines);
         og.mesh->drawVertices(obj.instances.total());
         ++draw_calls_;
     }
@@ -873,7 +811,7 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
         applyRasterState(shading, effectiveDepth(scene, obj));
         glUseProgram(p->id());
         setUniforms(*p, scene, obj, frame);
-        glUniform1ui(p->location("pick_id"), GLuint(i + 1));
+        glUniform1ui(p->location(UniformId::PickId), GLuint(i + 1));
         og.mesh->drawTriangles(obj.instances.total());
     }
     if (scene.debug.show_lights)
@@ -939,7 +877,7 @@ bool Renderer::animated() {
     for (const ObjectGpu& og : objects_) {
         if (!og.variant) continue;
         const CachedProgram* p = programs_.find(og.program_key);
-        if (p && p->location("time") >= 0) return true;
+        if (p && p->location(UniformId::Time) >= 0) return true;
     }
     return false;
 }

@@ -68,16 +68,8 @@ struct ProbeTarget {
 
 ProbeProgram probeProgramOf(const ProgramVariant& v, ShadingModel model) {
     ProbeProgram p;
+    static_cast<VariantFlags&>(p) = v;
     p.model = model;
-    p.vertex_color = v.vertex_color;
-    p.diffuse_map = v.diffuse_map;
-    p.specular_map = v.specular_map;
-    p.normal_mapping = v.normal_mapping;
-    p.parallax = v.parallax;
-    p.environment = v.environment;
-    p.toon_levels = v.toon_levels;
-    p.toon_diffuse = v.toon_target == ToonTarget::Diffuse;
-    p.fog = v.fog;
     return p;
 }
 
@@ -158,8 +150,8 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
                 return programs_.get(probeVariant(variant, pass));
             };
             hooks.uniforms = [&](const CachedProgram& p, int part) {
-                glUniform1f(p.location("probe_object"), float(object));
-                glUniform1f(p.location("probe_part"), float(part));
+                glUniform1f(p.location(UniformId::ProbeObject), float(object));
+                glUniform1f(p.location(UniformId::ProbePart), float(part));
             };
             hooks.lines_and_points = false;
             for (object = 0; object < scene.objects.size() && object < objects_.size(); ++object) {

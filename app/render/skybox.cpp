@@ -104,8 +104,8 @@ void Skybox::draw(const CachedProgram& program, const glm::mat4& view, const glm
     const glm::mat4 rotation = glm::mat4(glm::mat3(view));
     const glm::mat4 inverse = glm::inverse(projection * rotation);
     glUseProgram(program.id());
-    glUniformMatrix4fv(program.location("inverse_view_projection"), 1, GL_FALSE, glm::value_ptr(inverse));
-    glUniform1i(program.location("environment_map"), kUnitEnvironment);
+    glUniformMatrix4fv(program.location(UniformId::SkyboxInverseViewProjection), 1, GL_FALSE, glm::value_ptr(inverse));
+    glUniform1i(program.location(UniformId::EnvironmentMap), kUnitEnvironment);
     bind();
     glDepthMask(GL_FALSE);
     glDisable(GL_DEPTH_TEST);
