@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/option_suggestion.h"
+#include "cli/run_mode.h"
 #include "cli/version_info.h"
 #include "headless/grader.h"
 #include "headless/headless_runner.h"
@@ -83,18 +84,13 @@ std::string findPreset(const std::string& given, const ResourceDirs& dirs) {
 
 }  // namespace
 
-int runCommandLine(int argc, char** argv) {
-    CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};
-    app.name("shader-playground");
-    app.option_defaults()->always_capture_default();
-    app.footer(kFooter);
-    app.get_formatter()->column_width(34);
-    HeadlessOptions opt;
-    bool headless = false;
-    std::vector<std::string> sets;
-    bool version = false;
-    app.add_flag("--version", version, "print the version (and with --gl-info the OpenGL renderer), and exit");
-    app.add_flag("--headless", headless, "render without a window (EGL, no display needed)");
+namespace {
+
+// The options, one function per group; each fills its part of the CommandLine.
+void addInputOptions(CLI::App& app, CommandLine& cl) {
+    HeadlessOptions& opt = cl.headless;
+    app.add_flag("--version", cl.version, "print the version (and with --gl-info the OpenGL renderer), and exit");
+    app.add_flag("--headless", cl.headless_flag, "render without a window (EGL, no display needed)");
     app.add_option("--preset", opt.presets,
                    "the preset (TOML) to open or render; a shipped one by name (default.toml); headless: "
                    "repeatable, a batch")
@@ -105,18 +101,25 @@ int runCommandLine(int argc, char** argv) {
     app.add_option("--save-preset", opt.save_preset,
                    "headless: write the loaded preset (after --set) to this TOML file; without --out, render nothing")
         ->type_name("FILE.toml");
+}
+
+void addBatchOptions(CLI::App& app, CommandLine& cl) {
+    HeadlessOptions& opt = cl.headless;
     app.add_option("--all", opt.all_dir, "headless: render every *.toml in this folder and its subfolders")
         ->type_name("DIR");
     app.add_option("--list", opt.lists, "headless: render the presets this file lists, one path a line (- for stdin)")
         ->type_name("FILE")->default_str("");
-    std::string shard;
-    app.add_option("--shard", shard,
+    app.add_option("--shard", cl.shard,
                    "headless batch: render slice I of N (I/N, I from 1; 0/N is N/N), entries k of the sorted "
                    "list with k mod N = I - 1")
         ->type_name("I/N");
     app.add_option("--out-dir", opt.out_dir,
                    "where a batch writes its PNGs (the relative path of each preset below --all is kept)")
         ->type_name("DIR");
+}
+
+void addCompareOptions(CLI::App& app, CommandLine& cl) {
+    HeadlessOptions& opt = cl.headless;
     app.add_option("--compare", opt.compare, "headless: compare the render with this reference PNG (exit 3 when it fails)")
         ->type_name("REF.png");
     app.add_option("--compare-dir", opt.compare_dir,
@@ -133,8 +136,7 @@ int runCommandLine(int argc, char** argv) {
                    "the image fails when more than P% of its pixels fail")
         ->check(CLI::Range(0.0, 100.0))
         ->type_name("P");
-    double warn = -1.0;
-    app.add_option("--warn", warn, "a pixel warns when a channel differs by more than T/255 (default: --fail)")
+    app.add_option("--warn", cl.warn, "a pixel warns when a channel differs by more than T/255 (default: --fail)")
         ->check(CLI::Range(0.0, 255.0))
         ->type_name("T")->default_str("the --fail threshold");
     app.add_option("--warn-percent", opt.thresholds.warn_percent,
@@ -143,23 +145,28 @@ int runCommandLine(int argc, char** argv) {
         ->type_name("P");
     app.add_flag("--update-references", opt.update_references,
                  "write each render as its reference (--compare FILE, --compare-dir DIR), atomically");
-    app.add_option("--report", opt.report,
+}
+
+void addReportOptions(CLI::App& app, CommandLine& cl) {
+    app.add_option("--report", cl.headless.report,
                    "write a report of the run: FILE.json, or FILE.xml as JUnit XML (GitLab, Jenkins, GitHub)")
         ->type_name("FILE.json|.xml");
-    std::vector<std::string> merge;
-    app.add_option("--merge-reports", merge,
+    app.add_option("--merge-reports", cl.merge,
                    "merge the JSON reports of several runs (shards) into --report FILE (JSON on stdout without), and exit")
         ->type_name("REPORT.json")->default_str("");
-    std::string grade_dir, grade_reference, gradescope;
-    app.add_option("--grade", grade_dir,
+    app.add_option("--grade", cl.grade_dir,
                    "grade the students' shaders in this folder (one subfolder each) against --reference")
         ->type_name("DIR");
-    app.add_option("--reference", grade_reference,
+    app.add_option("--reference", cl.grade_reference,
                    "with --grade: the reference preset, or a rubric TOML of [[tests]] presets with weights")
         ->type_name("FILE.toml");
-    app.add_option("--gradescope", gradescope,
+    app.add_option("--gradescope", cl.gradescope,
                    "with --grade of one submission: also write its Gradescope results.json here")
         ->type_name("FILE.json");
+}
+
+void addImageOptions(CLI::App& app, CommandLine& cl) {
+    HeadlessOptions& opt = cl.headless;
     app.add_option("--width", opt.width, "image width, overriding output.width")->check(CLI::Range(1, 1 << 20))
         ->type_name("PIXELS")->default_str("");
     app.add_option("--height", opt.height, "image height, overriding output.height")->check(CLI::Range(1, 1 << 20))
@@ -175,8 +182,11 @@ int runCommandLine(int argc, char** argv) {
                    "headless: seconds one preset (or one frame) may take to load, render and write; past it, exit 2")
         ->check(CLI::Range(0.01, 86400.0))
         ->type_name("SECONDS");
-    int frames = 0;
-    app.add_option("--frames", frames,
+}
+
+void addAnimationOptions(CLI::App& app, CommandLine& cl) {
+    HeadlessOptions& opt = cl.headless;
+    app.add_option("--frames", cl.frames,
                    "headless: N frames of the animation (a sequence with an --out pattern, else the last is "
                    "written); window: close after N frames")
         ->check(CLI::Range(1, 100000000))
@@ -186,66 +196,109 @@ int runCommandLine(int argc, char** argv) {
         ->type_name("K")->default_str("none");
     app.add_option("--video", opt.video, "headless: encode the animation's frames to OUT.mp4 (.mkv, .webm, .gif) with ffmpeg")
         ->type_name("OUT.mp4");
-    app.add_option("--set", sets, "override a preset key: --set shading.model=gouraud (repeatable)")
+    app.add_option("--set", cl.sets, "override a preset key: --set shading.model=gouraud (repeatable)")
         ->type_name("KEY=VALUE")->default_str("");
-    std::string shader_dir;
-    app.add_option("--shader-dir", shader_dir, "read shaders from this folder instead of shaders/")
+    app.add_option("--shader-dir", cl.shader_dir, "read shaders from this folder instead of shaders/")
         ->type_name("DIR");
-    bool no_vsync = false, hide_ui = false;
-    std::string screenshot;
-    app.add_flag("--no-vsync", no_vsync, "window: do not wait for vertical sync (for measuring)");
-    app.add_option("--screenshot", screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing")
+}
+
+void addWindowOptions(CLI::App& app, CommandLine& cl) {
+    app.add_flag("--no-vsync", cl.no_vsync, "window: do not wait for vertical sync (for measuring)");
+    app.add_option("--screenshot", cl.screenshot, "window: write the last 3D frame (without the UI) to this PNG on closing")
         ->type_name("FILE.png");
-    app.add_flag("--hide-ui", hide_ui, "window: start with the panels hidden (H shows them)");
-    float ui_scale = 0.0f;
-    app.add_option("--ui-scale", ui_scale,
+    app.add_flag("--hide-ui", cl.hide_ui, "window: start with the panels hidden (H shows them)");
+    app.add_option("--ui-scale", cl.ui_scale,
                    "window: scale the panels and their font (2 for a projector); default: the monitor's content scale")
         ->check(CLI::Range(0.5, 4.0))
         ->type_name("SCALE")->default_str("the monitor's content scale");
-    bool reload_timing = false;
-    app.add_flag("--log-reload-timing", reload_timing,
+    app.add_flag("--log-reload-timing", cl.log_reload_timing,
                  "window: print when each reload was detected, built and first presented (for benchmarks)");
-    bool frame_times = false;
-    app.add_flag("--log-frame-times", frame_times,
+    app.add_flag("--log-frame-times", cl.log_frame_times,
                  "window: on closing, print the median time between frames (from frame 10 on), for benchmarks");
-    std::string model_memory = "2G";
-    app.add_option("--model-memory-limit", model_memory,
+    app.add_option("--model-memory-limit", cl.model_memory,
                    "most memory one model import may take: 512M, 4G, or MiB as a plain number; past it the file is refused")
         ->type_name("SIZE");
-    app.add_option("--model-time-limit", opt.model_limits.seconds,
+    app.add_option("--model-time-limit", cl.headless.model_limits.seconds,
                    "most seconds one model import may take; past it the file is refused")
         ->check(CLI::Range(0.1, 86400.0))
         ->type_name("SECONDS");
-    app.add_option("--mesh-info", opt.mesh_info_source,
+}
+
+void addInspectOptions(CLI::App& app, CommandLine& cl) {
+    app.add_option("--mesh-info", cl.headless.mesh_info_source,
                    "headless: print the mesh inspector's figures (counts, bounds, boundary / non-manifold edges, "
                    "degenerate triangles, duplicated positions, what the file gave, load phases) as JSON on stdout, "
                    "for every object of --preset, or for the model file (or built-in) given here")
         ->expected(0, 1)
         ->type_name("[MODEL]")->default_str("");
-    std::vector<std::string> probes;
-    app.add_option("--probe", probes,
+    app.add_option("--probe", cl.probes,
                    "headless: the pixel inspector at pixel X,Y of the image (origin top-left, as in the PNG): every "
                    "quantity of the fragment there and each formula with its numbers, as a JSON array on stdout, one "
                    "object per probe (repeatable; --out is still written when given; implies --headless)")
         ->type_name("X,Y")->default_str("");
-    std::vector<std::string> splits;
-    app.add_option("--split", splits,
+    app.add_option("--split", cl.splits,
                    "headless: render the left half as the preset and the right half with KEY=VALUE on top (repeatable), "
                    "with a divider and a label on each half naming the difference")
         ->type_name("KEY=VALUE")->default_str("");
-    std::string split_mode = "split";
-    app.add_option("--split-mode", split_mode,
+    app.add_option("--split-mode", cl.split_mode,
                    "with --split: split (one image, two halves) or side-by-side (two whole images, twice the width)")
         ->check(CLI::IsMember({"split", "side-by-side"}))
         ->type_name("MODE");
-    bool reference = false;
-    app.add_flag("--print-preset-reference", reference,
+    app.add_flag("--print-preset-reference", cl.print_reference,
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
-    bool gl_info = false;
-    app.add_flag("--gl-info", gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
+    app.add_flag("--gl-info", cl.gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
     // Internal: a batch restarted after a preset that hung (headless/headless_runner.cpp); not in --help.
-    app.add_option("--resume-state", opt.resume_state)->group("");
-    for (int i = 0; i < argc; ++i) opt.argv.emplace_back(argv[i]);
+    app.add_option("--resume-state", cl.headless.resume_state)->group("");
+}
+
+void addAllOptions(CLI::App& app, CommandLine& cl) {
+    app.name("shader-playground");
+    app.option_defaults()->always_capture_default();
+    app.footer(kFooter);
+    app.get_formatter()->column_width(34);
+    addInputOptions(app, cl);
+    addBatchOptions(app, cl);
+    addCompareOptions(app, cl);
+    addReportOptions(app, cl);
+    addImageOptions(app, cl);
+    addAnimationOptions(app, cl);
+    addWindowOptions(app, cl);
+    addInspectOptions(app, cl);
+}
+
+// Shipped presets by name, once the resource folders are known.
+void findPresets(RunMode& mode, const ResourceDirs& dirs) {
+    HeadlessOptions& opt = mode.headless;
+    for (std::string& p : opt.presets) p = findPreset(p, dirs);
+    if (!opt.presets.empty()) opt.preset = opt.presets.front();
+    mode.window.preset = opt.preset;
+    if (!mode.grade.reference.empty()) mode.grade.reference = findPreset(mode.grade.reference, dirs);
+}
+
+// The runs that need the resource folders.
+int runWithResources(RunMode& mode) {
+    ResourceDirs dirs;
+    try {
+        dirs = findResourceDirs(mode.shader_dir);
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitEnvironment;
+    }
+    findPresets(mode, dirs);
+    switch (mode.kind) {
+        case RunKind::Grade: return runGrader(mode.grade, dirs);
+        case RunKind::Window: return runWindow(mode.window, dirs);
+        default: return runHeadless(mode.headless, dirs);
+    }
+}
+
+}  // namespace
+
+std::variant<CommandLine, int> parseCommandLine(int argc, char** argv) {
+    CLI::App app{"Shader Playground: a real-time rendering playground for learning the classic pipeline"};
+    CommandLine cl;
+    addAllOptions(app, cl);
+    for (int i = 0; i < argc; ++i) cl.headless.argv.emplace_back(argv[i]);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -254,169 +307,41 @@ int runCommandLine(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ExtrasError& e) {
         if (!suggestOptions(app, argc, argv)) std::cerr << "playground: " << e.what() << "\n";
-        return kExitBadInput;
+        return int(kExitBadInput);
     } catch (const CLI::ParseError& e) {
         std::cerr << "playground: " << e.what() << "\n";
-        return kExitBadInput;
+        return int(kExitBadInput);
     }
-    if (version) {
-        std::cout << "shader-playground " << versionString() << "\n";
-        if (gl_info) {
-            const std::string gl = glRendererName();
-            std::cout << "OpenGL: " << (gl.empty() ? "no headless context (EGL) on this machine" : gl) << "\n";
-        }
-        return std::cout.good() ? kExitOk : kExitEnvironment;
-    }
-    if (warn >= 0.0) opt.thresholds.warn = warn;
-    if (!merge.empty()) return mergeReports(merge, opt.report);
-    try {
-        for (const auto& s : sets) opt.overrides.push_back(parseOverride(s));
-    } catch (const PresetError& e) {
-        std::cerr << e.what() << "\n";
-        return kExitBadInput;
-    }
-    if (!shard.empty()) {
-        opt.shard = parseShard(shard);
-        if (!opt.shard) {
-            std::cerr << "playground: --shard " << shard << ": expected I/N with 0 <= I <= N, such as --shard 2/8\n";
-            return kExitBadInput;
-        }
-    }
-    if (frames > 0) opt.frames = frames;
-    for (const auto& p : probes) {
-        std::optional<std::pair<int, int>> xy = parsePixel(p);
-        if (!xy) {
-            std::cerr << "playground: --probe " << p << ": expected X,Y in pixels, such as --probe 320,240\n";
-            return kExitBadInput;
-        }
-        opt.probes.push_back(*xy);
-    }
-    try {
-        for (const auto& s : splits) opt.split.push_back(parseOverride(s));
-    } catch (const PresetError& e) {
-        std::cerr << e.what() << "\n";
-        return kExitBadInput;
-    }
-    opt.side_by_side = split_mode == "side-by-side";
-    try {
-        opt.model_limits.memory_bytes = parseByteSize(model_memory);
-        if (opt.model_limits.memory_bytes < (size_t(16) << 20)) throw std::invalid_argument("at least 16M");
-    } catch (const std::exception& e) {
-        std::cerr << "playground: --model-memory-limit " << model_memory << ": " << e.what() << "\n";
-        return kExitBadInput;
-    }
-    if (reference) {
-        std::cout << schema::presetReferenceMarkdown();
-        return std::cout.good() ? kExitOk : kExitEnvironment;
-    }
-    if (gl_info) return printGlInfo();
-    ResourceDirs dirs;
-    try {
-        dirs = findResourceDirs(shader_dir);
-    } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
-        return kExitEnvironment;
-    }
-    for (std::string& p : opt.presets) p = findPreset(p, dirs);
-    if (!opt.presets.empty()) opt.preset = opt.presets.front();
+    cl.mesh_info_given = app.count("--mesh-info") > 0;
+    cl.timeout_given = app.count("--timeout") > 0;
+    return cl;
+}
 
-    if (!grade_dir.empty() || !grade_reference.empty()) {
-        if (grade_dir.empty() || grade_reference.empty()) {
-            std::cerr << "playground: --grade STUDENTS_DIR needs --reference PRESET.toml (or a rubric), and the other way round\n";
-            return kExitBadInput;
-        }
-        GradeOptions g;
-        g.students = grade_dir;
-        g.reference = findPreset(grade_reference, dirs);
-        g.out_dir = opt.out_dir.empty() ? "grades" : opt.out_dir;
-        g.report = opt.report;
-        g.gradescope = gradescope;
-        g.thresholds = opt.thresholds;
-        g.timeout_seconds = app.count("--timeout") ? opt.timeout_seconds : 20.0;
-        g.overrides = sets;
-        g.width = opt.width;
-        g.height = opt.height;
-        return runGrader(g, dirs);
-    }
-
-    if (!opt.probes.empty()) {
-        headless = true;
-        if (opt.preset.empty() || !opt.all_dir.empty() || opt.presets.size() > 1) {
-            std::cerr << "playground: --probe needs --preset FILE (one preset, not --all)\n";
-            return kExitBadInput;
-        }
-    }
-    if (!opt.split.empty() && (!headless || opt.preset.empty() || !opt.all_dir.empty() || !opt.probes.empty())) {
-        std::cerr << "playground: --split needs --headless and one --preset FILE (not --all, not --probe)\n";
+int runCommandLine(int argc, char** argv) {
+    std::variant<CommandLine, int> parsed = parseCommandLine(argc, argv);
+    if (const int* code = std::get_if<int>(&parsed)) return *code;
+    std::variant<RunMode, UsageError> resolved = resolve(std::get<CommandLine>(parsed));
+    if (const UsageError* e = std::get_if<UsageError>(&resolved)) {
+        std::cerr << e->message << "\n";
         return kExitBadInput;
     }
-    opt.mesh_info = app.count("--mesh-info") > 0;
-    if (opt.mesh_info) headless = true;  // a headless report, whichever front end was asked for
-    if (opt.mesh_info && opt.preset.empty() && opt.mesh_info_source.empty()) {
-        std::cerr << "playground: --mesh-info needs --preset FILE or a model file: --mesh-info model.obj\n";
-        return kExitBadInput;
-    }
-    opt.mesh_info_with_image = !opt.out.empty();
-    // A batch: --all, --list, several --preset, or one preset with a batch's options (a batch of one).
-    const bool batch_only = !opt.out_dir.empty() || !opt.compare_dir.empty() || opt.shard;
-    const bool batch = !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty() || batch_only;
-    const bool headless_only = !opt.out.empty() || batch || batch_only || !opt.save_preset.empty() ||
-                               !opt.compare.empty() || !opt.report.empty() || !opt.video.empty() || opt.frame >= 0;
-    if (!headless) {
-        if (headless_only) {
-            std::cerr << "playground: --out, --save-preset, --all, --list, --out-dir, --compare, --report, --video "
-                         "and --frame need --headless\n";
-            return kExitBadInput;
+    RunMode& mode = std::get<RunMode>(resolved);
+    switch (mode.kind) {
+        case RunKind::Version: {
+            std::cout << "shader-playground " << versionString() << "\n";
+            if (std::get<CommandLine>(parsed).gl_info) {
+                const std::string gl = glRendererName();
+                std::cout << "OpenGL: " << (gl.empty() ? "no headless context (EGL) on this machine" : gl) << "\n";
+            }
+            return std::cout.good() ? kExitOk : kExitEnvironment;
         }
-        WindowAppOptions w;
-        w.preset = opt.preset;
-        w.overrides = opt.overrides;
-        w.vsync = !no_vsync;
-        w.frames = frames;
-        w.screenshot = screenshot;
-        w.hide_ui = hide_ui;
-        w.log_reload_timing = reload_timing;
-        w.log_frame_times = frame_times;
-        w.model_limits = opt.model_limits;
-        w.ui_scale = ui_scale;
-        return runWindow(w, dirs);
+        case RunKind::MergeReports: return mergeReports(mode.merge, mode.headless.report);
+        case RunKind::PresetReference:
+            std::cout << schema::presetReferenceMarkdown();
+            return std::cout.good() ? kExitOk : kExitEnvironment;
+        case RunKind::GlInfo: return printGlInfo();
+        default: return runWithResources(mode);
     }
-    if ((opt.mesh_info || !opt.probes.empty()) && !batch && !batch_only && opt.save_preset.empty())
-        return runHeadless(opt, dirs);
-    const char* usage =
-        "playground: --headless needs either --preset FILE with --out IMAGE.png (or --compare REF.png, --video "
-        "OUT.mp4, --save-preset FILE.toml), or a batch: --all DIR, --list FILE or several --preset, with --out-dir "
-        "DIR, --compare-dir DIR or --report FILE\n";
-    if (!opt.diff.empty() && opt.compare.empty() && opt.compare_dir.empty()) {
-        std::cerr << "playground: --diff needs --compare REF.png (or --compare-dir DIR): it shows what differs from the reference\n";
-        return kExitBadInput;
-    }
-    if (opt.update_references && opt.compare.empty() && opt.compare_dir.empty()) {
-        std::cerr << "playground: --update-references needs --compare REF.png or --compare-dir DIR: where the references go\n";
-        return kExitBadInput;
-    }
-    if (batch) {
-        if (!opt.out.empty()) {
-            std::cerr << "playground: --out names one image; a batch writes into --out-dir DIR\n";
-            return kExitBadInput;
-        }
-        if (!opt.save_preset.empty() || !opt.compare.empty() || !opt.video.empty()) {
-            std::cerr << "playground: --save-preset, --compare and --video take one --preset, not a batch "
-                         "(a batch compares with --compare-dir)\n";
-            return kExitBadInput;
-        }
-        if (opt.out_dir.empty() && opt.compare_dir.empty() && opt.report.empty()) {
-            std::cerr << usage;
-            return kExitBadInput;
-        }
-    } else {
-        if (opt.preset.empty() ||
-            (opt.out.empty() && opt.save_preset.empty() && opt.compare.empty() && opt.video.empty())) {
-            std::cerr << usage;
-            return kExitBadInput;
-        }
-    }
-    return runHeadless(opt, dirs);
 }
 
 }  // namespace sp

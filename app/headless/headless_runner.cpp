@@ -280,13 +280,16 @@ FrameRange frameRange(const HeadlessOptions& opt, bool sequence) {
 
 }  // namespace
 
+bool isBatch(const HeadlessOptions& opt) {
+    return !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty() || !opt.out_dir.empty() ||
+           !opt.compare_dir.empty() || opt.shard.has_value();
+}
+
 int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     if (!opt.save_preset.empty()) {
         if (int code = savePresetOnly(opt); code != kExitOk || (opt.out.empty() && opt.compare.empty())) return code;
     }
-    // As the command line decides it (cli/command_line.cpp): one preset with --out-dir is a batch of one.
-    const bool batch = !opt.all_dir.empty() || opt.presets.size() > 1 || !opt.lists.empty() || !opt.out_dir.empty() ||
-                       !opt.compare_dir.empty() || opt.shard.has_value();
+    const bool batch = isBatch(opt);
     const bool sequence = !batch && (isFramePattern(opt.out) || !opt.video.empty());
     std::vector<Job> jobs;
     try {

@@ -66,6 +66,11 @@ struct HeadlessOptions {
     bool side_by_side = false;
 };
 
+// Whether the options make a batch: --all, --list, several --preset, or one preset with a batch's
+// options (--out-dir, --compare-dir, --shard: a batch of one). The one place that decides it, for the
+// command line's rules (cli/run_mode.cpp) and for the run.
+bool isBatch(const HeadlessOptions& opt);
+
 // "X,Y" as two non-negative pixel coordinates; nullopt when it is not that.
 std::optional<std::pair<int, int>> parsePixel(const std::string& text);
 
