@@ -237,6 +237,11 @@ TEST(Objects, MeshNormalsFollowTheCourseFormula) {
 // so the writer keeps the form), renders the same pixels as the preset itself.
 TEST(Objects, EveryShippedPresetRendersTheSameAsOneObjectUnderObjects) {
     const std::string dir = scratchDir("objects_form");
+    // The rewritten presets go to the test's own folder, never beside the shipped ones (where a test
+    // listing presets/ at the same time would find them); the one folder presets name relative to
+    // themselves, custom/, is linked in so that their paths resolve the same.
+    std::error_code ec;
+    fs::create_directory_symlink(fs::path(SP_SOURCE_DIR) / "presets" / "custom", fs::path(dir) / "custom", ec);
     int n = 0;
     for (const auto& entry : fs::directory_iterator(fs::path(SP_SOURCE_DIR) / "presets")) {
         if (entry.path().extension() != ".toml") continue;
@@ -244,8 +249,7 @@ TEST(Objects, EveryShippedPresetRendersTheSameAsOneObjectUnderObjects) {
         Scene s = loadPresetFile(entry.path().string());
         if (!savesAsTopLevelObject(s)) continue;  // already written with [[objects]]
         s.objects[0].name = "the_object";
-        // Beside the original: relative asset and shader paths resolve the same.
-        const std::string as_objects = (entry.path().parent_path() / ("." + entry.path().stem().string() + ".objects-test.toml")).string();
+        const std::string as_objects = dir + "/" + entry.path().stem().string() + ".objects-test.toml";
         savePresetFile(s, as_objects);
         ASSERT_NE(readText(as_objects).find("[[objects]]"), std::string::npos);
         const std::string a = dir + "/" + entry.path().stem().string() + ".png", b = dir + "/" + entry.path().stem().string() + ".objects.png";

@@ -20,7 +20,9 @@ TEST(Presets, EveryShippedPresetRenders) {
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
     int count = 0;
     for (auto& e : fs::directory_iterator(sourceDir() + "/presets")) {
-        if (e.path().extension() != ".toml") continue;
+        // Hidden files are other tests' temporaries (objects_test.cpp copies a preset beside the shipped
+        // ones while it runs): they may appear after the batch listed the folder.
+        if (e.path().extension() != ".toml" || e.path().filename().string()[0] == '.') continue;
         ++count;
         SCOPED_TRACE(e.path().string());
         Image img = loadPng(out + "/" + e.path().stem().string() + ".png");
