@@ -11,46 +11,53 @@ void label(GLenum kind, GLuint id, std::string_view name) {
 
 namespace {
 // glGen* gives a name; it only becomes an object once bound, and only an
-// object can be labelled. So: generate, bind, unbind, label.
+// object can be labelled. So: generate, bind, label, and bind again what the
+// caller had bound (`binding` names it), so that making an object changes no state.
 template <typename H, typename Gen, typename Bind>
-H make(Gen gen, Bind bind, GLenum kind, std::string_view name) {
+H make(Gen gen, Bind bind, GLenum binding, GLenum kind, std::string_view name) {
+    GLint previous = 0;
+    glGetIntegerv(binding, &previous);
     GLuint id = 0;
     gen(&id);
     bind(id);
-    bind(0);
     label(kind, id, name);
+    bind(GLuint(previous));
     return H(id);
 }
 }  // namespace
 
 Buffer makeBuffer(std::string_view name) {
-    return make<Buffer>([](GLuint* id) { glGenBuffers(1, id); },
-                        [](GLuint id) { glBindBuffer(GL_ARRAY_BUFFER, id); }, GL_BUFFER, name);
+    return make<Buffer>([](GLuint* id) { glGenBuffers(1, id); }, [](GLuint id) { glBindBuffer(GL_ARRAY_BUFFER, id); },
+                        GL_ARRAY_BUFFER_BINDING, GL_BUFFER, name);
 }
 
 VertexArray makeVertexArray(std::string_view name) {
-    return make<VertexArray>([](GLuint* id) { glGenVertexArrays(1, id); },
-                             [](GLuint id) { glBindVertexArray(id); }, GL_VERTEX_ARRAY, name);
+    return make<VertexArray>([](GLuint* id) { glGenVertexArrays(1, id); }, [](GLuint id) { glBindVertexArray(id); },
+                             GL_VERTEX_ARRAY_BINDING, GL_VERTEX_ARRAY, name);
 }
 
 Framebuffer makeFramebuffer(std::string_view name) {
+    // The draw binding alone: the read binding is not touched.
     return make<Framebuffer>([](GLuint* id) { glGenFramebuffers(1, id); },
-                             [](GLuint id) { glBindFramebuffer(GL_FRAMEBUFFER, id); }, GL_FRAMEBUFFER, name);
+                             [](GLuint id) { glBindFramebuffer(GL_DRAW_FRAMEBUFFER, id); }, GL_DRAW_FRAMEBUFFER_BINDING,
+                             GL_FRAMEBUFFER, name);
 }
 
 Renderbuffer makeRenderbuffer(std::string_view name) {
     return make<Renderbuffer>([](GLuint* id) { glGenRenderbuffers(1, id); },
-                              [](GLuint id) { glBindRenderbuffer(GL_RENDERBUFFER, id); }, GL_RENDERBUFFER, name);
+                              [](GLuint id) { glBindRenderbuffer(GL_RENDERBUFFER, id); }, GL_RENDERBUFFER_BINDING,
+                              GL_RENDERBUFFER, name);
 }
 
 Texture makeTexture2D(std::string_view name) {
-    return make<Texture>([](GLuint* id) { glGenTextures(1, id); },
-                         [](GLuint id) { glBindTexture(GL_TEXTURE_2D, id); }, GL_TEXTURE, name);
+    return make<Texture>([](GLuint* id) { glGenTextures(1, id); }, [](GLuint id) { glBindTexture(GL_TEXTURE_2D, id); },
+                         GL_TEXTURE_BINDING_2D, GL_TEXTURE, name);
 }
 
 Texture makeTextureCube(std::string_view name) {
     return make<Texture>([](GLuint* id) { glGenTextures(1, id); },
-                         [](GLuint id) { glBindTexture(GL_TEXTURE_CUBE_MAP, id); }, GL_TEXTURE, name);
+                         [](GLuint id) { glBindTexture(GL_TEXTURE_CUBE_MAP, id); }, GL_TEXTURE_BINDING_CUBE_MAP, GL_TEXTURE,
+                         name);
 }
 
 Sampler makeSampler(std::string_view name) {

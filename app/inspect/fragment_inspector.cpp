@@ -160,16 +160,11 @@ VertexTrace traceVertex(const MatrixChain& m, const glm::vec3& local, const glm:
     return v;
 }
 
-Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_width, int frame_height) {
-    Inspection r;
-    r.x = s.x;
-    r.y = frame_height - 1 - s.y;
-    r.framebuffer = s.framebuffer;
-    r.debug_view = toString(scene.debug.view);
-    r.probe_255 = to255(s.probe_color);
-    if (s.exact)
-        r.notes.push_back("probed again with the frame's own viewport: the fast probe's fragment differed from the frame's "
-                          "(a depth tie such as z-fighting, decided by the last bits of the vertices' positions)");
+namespace {
+
+// A pixel that is not a surface's fragment: the observer inset, a light marker or the background.
+// False when the probe hit an object.
+bool inspectNotAnObject(const Scene& scene, const ProbeSample& s, Inspection& r) {
     if (s.hit == ProbeSample::Hit::Observer) {
         r.hit = "observer";
         r.evaluated = false;
@@ -177,7 +172,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
                           "second camera, not a fragment of this view");
         if (s.framebuffer) r.final_color = glm::vec3((*s.framebuffer)[0], (*s.framebuffer)[1], (*s.framebuffer)[2]) / 255.0f;
         r.final_255 = to255(r.final_color);
-        return r;
+        return true;
     }
     if (s.hit == ProbeSample::Hit::LightMarker) {
         r.hit = "light_marker";
@@ -192,7 +187,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
             r.evaluated = true;
         }
         r.final_255 = to255(r.final_color);
-        return r;
+        return true;
     }
     if (s.hit == ProbeSample::Hit::Background || s.object < 0 || size_t(s.object) >= scene.objects.size()) {
         r.hit = "background";
@@ -203,50 +198,39 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
             r.final_color = s.probe_color;
         }
         r.final_255 = to255(r.final_color);
-        return r;
+        return true;
     }
+    return false;
+}
 
-    const SceneObject& obj = scene.objects[size_t(s.object)];
-    const ProbeProgram& prog = s.program;
-    const MaterialSettings& m = s.surface.material;
-    r.hit = "object";
-    r.object = s.object;
-    r.object_label = objectLabel(obj, size_t(s.object));
-    r.material = s.part_material;
-    r.triangle = s.triangle;
-    r.instance = s.instance;
-    r.indices = s.indices;
-    r.shading_model = toString(prog.model);
-    r.p = s.p;
-    r.n_interp = s.n_interp;
-    r.n = s.n;
-    r.uv_in = s.uv_in;
-    r.uv = s.uv;
-    r.texel = s.texel;
-    r.specular_scale = s.specular_scale;
-    r.frag_z = s.frag_z;
-    r.mip = mipOf(s);
+// The triangle the fragment came from, in world space, as mesh.vert moves its vertices.
+struct WorldTriangle {
+    std::array<glm::vec3, 3> p, n;
+    glm::vec3 eye{0.0f};
+};
 
-    const glm::vec3 eye = toGlm(scene.camera.position);
-    r.u_v = f::unitToEye(s.p, eye);
-    // The triangle in world space: the vertices as mesh.vert moves them.
+// mesh.vert: the triangle through Model (with the instance's offset), the barycentric coordinates,
+// the transformation chain with each vertex traced through it, and the depth of the fragment.
+WorldTriangle inspectVertexStage(const Scene& scene, const SceneObject& obj, const ProbeSample& s, int frame_width,
+                                 int frame_height, Inspection& r) {
+    WorldTriangle t;
+    t.eye = toGlm(scene.camera.position);
+    r.u_v = f::unitToEye(s.p, t.eye);
     const glm::mat4 model = modelMatrix(obj.transform);
     const glm::mat3 normal_matrix = normalMatrix(model);
     const glm::vec3 offset = obj.instances.total() > 1
                                  ? f::instanceOffset(s.instance, obj.instances.count, toGlm(obj.instances.spacing))
                                  : glm::vec3(0.0f);
-    std::array<glm::vec3, 3> pw, nw;
     for (int k = 0; k < 3; ++k) {
-        pw[size_t(k)] = glm::vec3(model * glm::vec4(s.vertices[size_t(k)].position, 1.0f)) + offset;
-        nw[size_t(k)] = glm::normalize(normal_matrix * s.vertices[size_t(k)].normal);
+        t.p[size_t(k)] = glm::vec3(model * glm::vec4(s.vertices[size_t(k)].position, 1.0f)) + offset;
+        t.n[size_t(k)] = glm::normalize(normal_matrix * s.vertices[size_t(k)].normal);
     }
-    r.barycentric = f::barycentric(s.p, pw);
+    r.barycentric = f::barycentric(s.p, t.p);
     r.matrices = matrixChain(scene, size_t(s.object), frame_width, frame_height);
     for (int k = 0; k < 3; ++k) {
         r.trace[size_t(k)] = traceVertex(r.matrices, s.vertices[size_t(k)].position, offset, frame_width, frame_height);
         r.trace[size_t(k)].index = s.indices[size_t(k)];
     }
-
     // Depth: z_eye, z_ndc = z_clip / w_clip, d = (z_ndc + 1) / 2.
     const float aspect = float(frame_width) / float(std::max(frame_height, 1));
     const glm::vec4 eye_p = viewMatrix(scene.camera) * glm::vec4(s.p, 1.0f);
@@ -255,13 +239,100 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     r.z_ndc = clip.z / clip.w;
     r.depth = f::depthBufferValue(r.z_ndc);
     r.depth_bits = f::depthBufferBits(r.depth);
+    return t;
+}
 
-    const DebugView view = scene.debug.view;
-    const int only_light = debugViewLight(view);
-    const glm::vec3 b = r.barycentric;
+void copyGeometry(const PointTerms& t, LightInspection& li) {
+    li.u_l = t.u_l;
+    li.u_r = t.u_r;
+    li.distance = t.distance;
+    li.attenuation = t.attenuation;
+    li.c_l = t.c_l;
+    li.n_dot_l = t.n_dot_l;
+    li.r_dot_v = t.r_dot_v;
+}
+
+// gouraud.vert: one light's terms lit at each vertex with its own normal and colour, then interpolated.
+void inspectGouraudLight(const Light& light, const ProbeSample& s, const WorldTriangle& t, const glm::vec3& b, int cel,
+                         LightInspection& li) {
+    const ProbeProgram& prog = s.program;
+    const MaterialSettings& m = s.surface.material;
+    const glm::vec3 eye = t.eye;
+    const auto& pw = t.p;
+    const auto& nw = t.n;
+    // Lit at each vertex with its own normal and colour, then interpolated: T = alpha T0 + beta T1 + gamma T2.
+    std::array<PointTerms, 3> at;
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec3 c_o = prog.vertex_color ? s.vertices[size_t(k)].color : toGlm(m.color);
+        at[size_t(k)] = lightAt(light, pw[size_t(k)], nw[size_t(k)], eye, m, m.specular, c_o, cel);
+    }
+    const PointTerms here = lightAt(light, s.p, s.n, eye, m, m.specular, toGlm(m.color), cel);
+    copyGeometry(here, li);
+    auto mix3 = [&](glm::vec3 PointTerms::*term) {
+        return b.x * (at[0].*term) + b.y * (at[1].*term) + b.z * (at[2].*term);
+    };
+    auto describe = [&](const char* what, glm::vec3 PointTerms::*term, const glm::vec3& factor,
+                        const char* factor_name, const glm::vec3& v) {
+        return std::string(what) + " at the vertices " + formatVector(at[0].*term) + ", " +
+               formatVector(at[1].*term) + ", " + formatVector(at[2].*term) + "; interpolated with " +
+               formatVector(b) + ", times " + factor_name + " " + formatVector(factor) + " = " +
+               formatVector(v);
+    };
+    const glm::vec3 scale(s.specular_scale);
+    li.ambient.value = s.texel * mix3(&PointTerms::ambient);
+    li.diffuse.value = s.texel * mix3(&PointTerms::diffuse);
+    li.specular.value = scale * mix3(&PointTerms::specular);
+    li.ambient.formula = describe("alpha_a C_l C_o", &PointTerms::ambient, s.texel, "the texel", li.ambient.value);
+    li.diffuse.formula =
+        describe("alpha_d (n_k . u_l)+ C_l C_o", &PointTerms::diffuse, s.texel, "the texel", li.diffuse.value);
+    li.specular.formula = describe("alpha_s (u_r . u_v)+^s C_l", &PointTerms::specular, scale,
+                                   "the specular map", li.specular.value);
+}
+
+// phong.frag, flat.frag: one light's terms at the fragment; flat once for the face, at its centroid with
+// its geometric normal.
+void inspectFragmentLight(const Light& light, const ProbeSample& s, const WorldTriangle& t, int cel, LightInspection& li) {
+    const ProbeProgram& prog = s.program;
+    const MaterialSettings& m = s.surface.material;
+    const auto& pw = t.p;
+    const auto& nw = t.n;
+    // Phong at the fragment; flat once for the face, at its centroid with its geometric normal.
+    glm::vec3 p = s.p, n = s.n, c_o = s.texel * s.base;
+    float alpha_s = m.specular * s.specular_scale;
+    if (prog.model == ShadingModel::Flat) {
+        p = (pw[0] + pw[1] + pw[2]) / 3.0f;
+        n = f::faceNormal(pw, nw);
+        c_o = prog.vertex_color ? (s.vertices[0].color + s.vertices[1].color + s.vertices[2].color) / 3.0f
+                                : toGlm(m.color);
+        alpha_s = m.specular;
+    }
+    const PointTerms terms = lightAt(light, p, n, t.eye, m, alpha_s, c_o, cel);
+    copyGeometry(terms, li);
+    li.ambient.value = terms.ambient;
+    li.diffuse.value = terms.diffuse;
+    li.specular.value = terms.specular;
+    li.ambient.formula = ambientFormula(m.ambient, terms.c_l, c_o, terms.ambient);
+    li.diffuse.formula = diffuseFormula(m.diffuse, terms.n_dot_l, terms.c_l, c_o, terms.diffuse, cel);
+    li.specular.formula = specularFormula(alpha_s, terms.r_dot_v, m.shininess, terms.c_l, terms.specular);
+    if (prog.model == ShadingModel::Flat) {
+        // The face's lighting, then this fragment's texel and specular map (flat.frag).
+        li.ambient.value *= s.texel;
+        li.diffuse.value *= s.texel;
+        li.specular.value *= s.specular_scale;
+        li.ambient.formula += ", times the texel " + formatVector(s.texel) + " = " + formatVector(li.ambient.value);
+        li.diffuse.formula += ", times the texel " + formatVector(s.texel) + " = " + formatVector(li.diffuse.value);
+        if (prog.specular_map)
+            li.specular.formula += ", times the specular map " + formatNumber(s.specular_scale) + " = " +
+                                   formatVector(li.specular.value);
+    }
+}
+
+// lighting.glsl's sum over the lights, each light's terms as they enter this fragment's colour.
+void inspectLights(const Scene& scene, const ProbeSample& s, const WorldTriangle& t, Inspection& r) {
+    const ProbeProgram& prog = s.program;
+    const int only_light = debugViewLight(scene.debug.view);
     // toon_target = diffuse: the bands are in the diffuse factor (the term views show them too).
     const int cel = (prog.toon_target == ToonTarget::Diffuse) ? prog.toon_levels : 0;
-    // The lights' terms as they enter this fragment's colour.
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         LightInspection li;
@@ -270,82 +341,20 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
         if (!light.enabled || (only_light >= 0 && only_light != int(i))) {
             li.enabled = false;
             if (light.enabled) li.ambient.formula = "not in the light_" + std::to_string(only_light) + " view";
-            r.lights.push_back(li);
-            continue;
-        }
-        if (prog.model == ShadingModel::Gouraud) {
-            // Lit at each vertex with its own normal and colour, then interpolated: T = alpha T0 + beta T1 + gamma T2.
-            std::array<PointTerms, 3> at;
-            for (int k = 0; k < 3; ++k) {
-                const glm::vec3 c_o = prog.vertex_color ? s.vertices[size_t(k)].color : toGlm(m.color);
-                at[size_t(k)] = lightAt(light, pw[size_t(k)], nw[size_t(k)], eye, m, m.specular, c_o, cel);
-            }
-            const PointTerms here = lightAt(light, s.p, s.n, eye, m, m.specular, toGlm(m.color), cel);
-            li.u_l = here.u_l;
-            li.u_r = here.u_r;
-            li.distance = here.distance;
-            li.attenuation = here.attenuation;
-            li.c_l = here.c_l;
-            li.n_dot_l = here.n_dot_l;
-            li.r_dot_v = here.r_dot_v;
-            auto mix3 = [&](glm::vec3 PointTerms::*term) {
-                return b.x * (at[0].*term) + b.y * (at[1].*term) + b.z * (at[2].*term);
-            };
-            auto describe = [&](const char* what, glm::vec3 PointTerms::*term, const glm::vec3& factor,
-                                const char* factor_name, const glm::vec3& v) {
-                return std::string(what) + " at the vertices " + formatVector(at[0].*term) + ", " +
-                       formatVector(at[1].*term) + ", " + formatVector(at[2].*term) + "; interpolated with " +
-                       formatVector(b) + ", times " + factor_name + " " + formatVector(factor) + " = " +
-                       formatVector(v);
-            };
-            const glm::vec3 scale(s.specular_scale);
-            li.ambient.value = s.texel * mix3(&PointTerms::ambient);
-            li.diffuse.value = s.texel * mix3(&PointTerms::diffuse);
-            li.specular.value = scale * mix3(&PointTerms::specular);
-            li.ambient.formula = describe("alpha_a C_l C_o", &PointTerms::ambient, s.texel, "the texel", li.ambient.value);
-            li.diffuse.formula =
-                describe("alpha_d (n_k . u_l)+ C_l C_o", &PointTerms::diffuse, s.texel, "the texel", li.diffuse.value);
-            li.specular.formula = describe("alpha_s (u_r . u_v)+^s C_l", &PointTerms::specular, scale,
-                                           "the specular map", li.specular.value);
+        } else if (prog.model == ShadingModel::Gouraud) {
+            inspectGouraudLight(light, s, t, r.barycentric, cel, li);
         } else {
-            // Phong at the fragment; flat once for the face, at its centroid with its geometric normal.
-            glm::vec3 p = s.p, n = s.n, c_o = s.texel * s.base;
-            float alpha_s = m.specular * s.specular_scale;
-            if (prog.model == ShadingModel::Flat) {
-                p = (pw[0] + pw[1] + pw[2]) / 3.0f;
-                n = f::faceNormal(pw, nw);
-                c_o = prog.vertex_color ? (s.vertices[0].color + s.vertices[1].color + s.vertices[2].color) / 3.0f
-                                        : toGlm(m.color);
-                alpha_s = m.specular;
-            }
-            const PointTerms t = lightAt(light, p, n, eye, m, alpha_s, c_o, cel);
-            li.u_l = t.u_l;
-            li.u_r = t.u_r;
-            li.distance = t.distance;
-            li.attenuation = t.attenuation;
-            li.c_l = t.c_l;
-            li.n_dot_l = t.n_dot_l;
-            li.r_dot_v = t.r_dot_v;
-            li.ambient.value = t.ambient;
-            li.diffuse.value = t.diffuse;
-            li.specular.value = t.specular;
-            li.ambient.formula = ambientFormula(m.ambient, t.c_l, c_o, t.ambient);
-            li.diffuse.formula = diffuseFormula(m.diffuse, t.n_dot_l, t.c_l, c_o, t.diffuse, cel);
-            li.specular.formula = specularFormula(alpha_s, t.r_dot_v, m.shininess, t.c_l, t.specular);
-            if (prog.model == ShadingModel::Flat) {
-                // The face's lighting, then this fragment's texel and specular map (flat.frag).
-                li.ambient.value *= s.texel;
-                li.diffuse.value *= s.texel;
-                li.specular.value *= s.specular_scale;
-                li.ambient.formula += ", times the texel " + formatVector(s.texel) + " = " + formatVector(li.ambient.value);
-                li.diffuse.formula += ", times the texel " + formatVector(s.texel) + " = " + formatVector(li.diffuse.value);
-                if (prog.specular_map)
-                    li.specular.formula += ", times the specular map " + formatNumber(s.specular_scale) + " = " +
-                                           formatVector(li.specular.value);
-            }
+            inspectFragmentLight(light, s, t, cel, li);
         }
         r.lights.push_back(li);
     }
+}
+
+// Where the shading model evaluates the terms, and C_o there.
+void inspectShadingModel(const ProbeSample& s, Inspection& r) {
+    const ProbeProgram& prog = s.program;
+    const MaterialSettings& m = s.surface.material;
+    const glm::vec3 b = r.barycentric;
     switch (prog.model) {
         case ShadingModel::Gouraud:
             r.evaluated_at = "vertices";
@@ -367,7 +376,10 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
             r.c_o = s.texel * s.base;
             break;
     }
+}
 
+// The terms summed over the lights: C = ambient + diffuse + specular.
+glm::vec3 sumTerms(Inspection& r) {
     glm::vec3 a(0.0f), d(0.0f), sp(0.0f);
     for (const LightInspection& li : r.lights) {
         if (!li.enabled) continue;
@@ -381,53 +393,52 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     const glm::vec3 lit = a + d + sp;
     r.lit = {lit, "ambient + diffuse + specular = " + formatVector(a) + " + " + formatVector(d) + " + " +
                       formatVector(sp) + " = " + formatVector(lit)};
+    return lit;
+}
 
-    glm::vec3 c = lit;
-    if (prog.model == ShadingModel::Custom) {
-        r.evaluated = false;
-        r.notes.push_back("a custom shader: the numbers above are the built-in Phong model's at this fragment; the "
-                          "colour is the shader's own");
-        c = s.probe_color;
-    } else if (isTermView(view)) {
-        if (view == DebugView::Ambient) c = a;
-        else if (view == DebugView::Diffuse) c = d;
-        else if (view == DebugView::Specular) c = sp;
-        r.notes.push_back(std::string("debug view ") + toString(view) +
-                          ": the term itself, with no environment, toon or fog");
-    } else if (view == DebugView::Shaded) {
-        if (prog.environment) {
-            r.environment = true;
-            r.k = scene.environment.reflect;
-            r.reflected = f::reflectedView(r.u_v, s.n);
-            r.sky = s.sky;
-            const glm::vec3 before = c;
-            c = f::environmentMix(c, s.sky, r.k);
-            r.after_environment = {c, "(1 - k) C + k sky(R) = " + formatNumber(1.0f - r.k) + " x " +
-                                          formatVector(before) + " + " + formatNumber(r.k) + " x " +
-                                          formatVector(s.sky) + " = " + formatVector(c)};
-        }
-        if (prog.toon_levels > 0 && (prog.toon_target == ToonTarget::Diffuse)) {
-            r.toon_levels = prog.toon_levels;
-            r.after_toon = {c, "toon_target = diffuse: the diffuse factor was quantized, floor((n . u_l)+ N) / N with N = " +
-                                   std::to_string(prog.toon_levels) + "; the colour is not"};
-        } else if (prog.toon_levels > 0) {
-            r.toon_levels = prog.toon_levels;
-            const glm::vec3 before = c;
-            c = f::toonQuantize(c, prog.toon_levels);
-            r.after_toon = {c, "floor(C N) / N = floor(" + formatVector(before) + " x " +
-                                   std::to_string(prog.toon_levels) + ") / " + std::to_string(prog.toon_levels) + " = " +
-                                   formatVector(c)};
-        }
-        if (prog.fog) {
-            r.fog = true;
-            r.g = f::fogFactor(s.p, eye, scene.fog.distance);
-            const glm::vec3 before = c;
-            c = f::applyFog(c, r.g, toGlm(scene.fog.color));
-            r.after_fog = {c, "g = min(|p - p_eye| / d_fog, 1) = " + formatNumber(r.g) + "; (1 - g) C + g C_fog = " +
-                                  formatNumber(1.0f - r.g) + " x " + formatVector(before) + " + " + formatNumber(r.g) +
-                                  " x " + formatVector(toGlm(scene.fog.color)) + " = " + formatVector(c)};
-        }
-    } else if (view == DebugView::Normals) {
+// surface.glsl in the shaded view: environment reflection, toon, fog.
+glm::vec3 inspectSurfaceStage(const Scene& scene, const ProbeSample& s, const glm::vec3& eye, glm::vec3 c, Inspection& r) {
+    const ProbeProgram& prog = s.program;
+    if (prog.environment) {
+        r.environment = true;
+        r.k = scene.environment.reflect;
+        r.reflected = f::reflectedView(r.u_v, s.n);
+        r.sky = s.sky;
+        const glm::vec3 before = c;
+        c = f::environmentMix(c, s.sky, r.k);
+        r.after_environment = {c, "(1 - k) C + k sky(R) = " + formatNumber(1.0f - r.k) + " x " +
+                                      formatVector(before) + " + " + formatNumber(r.k) + " x " +
+                                      formatVector(s.sky) + " = " + formatVector(c)};
+    }
+    if (prog.toon_levels > 0 && (prog.toon_target == ToonTarget::Diffuse)) {
+        r.toon_levels = prog.toon_levels;
+        r.after_toon = {c, "toon_target = diffuse: the diffuse factor was quantized, floor((n . u_l)+ N) / N with N = " +
+                               std::to_string(prog.toon_levels) + "; the colour is not"};
+    } else if (prog.toon_levels > 0) {
+        r.toon_levels = prog.toon_levels;
+        const glm::vec3 before = c;
+        c = f::toonQuantize(c, prog.toon_levels);
+        r.after_toon = {c, "floor(C N) / N = floor(" + formatVector(before) + " x " +
+                               std::to_string(prog.toon_levels) + ") / " + std::to_string(prog.toon_levels) + " = " +
+                               formatVector(c)};
+    }
+    if (prog.fog) {
+        r.fog = true;
+        r.g = f::fogFactor(s.p, eye, scene.fog.distance);
+        const glm::vec3 before = c;
+        c = f::applyFog(c, r.g, toGlm(scene.fog.color));
+        r.after_fog = {c, "g = min(|p - p_eye| / d_fog, 1) = " + formatNumber(r.g) + "; (1 - g) C + g C_fog = " +
+                              formatNumber(1.0f - r.g) + " x " + formatVector(before) + " + " + formatNumber(r.g) +
+                              " x " + formatVector(toGlm(scene.fog.color)) + " = " + formatVector(c)};
+    }
+    return c;
+}
+
+// surface.glsl's debug views other than the shaded one and the term views.
+glm::vec3 inspectDebugView(const Scene& scene, const ProbeSample& s, Inspection& r) {
+    const DebugView view = scene.debug.view;
+    glm::vec3 c(0.0f);
+    if (view == DebugView::Normals) {
         c = 0.5f * s.n + 0.5f;
         r.notes.push_back("debug view normals: 0.5 n + 0.5");
     } else if (view == DebugView::Tangents) {
@@ -452,6 +463,11 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
         r.notes.push_back(std::string("debug view ") + toString(view) + ": not evaluated here; the colour is the probe's");
         c = s.probe_color;
     }
+    return c;
+}
+
+// The colour clamped as the framebuffer stores it, and what is drawn over the surface.
+void finishInspection(const Scene& scene, const glm::vec3& c, Inspection& r) {
     if (scene.debug.normal_lines > 0.0f)
         r.notes.push_back("[debug] normal_lines is drawn over the frame: the framebuffer may show a line here");
     r.final_color = glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
@@ -466,7 +482,66 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
             r.evaluated = false;
         }
     }
-    return r;
 }
 
+}  // namespace
+
+Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_width, int frame_height) {
+    Inspection r;
+    r.x = s.x;
+    r.y = frame_height - 1 - s.y;
+    r.framebuffer = s.framebuffer;
+    r.debug_view = toString(scene.debug.view);
+    r.probe_255 = to255(s.probe_color);
+    if (s.exact)
+        r.notes.push_back("probed again with the frame's own viewport: the fast probe's fragment differed from the frame's "
+                          "(a depth tie such as z-fighting, decided by the last bits of the vertices' positions)");
+    if (inspectNotAnObject(scene, s, r)) return r;
+
+    const SceneObject& obj = scene.objects[size_t(s.object)];
+    const ProbeProgram& prog = s.program;
+    r.hit = "object";
+    r.object = s.object;
+    r.object_label = objectLabel(obj, size_t(s.object));
+    r.material = s.part_material;
+    r.triangle = s.triangle;
+    r.instance = s.instance;
+    r.indices = s.indices;
+    r.shading_model = toString(prog.model);
+    r.p = s.p;
+    r.n_interp = s.n_interp;
+    r.n = s.n;
+    r.uv_in = s.uv_in;
+    r.uv = s.uv;
+    r.texel = s.texel;
+    r.specular_scale = s.specular_scale;
+    r.frag_z = s.frag_z;
+    r.mip = mipOf(s);
+
+    const WorldTriangle t = inspectVertexStage(scene, obj, s, frame_width, frame_height, r);
+    inspectLights(scene, s, t, r);
+    inspectShadingModel(s, r);
+    const glm::vec3 lit = sumTerms(r);
+
+    const DebugView view = scene.debug.view;
+    glm::vec3 c = lit;
+    if (prog.model == ShadingModel::Custom) {
+        r.evaluated = false;
+        r.notes.push_back("a custom shader: the numbers above are the built-in Phong model's at this fragment; the "
+                          "colour is the shader's own");
+        c = s.probe_color;
+    } else if (isTermView(view)) {
+        if (view == DebugView::Ambient) c = r.ambient.value;
+        else if (view == DebugView::Diffuse) c = r.diffuse.value;
+        else if (view == DebugView::Specular) c = r.specular.value;
+        r.notes.push_back(std::string("debug view ") + toString(view) +
+                          ": the term itself, with no environment, toon or fog");
+    } else if (view == DebugView::Shaded) {
+        c = inspectSurfaceStage(scene, s, t.eye, c, r);
+    } else {
+        c = inspectDebugView(scene, s, r);
+    }
+    finishInspection(scene, c, r);
+    return r;
+}
 }  // namespace sp

@@ -5,16 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace sp {
+#include "gl/scoped_state.h"
 
-namespace {
-void check(const char* what) {
-    GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error(std::string(what) + " framebuffer incomplete (status 0x" +
-                                 std::to_string(status) + ")");
-}
-}  // namespace
+namespace sp {
 
 OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     : width_(width), height_(height), samples_(0) {
@@ -23,32 +16,25 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     samples_ = std::min(samples, int(max_samples));
     if (samples_ < 2) samples_ = 0;
 
-    auto storage = [&](const gl::Renderbuffer& rb, GLenum format, int n) {
-        glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
-        if (n) glRenderbufferStorageMultisample(GL_RENDERBUFFER, n, format, width_, height_);
-        else glRenderbufferStorage(GL_RENDERBUFFER, format, width_, height_);
-    };
-
-    resolve_fbo_ = gl::makeFramebuffer("output");
     resolve_color_ = gl::makeRenderbuffer("output colour");
-    storage(resolve_color_, GL_RGBA8, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color_.id());
-
-    if (samples_) {
-        draw_fbo_ = gl::makeFramebuffer("multisampled output");
-        draw_color_ = gl::makeRenderbuffer("multisampled colour");
-        storage(draw_color_, GL_RGBA8, samples_);
-        glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.id());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, draw_color_.id());
-    }
+    gl::renderbufferStorage(resolve_color_, GL_RGBA8, width_, height_);
     // 24-bit depth (the course's 2^24 steps) and 8 bits of stencil (the window's selection outline).
     draw_depth_ = gl::makeRenderbuffer("depth and stencil");
-    storage(draw_depth_, GL_DEPTH24_STENCIL8, samples_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, draw_depth_.id());
-    check(samples_ ? "multisampled" : "output");
-    glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl::renderbufferStorage(draw_depth_, GL_DEPTH24_STENCIL8, width_, height_, samples_);
+    if (samples_) {
+        draw_color_ = gl::makeRenderbuffer("multisampled colour");
+        gl::renderbufferStorage(draw_color_, GL_RGBA8, width_, height_, samples_);
+        draw_fbo_ = gl::FramebufferBuilder("multisampled output")
+                        .renderbuffer(GL_COLOR_ATTACHMENT0, draw_color_)
+                        .renderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, draw_depth_)
+                        .build();
+        resolve_fbo_ = gl::FramebufferBuilder("output").renderbuffer(GL_COLOR_ATTACHMENT0, resolve_color_).build();
+    } else {
+        resolve_fbo_ = gl::FramebufferBuilder("output")
+                           .renderbuffer(GL_COLOR_ATTACHMENT0, resolve_color_)
+                           .renderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, draw_depth_)
+                           .build();
+    }
 }
 
 void OffscreenTarget::bind() const {

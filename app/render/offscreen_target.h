@@ -21,6 +21,7 @@ public:
     OffscreenTarget(int width, int height, int samples);
 
     void bind() const;  // for drawing
+    GLuint drawFramebuffer() const { return samples_ ? draw_fbo_.id() : resolve_fbo_.id(); }  // what bind() binds
     int width() const { return width_; }
     int height() const { return height_; }
     int samples() const { return samples_; }

@@ -22,6 +22,23 @@ std::string ProgramVariant::name() const {
     return n + " (" + flagNames(*this) + ")";
 }
 
+// What an object asks for but cannot have, or has but its shading model leaves out.
+void variantWarnings(const Scene& scene, const SceneObject& obj, const std::string& prefix, const BoundTextures& bound,
+                     const ProgramVariant& variant, std::vector<std::string>& warnings) {
+    const ShadingSettings shading = effectiveShading(scene, obj);
+    if (obj.normal_map.enabled && !bound.normal)
+        warnings.push_back("warning: " + prefix + "normal_map.enabled = true, but " + prefix +
+                           "texture.normal is empty: no normal map to apply");
+    if (obj.parallax.mode != ParallaxMode::Off && !bound.height)
+        warnings.push_back("warning: " + prefix + "parallax.mode = \"" + toString(obj.parallax.mode) + "\", but " +
+                           prefix + "texture.height is empty: parallax needs a height map");
+    if ((obj.normal_map.enabled && bound.normal && !variant.normal_mapping) ||
+        (obj.parallax.mode != ParallaxMode::Off && bound.height && variant.parallax == ParallaxMode::Off))
+        warnings.push_back("warning: " + prefix + "normal mapping and parallax work per fragment; shading.model = \"" +
+                           toString(shading.model) + "\" lights per " +
+                           (shading.model == ShadingModel::Flat ? "triangle" : "vertex") + " and ignores them (use \"phong\")");
+}
+
 std::string ProgramVariant::key() const {
     std::string k = std::to_string(static_cast<int>(kind)) + "|" + vertex_path + "|" + fragment_path + "|" + preset_dir;
     for (const auto& d : defines()) k += "|" + d;

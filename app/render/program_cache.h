@@ -58,6 +58,11 @@ struct BoundTextures {
 ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const std::string& preset_dir,
                           const BoundTextures& bound = {});
 
+// What `object` asks for but has no map for (a normal map without texture.normal, parallax without
+// texture.height), or has the maps for but `variant`'s shading model leaves out: warnings naming the keys.
+void variantWarnings(const Scene& scene, const SceneObject& object, const std::string& key_prefix,
+                     const BoundTextures& bound, const ProgramVariant& variant, std::vector<std::string>& warnings);
+
 // An active uniform of a custom program that the renderer does not set: the
 // UI shows a widget for it. Range and default come from an annotation on its
 // declaration line: `uniform float wave; // ui: MIN MAX [DEFAULT...] [color]`.

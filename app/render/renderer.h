@@ -20,15 +20,17 @@
 
 #include "geometry/mesh_analysis.h"
 #include "gl/shader_program.h"
-#include "render/probe_sample.h"
 #include "io/asset_error.h"
 #include "io/load_progress.h"
 #include "io/model_loader.h"
 #include "platform/gl_context.h"
-#include "render/gpu_mesh.h"
-#include "render/offscreen_target.h"
 #include "render/gizmos.h"
+#include "render/gpu_mesh.h"
+#include "render/mesh_cache.h"
+#include "render/offscreen_target.h"
+#include "render/probe_sample.h"
 #include "render/program_cache.h"
+#include "render/program_trial.h"
 #include "render/skybox.h"
 #include "render/texture_set.h"
 #include "scene/file_material.h"
@@ -73,27 +75,7 @@ struct RenderStats {
     std::string program;  // the variant in use
 };
 
-// The mesh inspector's view of an object's mesh (Stats panel, --mesh-info).
-struct MeshInfo {
-    std::string source;  // mesh.source
-    std::string path;    // the model file; "" for a built-in
-    bool analyzed = false;  // `report`'s edges and defects were computed (Renderer::setAnalyzeMeshes)
-    MeshReport report;
-    MeshOrigin origin;   // what the file gave
-    LoadPhases phases;
-    MeshFit fit;         // report's bounds are the drawn mesh's: p_file = p / fit.scale + fit.centre
-    std::vector<std::string> materials;  // the file's, one per part; empty when drawn with the preset's
-};
-
-// The background loads of setAsyncLoads, for a progress bar.
-struct LoadingStatus {
-    bool active = false;
-    std::string file;        // the first of them
-    LoadPhase phase = LoadPhase::Read;
-    float fraction = -1.0f;  // of the phase; -1 unknown
-    double seconds = 0.0;    // since it started
-    int loads = 0;           // how many are under way
-};
+// MeshInfo and LoadingStatus: render/mesh_cache.h.
 
 // What a click hit: an object or a light marker, or nothing (-1).
 struct PickResult {
@@ -101,11 +83,7 @@ struct PickResult {
     int light = -1;
 };
 
-// The window watchdog's second check (Renderer::enableProgramTrials): a program whose 64x64 test
-// frame finished in `took` seconds, against a limit of `limit` seconds, projected to a frame of
-// `frame_pixels` pixels (took x frame_pixels / 4096). The rejection message when the test frame
-// took at least a tenth of the limit and the projection is over 10 x the limit; nullopt otherwise.
-std::optional<std::string> slowTrialRejection(double took, double limit, double frame_pixels);
+// slowTrialRejection, the watchdog's second check: render/program_trial.h.
 
 class Renderer {
 public:
@@ -117,20 +95,20 @@ public:
     // Model files load on a worker thread (the window): prepare() starts the load and the object keeps
     // drawing its last mesh; pollLoads() (each frame, on the GL thread) uploads a finished one in slices
     // and says when one is ready, for another prepare() to use it. Off (headless): prepare() loads.
-    void setAsyncLoads(bool on) { async_loads_ = on; }
+    void setAsyncLoads(bool on) { mesh_cache_.setAsyncLoads(on); }
     // With a context sharing this one's objects, the worker also uploads the mesh (its buffers);
     // without, pollLoads() uploads it in slices on the GL thread.
-    void setUploadContext(SharedUploadContext* context) { upload_context_ = context; }
-    bool pollLoads();
-    LoadingStatus loading() const;
+    void setUploadContext(SharedUploadContext* context) { mesh_cache_.setUploadContext(context); }
+    bool pollLoads() { return mesh_cache_.pollLoads(); }
+    LoadingStatus loading() const { return mesh_cache_.loading(); }
     // Esc / Cancel: every load under way is abandoned; the objects keep the meshes they draw.
-    void cancelLoads();
+    void cancelLoads() { mesh_cache_.cancelLoads(); }
     // The [mesh] settings of the mesh object `i` draws now; nullopt when it has none.
     std::optional<MeshSettings> drawnMesh(size_t object) const;
     // Headless: hears the phases of each (synchronous) load, and LoadPhase::Done at its end, with the
     // seconds since it started.
-    using LoadObserver = std::function<void(const std::string& file, LoadPhase, float fraction, double seconds)>;
-    void setLoadObserver(LoadObserver observer) { load_observer_ = std::move(observer); }
+    using LoadObserver = MeshCache::LoadObserver;
+    void setLoadObserver(LoadObserver observer) { mesh_cache_.setLoadObserver(std::move(observer)); }
 
     // `preset_dir` anchors relative mesh paths. Every object's mesh and
     // textures are loaded once per distinct file and options, and shared.
@@ -157,10 +135,10 @@ public:
     // The mesh inspector's figures of an object's mesh; null before it loaded. Counting edges and
     // defects walks the whole mesh once per load: on when setAnalyzeMeshes(true) (the window, --mesh-info).
     std::shared_ptr<const MeshInfo> meshInfo(size_t object) const;
-    void setAnalyzeMeshes(bool on) { analyze_meshes_ = on; }
+    void setAnalyzeMeshes(bool on) { mesh_cache_.setAnalyzeMeshes(on); }
     // Draw calls of the last draw(): one per visible object (and its lines and points), however many instances.
     int drawCalls() const { return draw_calls_; }
-    size_t meshesLoaded() const { return meshes_.size(); }
+    size_t meshesLoaded() const { return mesh_cache_.size(); }
     size_t texturesLoaded() const { return texture_cache_.size(); }
 
     // Live reload: rebuild the programs that read any of `files`, and reload
@@ -175,15 +153,10 @@ public:
     uint64_t programBuilds() const { return programs_.builds(); }
     // Whether the picture changes with time alone: a program in use reads `time`.
     bool animated();
-    // The window's watchdog: from now on every newly built program first draws
-    // the current mesh into a 64x64 target, and a fence is waited on for at
-    // most `seconds`; a program that does not finish is rejected ("a shader may
-    // loop forever") and the last good one keeps drawing. So is one that does
-    // finish but slowly enough that a frame of the window's size would take over
-    // 10 x `seconds` (the test frame's time x the pixel ratio): llvmpipe ends a
-    // runaway loop after 65,535 turns, which can bring a 64x64 frame in just
-    // under the limit and leave the window minutes a frame. docs/reliability.md
-    // says what this can and cannot stop on llvmpipe and on a GPU driver.
+    // The window's watchdog (render/program_trial.h): from now on every newly built program first draws
+    // the current mesh into a 64x64 target, waited on for at most `seconds`; a program that does not
+    // finish, or would take over 10 x `seconds` a frame of the window's size, is rejected and the last
+    // good one keeps drawing.
     void enableProgramTrials(double seconds);
 
     // An object's loaded textures, for the UI's previews; null when there is no such object.
@@ -192,21 +165,6 @@ public:
     float maxAnisotropy() const { return max_anisotropy_; }
 
 private:
-    // A model file's own materials and the images inside it (scene/file_material.h).
-    struct ModelMaterials {
-        std::string path;
-        std::vector<FileMaterial> materials;
-        std::vector<EmbeddedImage> images;
-    };
-    // A mesh as loaded for one combination of [mesh] keys, shared by the objects that ask for it.
-    struct MeshEntry {
-        std::shared_ptr<GpuMesh> mesh;
-        bool tangents = false;  // computed only when a program reads them: 25 ms for a 66k-vertex sphere
-        std::string path;       // the model file, "" for built-ins
-        std::shared_ptr<const ModelMaterials> materials;  // null when drawn with the preset's
-        std::vector<std::string> dependencies;            // the other files its import read (MTL, .bin)
-        std::shared_ptr<const MeshInfo> info;
-    };
     // One material's triangles of a model drawn with the file's materials.
     struct PartGpu {
         MeshPart range;
@@ -216,32 +174,6 @@ private:
         std::optional<ProgramVariant> variant;
         std::string program_key;
     };
-    // A model loading on a worker thread (setAsyncLoads).
-    struct LoadJob {
-        std::string key, path, preset_dir;
-        MeshSettings settings;
-        bool tangents = false;
-        LoadProgress progress;
-        std::thread worker;
-        std::atomic<bool> finished{false};
-        bool abandoned = false;  // no object asks for it any more: dropped without a trace
-        std::optional<LoadedModel> model;
-        std::optional<MeshReport> report;  // the inspector's, made on the worker thread
-        bool analyze = false;
-        std::string error;
-        std::vector<std::string> warnings;
-        std::optional<GpuMesh::Buffers> buffers;  // uploaded by the worker (upload context)
-        std::shared_ptr<GpuMesh> gpu;  // being uploaded, in slices
-        size_t uploaded = 0;
-        double upload_seconds = 0.0;
-        std::chrono::steady_clock::time_point started;
-    };
-    void startLoad(const std::string& key, const MeshSettings& settings, const std::string& path,
-                   const std::string& preset_dir, bool tangents);
-    // `report`: the mesh inspector's analysis when already made (on the worker thread), else made here.
-    MeshEntry makeEntry(const MeshSettings& settings, const std::string& path, LoadedModel& model,
-                        std::shared_ptr<GpuMesh> gpu, double upload_seconds,
-                        const std::optional<MeshReport>& report = std::nullopt) const;
     // The GPU side of one object.
     struct ObjectGpu {
         std::shared_ptr<GpuMesh> mesh;  // the last good one
@@ -284,6 +216,13 @@ private:
     // [debug] observer: the inset with the scene from the observer camera and the main camera's frustum.
     void drawObserver(const Scene& scene, const FrameInput& frame);
     std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
+    // Prepares one object: its textures, program variant (and the warnings about them) and mesh.
+    template <class ProgramFor>
+    void prepareObject(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,
+                       ProgramFor&& program);
+    // The programs of the debug views the scene turns on, and the light markers' mesh.
+    template <class ProgramFor>
+    void prepareOverlays(const Scene& scene, ProgramFor&& program);
     ProgramVariant unlitVariant(const Scene& scene) const;
 
     ResourcePaths paths_;
@@ -291,27 +230,14 @@ private:
     ProgramCache programs_;
     TextureCache texture_cache_;
     Skybox skybox_;
-    std::map<std::string, MeshEntry> meshes_;  // by source | path | resolution | fit | normals | weld
+    MeshCache mesh_cache_;                     // meshes by their [mesh] keys, and the background loads
     std::vector<ObjectGpu> objects_;           // one per scene object, in order
     std::unique_ptr<GpuMesh> marker_mesh_;     // the light markers' sphere
     GizmoRenderer gizmos_;
     bool in_observer_ = false;                 // drawing the observer's inset (which has no inset of its own)
     float max_anisotropy_ = 1.0f;
     int draw_calls_ = 0;
-    bool analyze_meshes_ = false;
-    bool async_loads_ = false;
-    SharedUploadContext* upload_context_ = nullptr;
-    std::mutex upload_mutex_;  // one worker at a time holds the upload context
-    std::map<std::string, std::unique_ptr<LoadJob>> jobs_;  // by mesh key
-    std::vector<std::unique_ptr<LoadJob>> retired_jobs_;    // dropped, their threads not yet ended
-    std::map<std::string, std::string> load_errors_;        // background loads that failed, by key
-    std::set<std::string> cancelled_;                       // keys whose load the user cancelled
-    std::vector<std::string> load_warnings_;                // of finished loads, for the next report
-    LoadObserver load_observer_;
-    double trial_seconds_ = 0.0;             // 0: no trials (headless has --timeout instead)
-    std::optional<Scene> trial_scene_;       // the scene of the last prepare(), for trial draws
-    std::unique_ptr<OffscreenTarget> trial_target_;
-    double last_frame_pixels_ = 0.0;         // the last draw()'s width x height: what a trial projects to
+    ProgramTrial trial_;
 };
 
 }  // namespace sp

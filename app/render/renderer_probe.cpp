@@ -15,6 +15,8 @@
 
 #include "render/raster_state.h"
 #include "render/renderer.h"
+
+#include "gl/scoped_state.h"
 #include "geometry/transforms.h"
 
 namespace sp {
@@ -25,30 +27,22 @@ constexpr int kProbeOutputs = 7;
 
 // The 2x2 target: the colour (RGBA8, as the frame's), seven RGBA32F outputs, depth and stencil.
 struct ProbeTarget {
-    gl::Framebuffer fbo = gl::makeFramebuffer("probe");
     gl::Renderbuffer color = gl::makeRenderbuffer("probe colour"), depth = gl::makeRenderbuffer("probe depth");
     std::array<gl::Renderbuffer, kProbeOutputs> outputs{
         gl::makeRenderbuffer("probe 1"), gl::makeRenderbuffer("probe 2"), gl::makeRenderbuffer("probe 3"),
         gl::makeRenderbuffer("probe 4"), gl::makeRenderbuffer("probe 5"), gl::makeRenderbuffer("probe 6"),
         gl::makeRenderbuffer("probe 7")};
+    gl::Framebuffer fbo;
 
     ProbeTarget(int width, int height) {
-        auto storage = [&](const gl::Renderbuffer& rb, GLenum format) {
-            glBindRenderbuffer(GL_RENDERBUFFER, rb.id());
-            glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-        };
-        storage(color, GL_RGBA8);
-        storage(depth, GL_DEPTH24_STENCIL8);
-        for (const auto& o : outputs) storage(o, GL_RGBA32F);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.id());
-        for (int i = 0; i < kProbeOutputs; ++i)
-            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT1 + i), GL_RENDERBUFFER,
-                                      outputs[size_t(i)].id());
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth.id());
-        GLenum buffers[kProbeOutputs + 1];
-        for (int i = 0; i <= kProbeOutputs; ++i) buffers[i] = GLenum(GL_COLOR_ATTACHMENT0 + i);
-        glDrawBuffers(kProbeOutputs + 1, buffers);
+        gl::renderbufferStorage(color, GL_RGBA8, width, height);
+        gl::renderbufferStorage(depth, GL_DEPTH24_STENCIL8, width, height);
+        for (const auto& o : outputs) gl::renderbufferStorage(o, GL_RGBA32F, width, height);
+        gl::FramebufferBuilder b("probe");
+        b.renderbuffer(GL_COLOR_ATTACHMENT0, color);
+        for (int i = 0; i < kProbeOutputs; ++i) b.renderbuffer(GLenum(GL_COLOR_ATTACHMENT1 + i), outputs[size_t(i)]);
+        b.renderbuffer(GL_DEPTH_STENCIL_ATTACHMENT, depth);
+        fbo = b.build();
     }
     void clear(const Vec3& background) const {
         const float bg[4] = {background[0], background[1], background[2], 1.0f};
@@ -114,9 +108,6 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
             return sample;
         }
     }
-    GLint previous_fbo = 0, previous_viewport[4] = {0, 0, 0, 0};
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
-    glGetIntegerv(GL_VIEWPORT, previous_viewport);
     std::array<glm::vec4, kProbeOutputs> pass1{}, pass2{};
     // exact = false: the 2x2 target under a moved viewport (fast). exact = true: a target the frame's
     // size, scissored to the pixel's quad, for when the fast one disagrees with the frame: moving the
@@ -130,12 +121,12 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
         // falls outside the target is not drawn.
         ProbeTarget target(exact ? ox + 2 : 2, exact ? oy + 2 : 2);
         const int px = exact ? x : x - ox, py = exact ? y : y - oy;
+        const gl::ScopedFramebuffer bound(target.fbo.id());
+        const gl::ScopedViewport viewport(exact ? 0 : -ox, exact ? 0 : -oy, frame.width, frame.height);
         if (exact) {
-            glViewport(0, 0, frame.width, frame.height);
             glEnable(GL_SCISSOR_TEST);
             glScissor(ox, oy, 2, 2);
         } else {
-            glViewport(-ox, -oy, frame.width, frame.height);
             glDisable(GL_SCISSOR_TEST);
         }
         glDisable(GL_BLEND);
@@ -169,9 +160,6 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
         restoreRasterState();
         glDisable(GL_SCISSOR_TEST);
         skybox_.unbind();
-        glReadBuffer(GL_BACK);
-        glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous_fbo));
-        glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
     };
     run(false);
     if (framebuffer) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "gl/scoped_state.h"
+
 namespace sp {
 
 void Magnifier::draw(int fb_w, int fb_h, int x, int y, int factor) {
@@ -14,10 +16,7 @@ void Magnifier::draw(int fb_w, int fb_h, int x, int y, int factor) {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glBindTexture(GL_TEXTURE_2D, 0);
-        fbo_ = gl::makeFramebuffer("magnifier");
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        fbo_ = gl::FramebufferBuilder("magnifier").texture(GL_COLOR_ATTACHMENT0, texture_.id()).build();
         side_ = side;
     }
     // The square around the cursor, kept inside the frame.

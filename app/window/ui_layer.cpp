@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "core/hash.h"
+#include "gl/scoped_state.h"
 
 namespace sp {
 
@@ -64,10 +65,7 @@ void UiLayer::draw(ImDrawData* data, int width, int height) {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glBindTexture(GL_TEXTURE_2D, 0);
-        fbo_ = gl::makeFramebuffer("ui layer");
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, id, 0);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        fbo_ = gl::FramebufferBuilder("ui layer").texture(GL_COLOR_ATTACHMENT0, id).build();
         width_ = width;
         height_ = height;
         valid_ = false;
