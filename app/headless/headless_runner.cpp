@@ -285,6 +285,244 @@ bool isBatch(const HeadlessOptions& opt) {
            !opt.compare_dir.empty() || opt.shard.has_value();
 }
 
+namespace {
+
+// The checks of the output options that need no GL, and the jobs they make: throws BadInput.
+std::vector<Job> checkedJobs(const HeadlessOptions& opt, bool batch, bool sequence) {
+    if (!opt.out.empty()) checkPngPath("--out", opt.out, batch ? PngPathUse::Written : PngPathUse::WrittenOrStdout);
+    if (sequence && opt.out == "-") throw BadInput("--out -: a frame sequence needs a pattern such as frame_%04d.png");
+    if (!opt.video.empty() && !isVideoPath(opt.video))
+        throw BadInput("--video " + opt.video + ": the name must end in .mp4, .mkv, .webm or .gif");
+    if (!opt.compare.empty() && opt.compare != "-") checkPngPath("--compare", opt.compare, PngPathUse::Reference);
+    if (!batch && !opt.diff.empty()) checkPngPath("--diff", opt.diff, PngPathUse::Written);
+    if (!opt.report.empty() && !isReportPath(opt.report))
+        throw BadInput("--report " + opt.report + ": the name must end in .json (JSON) or .xml (JUnit XML)");
+    if (sequence && (!opt.compare.empty() || opt.update_references))
+        throw BadInput("--compare compares one image: with a frame sequence, pick one with --frame K");
+    std::vector<Job> jobs = planJobs(opt, batch);
+    if (batch && !opt.out_dir.empty()) {
+        std::error_code ec;
+        fs::create_directories(opt.out_dir, ec);
+        if (ec) throw BadInput("--out-dir " + opt.out_dir + ": " + ec.message());
+    }
+    // Refuse a FIFO, device or folder as --out before spending a render on it.
+    if (!batch && !opt.out.empty() && opt.out != "-" && !sequence) {
+        try {
+            checkWritableTarget(opt.out);
+        } catch (const WriteRefused& e) {
+            throw BadInput(std::string("--out ") + e.what());
+        }
+    }
+    return jobs;
+}
+
+// This program again, with the same arguments and --resume-state STATE (the previous one's dropped).
+// Returns only when execv fails.
+void restartWithState(const std::vector<std::string>& given, const std::string& state) {
+    std::vector<std::string> args;
+    for (size_t k = 0; k < given.size(); ++k) {
+        if (given[k] == "--resume-state") {
+            ++k;  // the previous restart's state
+            continue;
+        }
+        args.push_back(given[k]);
+    }
+    args.insert(args.end(), {"--resume-state", state});
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::cout.flush();
+    ::execv("/proc/self/exe", argv.data());
+}
+
+std::string secondsText(double s) {
+    std::ostringstream out;
+    out << s;
+    return out.str();
+}
+
+// One headless run: its jobs rendered one after another in one context, each one's files written on a
+// worker thread while the next renders, a watchdog over each.
+class HeadlessRun {
+public:
+    HeadlessRun(const HeadlessOptions& opt, const ResourceDirs& dirs, std::vector<Job> jobs, bool batch, bool sequence)
+        : opt_(opt),
+          jobs_(std::move(jobs)),
+          batch_(batch),
+          sequence_(sequence),
+          job_name_(opt.preset.empty() ? opt.mesh_info_source : opt.preset),
+          run_(opt, dataOnStdout(opt) ? std::cerr : std::cout, jobs_.size()),
+          renderer_(opt, dirs),
+          watchdog_(kExitBadInput) {}
+
+    // The entries before the first job from a saved state (a batch restarted after a preset that hung).
+    size_t resume() {
+        if (opt_.resume_state.empty()) return 0;
+        const size_t first = run_.restoreState(opt_.resume_state);
+        std::error_code ec;
+        fs::remove(opt_.resume_state, ec);
+        return first;
+    }
+
+    int run(size_t first_job) {
+        watchdog_.setLastWords([this] { timedOut(); });
+        for (size_t i = first_job; i < jobs_.size(); ++i) renderJob(i);
+        waitPending();
+        return run_.finish();
+    }
+
+private:
+    // From the watchdog's thread: the job under way hangs in the driver. A batch goes on in a fresh process
+    // from the next preset (not with --list -: stdin was read already, and the restarted process would find
+    // another list); otherwise, or when that fails, the run ends with every preset reported.
+    void timedOut() {
+        const size_t i = current_.load();
+        if (i >= jobs_.size()) return;
+        const std::string message =
+            jobs_[i].preset.preset + ": render timed out after " + secondsText(opt_.timeout_seconds) + " s (a shader may loop forever)";
+        const bool from_stdin = std::find(opt_.lists.begin(), opt_.lists.end(), "-") != opt_.lists.end();
+        if (batch_ && !from_stdin && !opt_.argv.empty() && i + 1 < jobs_.size()) {
+            const std::string state =
+                (fs::temp_directory_path() / (".shader-playground-batch-" + std::to_string(::getpid()) + ".json")).string();
+            if (run_.saveState(i, jobs_[i], message, state)) {
+                restartWithState(opt_.argv, state);
+                std::error_code ec;
+                fs::remove(state, ec);  // execv failed: end here with the whole report
+            }
+        }
+        run_.finishAtTimeout(jobs_, i, message);
+    }
+
+    void waitPending() {
+        if (pending_.valid()) pending_.get();
+    }
+
+    // What a sequence's frames left: the film, the PNGs written, the first error writing them.
+    struct Sequence {
+        std::unique_ptr<VideoPipe> video;
+        std::vector<std::string> written;
+        int code = kExitOk;
+        std::string error;
+        int frames = 0;
+    };
+
+    // One frame of a sequence: to the film and to its PNG (frame k's PNG is written while k + 1 renders).
+    void sequenceFrame(const Job& job, int frame, double fps, RgbImage&& image, Sequence& seq) {
+        watchdog_.arm(opt_.timeout_seconds, job.preset.preset + ": frame " + std::to_string(frame) + " timed out after " +
+                                                secondsText(opt_.timeout_seconds) + " s");
+        if (!opt_.video.empty()) {
+            if (!seq.video) seq.video = std::make_unique<VideoPipe>(opt_.video, image.width, image.height, fps);
+            seq.video->write(image.rgb);
+        }
+        if (opt_.out.empty()) return;
+        waitPending();
+        const std::string path = framePath(opt_.out, frame);
+        pending_ = std::async(std::launch::async, [&seq, path, img = std::move(image)] {
+            JobResult r;
+            OutputRequest req;
+            req.out = path;
+            if (int c = writeOutputs(req, img, r); c != kExitOk && seq.code == kExitOk) {
+                seq.code = c;
+                seq.error = r.message;
+            }
+        });
+        seq.written.push_back(path);
+    }
+
+    // Renders one job; its image (one preset) or its frames (a sequence) end in `last` and `seq`.
+    // Throws what the preset, its assets or the environment raise.
+    void render(const Job& job, RgbImage& last, Sequence& seq, JobResult& result) {
+        // A sequence's budget is per frame drawn; a preset's, its load, render and write.
+        watchdog_.arm(opt_.timeout_seconds, (job.preset.preset.empty() ? job_name_ : job.preset.preset) +
+                                                ": render timed out after " + secondsText(opt_.timeout_seconds) +
+                                                " s (a shader may loop forever)");
+        renderer_.render(job.preset.preset, frameRange(opt_, sequence_), [&](int frame, double fps, RgbImage&& image) {
+            ++seq.frames;
+            if (sequence_) sequenceFrame(job, frame, fps, std::move(image), seq);
+            else last = std::move(image);
+        });
+        if (!sequence_) return;
+        waitPending();
+        if (seq.video) seq.video->finish();
+        if (seq.code != kExitOk) throw BadInput(seq.error);
+        result.output = !opt_.video.empty() ? opt_.video : seq.written.empty() ? "" : seq.written.front();
+        result.message = std::to_string(seq.frames) + " frames" + (opt_.out.empty() ? "" : " to " + opt_.out) +
+                         (opt_.video.empty() ? "" : " in " + opt_.video);
+    }
+
+    // The exit code of what render() threw, and the message for the report.
+    int failure(const Job& job, JobResult& result) {
+        try {
+            throw;
+        } catch (const PresetError& e) {
+            result.message = e.what();
+            return kExitBadInput;
+        } catch (const BadInput& e) {
+            result.message = e.what();
+            return kExitBadInput;
+        } catch (const EnvironmentError& e) {
+            result.message = e.what();
+        } catch (const std::bad_alloc&) {
+            result.message = job.preset.preset + ": out of memory";
+        } catch (const std::exception& e) {
+            result.message = (job.preset.preset.empty() ? job_name_ : job.preset.preset) + ": " + e.what();
+        }
+        return kExitEnvironment;
+    }
+
+    void renderJob(size_t index) {
+        const Job& job = jobs_[index];
+        current_ = index;
+        const auto start = std::chrono::steady_clock::now();
+        auto seconds_since = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+        JobResult result;
+        result.name = job.preset.name;
+        result.preset = job.preset.preset;
+        int code = kExitOk;
+        RgbImage last;
+        Sequence seq;  // alive until the frame being written (pending_) is handed in below
+        try {
+            render(job, last, seq, result);
+        } catch (...) {
+            code = failure(job, result);
+        }
+        watchdog_.disarm();
+        seq.video.reset();
+        if (code != kExitOk || sequence_) {
+            if (code != kExitOk) {
+                waitPending();
+                std::cerr << result.message << "\n";
+                result.status = JobStatus::Error;
+            }
+            result.seconds = seconds_since();
+            run_.add(std::move(result), code);
+            return;
+        }
+        // The last preset's files are written while this one rendered: hand that in first.
+        waitPending();
+        pending_ = std::async(std::launch::async, [this, &job, result, seconds_since, img = std::move(last)]() mutable {
+            const int c = writeOutputs(job.outputs, img, result);
+            if (result.status == JobStatus::Error) std::cerr << result.preset << ": " << result.message << "\n";
+            result.seconds = seconds_since();
+            run_.add(std::move(result), c);
+        });
+    }
+
+    const HeadlessOptions& opt_;
+    const std::vector<Job> jobs_;
+    const bool batch_, sequence_;
+    const std::string job_name_;
+    RunReport run_;
+    PresetRenderer renderer_;
+    Watchdog watchdog_;
+    std::atomic<size_t> current_{0};  // the job under way, for the watchdog's report
+    // The PNG encoding, comparison and writing of one preset run on a worker thread while the next
+    // preset renders; one is in flight at a time, so at most two images are held.
+    std::future<void> pending_;
+};
+
+}  // namespace
+
 int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     if (!opt.save_preset.empty()) {
         if (int code = savePresetOnly(opt); code != kExitOk || (opt.out.empty() && opt.compare.empty())) return code;
@@ -293,36 +531,11 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     const bool sequence = !batch && (isFramePattern(opt.out) || !opt.video.empty());
     std::vector<Job> jobs;
     try {
-        if (!opt.out.empty()) checkPngPath("--out", opt.out, batch ? PngPathUse::Written : PngPathUse::WrittenOrStdout);
-        if (sequence && opt.out == "-") throw BadInput("--out -: a frame sequence needs a pattern such as frame_%04d.png");
-        if (!opt.video.empty() && !isVideoPath(opt.video))
-            throw BadInput("--video " + opt.video + ": the name must end in .mp4, .mkv, .webm or .gif");
-        if (!opt.compare.empty() && opt.compare != "-") checkPngPath("--compare", opt.compare, PngPathUse::Reference);
-        if (!batch && !opt.diff.empty()) checkPngPath("--diff", opt.diff, PngPathUse::Written);
-        if (!opt.report.empty() && !isReportPath(opt.report))
-            throw BadInput("--report " + opt.report + ": the name must end in .json (JSON) or .xml (JUnit XML)");
-        if (sequence && (!opt.compare.empty() || opt.update_references))
-            throw BadInput("--compare compares one image: with a frame sequence, pick one with --frame K");
-        jobs = planJobs(opt, batch);
-        if (batch && !opt.out_dir.empty()) {
-            std::error_code ec;
-            fs::create_directories(opt.out_dir, ec);
-            if (ec) throw BadInput("--out-dir " + opt.out_dir + ": " + ec.message());
-        }
-        // Refuse a FIFO, device or folder as --out before spending a render on it.
-        if (!batch && !opt.out.empty() && opt.out != "-" && !sequence) {
-            try {
-                checkWritableTarget(opt.out);
-            } catch (const WriteRefused& e) {
-                throw BadInput(std::string("--out ") + e.what());
-            }
-        }
+        jobs = checkedJobs(opt, batch, sequence);
     } catch (const std::exception& e) {
         std::cerr << "playground: " << e.what() << "\n";
         return kExitBadInput;
     }
-    const std::string job_name = opt.preset.empty() ? opt.mesh_info_source : opt.preset;
-
     std::unique_ptr<EglContext> context;
     try {
         context = std::make_unique<EglContext>();
@@ -330,174 +543,20 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
         std::cerr << "playground: " << e.what() << "\n";
         return kExitEnvironment;
     }
-
     // Saves killed half-way by an earlier run leave temporaries beside their targets.
     if (!batch && !opt.out.empty() && opt.out != "-")
         removeStaleTemporaries(fs::path(sequence ? framePath(opt.out, 0) : opt.out).parent_path().string());
     if (batch && !opt.out_dir.empty()) removeStaleTemporaries(opt.out_dir);
 
-    std::ostream& progress = dataOnStdout(opt) ? std::cerr : std::cout;
-    RunReport run(opt, progress, jobs.size());
-    PresetRenderer renderer(opt, dirs);
-    Watchdog watchdog(kExitBadInput);
-    std::atomic<size_t> current{0};  // the job under way, for the watchdog's report
-    // A batch that resumes after a preset that hung: the entries before it come from the saved state.
+    HeadlessRun run(opt, dirs, std::move(jobs), batch, sequence);
     size_t first_job = 0;
-    if (!opt.resume_state.empty()) {
-        try {
-            first_job = run.restoreState(opt.resume_state);
-        } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
-            return kExitEnvironment;
-        }
-        std::error_code ec;
-        fs::remove(opt.resume_state, ec);
+    try {
+        first_job = run.resume();
+    } catch (const std::exception& e) {
+        std::cerr << "playground: " << e.what() << "\n";
+        return kExitEnvironment;
     }
-    watchdog.setLastWords([&] {
-        const size_t i = current.load();
-        if (i >= jobs.size()) return;
-        std::ostringstream seconds;
-        seconds << opt.timeout_seconds;
-        const std::string message = jobs[i].preset.preset + ": render timed out after " + seconds.str() +
-                                    " s (a shader may loop forever)";
-        // The GL thread is stuck in the driver, so the batch goes on in a fresh process: this program
-        // again, with the same arguments and the state so far, from the next preset. (Not with --list -:
-        // stdin was read already, and the restarted process would find another list.)
-        const bool from_stdin = std::find(opt.lists.begin(), opt.lists.end(), "-") != opt.lists.end();
-        if (batch && !from_stdin && !opt.argv.empty() && i + 1 < jobs.size()) {
-            const std::string state =
-                (fs::temp_directory_path() / (".shader-playground-batch-" + std::to_string(::getpid()) + ".json")).string();
-            if (run.saveState(i, jobs[i], message, state)) {
-                std::vector<std::string> args;
-                for (size_t k = 0; k < opt.argv.size(); ++k) {
-                    if (opt.argv[k] == "--resume-state") {
-                        ++k;  // the previous restart's state
-                        continue;
-                    }
-                    args.push_back(opt.argv[k]);
-                }
-                args.insert(args.end(), {"--resume-state", state});
-                std::vector<char*> argv;
-                for (auto& a : args) argv.push_back(a.data());
-                argv.push_back(nullptr);
-                std::cout.flush();
-                ::execv("/proc/self/exe", argv.data());
-                std::error_code ec;
-                fs::remove(state, ec);  // execv failed: end here with the whole report
-            }
-        }
-        run.finishAtTimeout(jobs, i, message);
-    });
-
-    // The PNG encoding, comparison and writing of one preset run on a worker thread while the next
-    // preset renders; one is in flight at a time, so at most two images are held.
-    std::future<void> pending;
-    auto wait_pending = [&] {
-        if (pending.valid()) pending.get();
-    };
-    for (size_t job_index = first_job; job_index < jobs.size(); ++job_index) {
-        const Job& job = jobs[job_index];
-        current = job_index;
-        const auto start = std::chrono::steady_clock::now();
-        auto seconds_since = [start] {
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        };
-        JobResult result;
-        result.name = job.preset.name;
-        result.preset = job.preset.preset;
-        int code = kExitOk;
-        std::unique_ptr<VideoPipe> video;
-        std::vector<std::string> frames_written;
-        int frame_code = kExitOk;
-        std::string frame_error;
-        RgbImage last;
-        try {
-            std::ostringstream seconds;
-            seconds << opt.timeout_seconds;
-            // A sequence's budget is per frame drawn; a preset's, its load, render and write.
-            watchdog.arm(opt.timeout_seconds, (job.preset.preset.empty() ? job_name : job.preset.preset) +
-                                                  ": render timed out after " + seconds.str() +
-                                                  " s (a shader may loop forever)");
-            const FrameRange range = frameRange(opt, sequence);
-            int frames_drawn = 0;
-            renderer.render(job.preset.preset, range, [&](int frame, double fps, RgbImage&& image) {
-                ++frames_drawn;
-                if (!sequence) {
-                    last = std::move(image);
-                    return;
-                }
-                watchdog.arm(opt.timeout_seconds, job.preset.preset + ": frame " + std::to_string(frame) +
-                                                      " timed out after " + seconds.str() + " s");
-                if (!opt.video.empty()) {
-                    if (!video) video = std::make_unique<VideoPipe>(opt.video, image.width, image.height, fps);
-                    video->write(image.rgb);
-                }
-                if (!opt.out.empty()) {
-                    // Frame k's PNG is written while frame k + 1 renders.
-                    wait_pending();
-                    const std::string path = framePath(opt.out, frame);
-                    pending = std::async(std::launch::async, [&, path, img = std::move(image)] {
-                        JobResult r;
-                        OutputRequest req;
-                        req.out = path;
-                        if (int c = writeOutputs(req, img, r); c != kExitOk && frame_code == kExitOk) {
-                            frame_code = c;
-                            frame_error = r.message;
-                        }
-                    });
-                    frames_written.push_back(path);
-                }
-            });
-            if (sequence) {
-                wait_pending();
-                if (video) video->finish();
-                if (frame_code != kExitOk) throw BadInput(frame_error);
-                result.output = !opt.video.empty() ? opt.video : frames_written.empty() ? "" : frames_written.front();
-                result.message = std::to_string(frames_drawn) + " frames" +
-                                 (opt.out.empty() ? "" : " to " + opt.out) + (opt.video.empty() ? "" : " in " + opt.video);
-            }
-        } catch (const PresetError& e) {
-            code = kExitBadInput;
-            result.message = e.what();
-        } catch (const BadInput& e) {
-            code = kExitBadInput;
-            result.message = e.what();
-        } catch (const EnvironmentError& e) {
-            code = kExitEnvironment;
-            result.message = e.what();
-        } catch (const std::bad_alloc&) {
-            code = kExitEnvironment;
-            result.message = job.preset.preset + ": out of memory";
-        } catch (const std::exception& e) {
-            code = kExitEnvironment;
-            result.message = (job.preset.preset.empty() ? job_name : job.preset.preset) + ": " + e.what();
-        }
-        watchdog.disarm();
-        video.reset();
-        if (code != kExitOk) {
-            wait_pending();
-            std::cerr << result.message << "\n";
-            result.status = JobStatus::Error;
-            result.seconds = seconds_since();
-            run.add(std::move(result), code);
-            continue;
-        }
-        if (sequence) {
-            result.seconds = seconds_since();
-            run.add(std::move(result), code);
-            continue;
-        }
-        // The last preset's files are written while this one rendered: hand that in first.
-        wait_pending();
-        pending = std::async(std::launch::async, [&run, &job, result, seconds_since, img = std::move(last)]() mutable {
-            const int c = writeOutputs(job.outputs, img, result);
-            if (result.status == JobStatus::Error) std::cerr << result.preset << ": " << result.message << "\n";
-            result.seconds = seconds_since();
-            run.add(std::move(result), c);
-        });
-    }
-    wait_pending();
-    return run.finish();
+    return run.run(first_job);
 }
 
 int mergeReports(const std::vector<std::string>& inputs, const std::string& report_path) {
