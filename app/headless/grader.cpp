@@ -257,187 +257,240 @@ std::string safeName(const std::string& s) {
 
 }  // namespace
 
-int runGrader(const GradeOptions& opt, const ResourceDirs& dirs) {
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<RubricTest> tests;
-    std::vector<fs::path> students;
-    try {
-        tests = readRubric(opt);
-        students = submissions(opt.students);
-        if (!opt.report.empty() && !isReportPath(opt.report))
-            throw GradeError("--report " + opt.report + ": the name must end in .json or .xml");
-        if (!opt.gradescope.empty() && students.size() != 1)
-            throw GradeError("--gradescope writes one submission's results.json; " + opt.students + " holds " +
-                             std::to_string(students.size()) + " (each gets OUT/<student>/results.json)");
-    } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
-        return 2;
-    }
-    std::error_code ec;
-    const fs::path out = opt.out_dir;
-    fs::create_directories(out / "_reference", ec);
-    if (ec) {
-        std::cerr << "playground: --out-dir " << opt.out_dir << ": " << ec.message() << "\n";
-        return 2;
-    }
-    auto common = [&](const std::string& preset) {
-        std::vector<std::string> a = {"shader-playground", "--headless", "--preset", preset, "--timeout",
-                                      number(opt.timeout_seconds)};
-        for (const std::string& s : opt.overrides) a.insert(a.end(), {"--set", s});
-        if (opt.width > 0) a.insert(a.end(), {"--width", std::to_string(opt.width)});
-        if (opt.height > 0) a.insert(a.end(), {"--height", std::to_string(opt.height)});
-        return a;
-    };
-    // The reference renders first: a reference that does not render is the teacher's to fix.
-    std::vector<std::string> references;
-    std::vector<Scene> scenes;
-    for (const RubricTest& t : tests) {
-        const std::string png = (out / "_reference" / (safeName(t.name) + ".png")).string();
-        std::vector<std::string> args = common(t.preset);
-        args.insert(args.end(), {"--out", png});
-        const ChildRun r = runChild(args, opt.timeout_seconds, (out / "_reference" / ".log").string());
-        if (r.exit_code != 0) {
-            std::cerr << "playground: the reference " << t.preset << " does not render:\n" << firstLines(r.err) << "\n";
-            return r.exit_code == 1 ? 1 : 2;
-        }
-        try {
-            std::vector<Override> ov;
-            for (const std::string& s : opt.overrides) ov.push_back(parseOverride(s));
-            scenes.push_back(loadPresetFile(t.preset, ov));
-        } catch (const std::exception& e) {
-            std::cerr << e.what() << "\n";
-            return 2;
-        }
-        references.push_back(png);
-    }
+namespace {
 
-    BatchReport report;
-    report.thresholds = opt.thresholds;
-    std::string csv = "student,score,max_score\n";
-    double total_max = 0.0;
-    for (const RubricTest& t : tests) total_max += t.weight;
-    double class_sum = 0.0;
-    for (const fs::path& student : students) {
-        const std::string who = student.filename().string().empty() ? student.string() : student.filename().string();
-        const fs::path dir = out / safeName(who);
-        fs::create_directories(dir, ec);
-        std::vector<TestGrade> grades;
-        double score = 0.0;
-        for (size_t i = 0; i < tests.size(); ++i) {
-            const RubricTest& t = tests[i];
-            const auto t0 = std::chrono::steady_clock::now();
-            TestGrade g;
-            g.name = t.name;
-            g.max_score = t.weight;
-            g.job.name = who + "/" + t.name;
-            g.job.preset = student.string();
-            g.job.max_score = t.weight;
-            const Substitution sub = substitute(scenes[i], student, dirs.shaders, dir / ("." + safeName(t.name)));
-            if (!sub.refused.empty()) {
-                g.output = "not graded: " + sub.refused;
-                g.job.status = JobStatus::Error;
-            } else if (sub.used.empty()) {
-                std::string wanted;
-                for (const std::string& w : sub.wanted) wanted += (wanted.empty() ? "" : ", ") + w;
-                g.output = "no shader to grade: the folder has " +
-                           (wanted.empty() ? std::string("no file named as one of the playground's shaders")
-                                           : "none of " + wanted + ", nor a file named as one of the playground's shaders");
-                g.job.status = JobStatus::Error;
-            } else {
-                const std::string png = (dir / (safeName(t.name) + ".png")).string();
-                const std::string diff = (dir / (safeName(t.name) + ".diff.png")).string();
-                const std::string child_report = (dir / ("." + safeName(t.name) + ".json")).string();
-                std::vector<std::string> args = common(t.preset);
-                for (const std::string& s : sub.sets) args.insert(args.end(), {"--set", s});
-                if (!sub.shader_dir.empty()) args.insert(args.end(), {"--shader-dir", sub.shader_dir});
-                // The child compares with every pixel allowed to fail: the grade wants the figures, not exit 3.
-                args.insert(args.end(), {"--out", png, "--compare", references[i], "--diff", diff, "--fail",
-                                         number(t.thresholds.fail), "--fail-percent", "100", "--report", child_report});
-                const ChildRun r = runChild(args, opt.timeout_seconds, (dir / ".log").string());
-                std::string used;
-                for (const std::string& u : sub.used) used += (used.empty() ? "" : ", ") + u;
-                if (r.timed_out) {
-                    g.output = "the render did not finish in " + number(opt.timeout_seconds) +
-                               " s (a shader that loops forever?)";
-                    g.job.status = JobStatus::Error;
-                } else if (r.signal) {
-                    g.output = "the render crashed (signal " + std::to_string(r.signal) + ", " + strsignal(r.signal) +
-                               "): the driver may have failed on the shader";
-                    g.job.status = JobStatus::Error;
-                } else if (r.exit_code != 0 && r.exit_code != 3) {
-                    g.output = (r.exit_code == 2 ? "the shaders do not compile or the render failed:\n"
-                                                 : "the render failed:\n") + firstLines(r.err);
-                    g.job.status = JobStatus::Error;
-                } else {
-                    try {
-                        const BatchReport child = parseReportJson(readRegularFile(child_report, size_t(16) << 20));
-                        if (child.results.empty() || !child.results.front().compare)
-                            throw std::runtime_error("the render's report has no comparison");
-                        const CompareResult& c = *child.results.front().compare;
-                        if (c.verdict == CompareVerdict::SizeMismatch)
-                            throw std::runtime_error(child.results.front().message);
-                        const double share = shareWithin(c);
-                        g.score = std::round(t.weight * share * 100.0) / 100.0;
-                        std::string kept;
-                        for (const std::string& k : sub.kept) kept += (kept.empty() ? "" : ", ") + k;
-                        g.output = "files: " + used + (kept.empty() ? "" : " (not in the folder, the reference's: " + kept + ")") + "\n" + number(100.0 * share) + "% of the pixels within " +
-                                   number(t.thresholds.fail) + "/255 of the reference (" + child.results.front().message +
-                                   ")\ndiff: " + diff;
-                        g.job.compare = c;
-                        g.job.output = png;
-                        g.job.diff = diff;
-                        g.job.reference = references[i];
-                        g.job.status = c.failingPercent() > t.thresholds.fail_percent ? JobStatus::Failed : JobStatus::Ok;
-                    } catch (const std::exception& e) {
-                        g.output = std::string("the comparison failed: ") + e.what();
-                        g.job.status = JobStatus::Error;
-                    }
-                }
-                fs::remove(child_report, ec);
-            }
-            fs::remove_all(dir / ("." + safeName(t.name)), ec);
-            g.job.score = g.score;
-            g.job.message = g.output;
-            g.job.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            score += g.score;
-            report.results.push_back(g.job);
-            grades.push_back(std::move(g));
-        }
-        fs::remove(dir / ".log", ec);
-        score = std::round(score * 100.0) / 100.0;
-        class_sum += score;
-        const std::string results = gradescopeJson(grades, score);
+// A name for the CSV: quoted, with "" for ", when it holds a comma, a quote or a newline.
+std::string csvField(const std::string& who) {
+    if (who.find_first_of(",\"\n") == std::string::npos) return who;
+    std::string q = "\"";
+    for (char c : who) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+// The grading of a class: the references rendered once, then each student's files in their place,
+// rendered in a child process with a time limit and compared with the reference.
+class Grader {
+public:
+    Grader(const GradeOptions& opt, const ResourceDirs& dirs) : opt_(opt), dirs_(dirs), out_(opt.out_dir) {}
+
+    int run() {
+        const auto start = std::chrono::steady_clock::now();
+        if (int code = readInputs(); code != 0) return code;
+        if (int code = renderReferences(); code != 0) return code;
+        report_.thresholds = opt_.thresholds;
+        for (const RubricTest& t : tests_) total_max_ += t.weight;
+        for (const fs::path& student : students_)
+            if (int code = gradeStudent(student); code != 0) return code;
+        report_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         try {
-            writeFileAtomically((dir / "results.json").string(), results);
-            if (!opt.gradescope.empty()) writeFileAtomically(opt.gradescope, results);
+            writeFileAtomically((out_ / "grades.csv").string(), csv_);
+            if (!opt_.report.empty()) writeFileAtomically(opt_.report, reportFor(opt_.report, report_));
         } catch (const std::exception& e) {
             std::cerr << "playground: " << e.what() << "\n";
             return 2;
         }
-        std::string line = who + ": " + number(score) + " / " + number(total_max);
+        std::cout << students_.size() << " graded, mean "
+                  << number(std::round(100.0 * class_sum_ / double(students_.size())) / 100.0) << " / "
+                  << number(total_max_) << "; " << summaryLine(report_) << std::endl;
+        return 0;
+    }
+
+private:
+    // The rubric, the submissions and the output folder; 2 (bad input) with the message when one is wrong.
+    int readInputs() {
+        try {
+            tests_ = readRubric(opt_);
+            students_ = submissions(opt_.students);
+            if (!opt_.report.empty() && !isReportPath(opt_.report))
+                throw GradeError("--report " + opt_.report + ": the name must end in .json or .xml");
+            if (!opt_.gradescope.empty() && students_.size() != 1)
+                throw GradeError("--gradescope writes one submission's results.json; " + opt_.students + " holds " +
+                                 std::to_string(students_.size()) + " (each gets OUT/<student>/results.json)");
+        } catch (const std::exception& e) {
+            std::cerr << "playground: " << e.what() << "\n";
+            return 2;
+        }
+        std::error_code ec;
+        fs::create_directories(out_ / "_reference", ec);
+        if (ec) {
+            std::cerr << "playground: --out-dir " << opt_.out_dir << ": " << ec.message() << "\n";
+            return 2;
+        }
+        return 0;
+    }
+
+    // The child's command line common to the references and the students.
+    std::vector<std::string> childArgs(const std::string& preset) const {
+        std::vector<std::string> a = {"shader-playground", "--headless", "--preset", preset, "--timeout",
+                                      number(opt_.timeout_seconds)};
+        for (const std::string& s : opt_.overrides) a.insert(a.end(), {"--set", s});
+        if (opt_.width > 0) a.insert(a.end(), {"--width", std::to_string(opt_.width)});
+        if (opt_.height > 0) a.insert(a.end(), {"--height", std::to_string(opt_.height)});
+        return a;
+    }
+
+    // The reference renders first: a reference that does not render is the teacher's to fix.
+    int renderReferences() {
+        for (const RubricTest& t : tests_) {
+            const std::string png = (out_ / "_reference" / (safeName(t.name) + ".png")).string();
+            std::vector<std::string> args = childArgs(t.preset);
+            args.insert(args.end(), {"--out", png});
+            const ChildRun r = runChild(args, opt_.timeout_seconds, (out_ / "_reference" / ".log").string());
+            if (r.exit_code != 0) {
+                std::cerr << "playground: the reference " << t.preset << " does not render:\n" << firstLines(r.err) << "\n";
+                return r.exit_code == 1 ? 1 : 2;
+            }
+            try {
+                std::vector<Override> ov;
+                for (const std::string& s : opt_.overrides) ov.push_back(parseOverride(s));
+                scenes_.push_back(loadPresetFile(t.preset, ov));
+            } catch (const std::exception& e) {
+                std::cerr << e.what() << "\n";
+                return 2;
+            }
+            references_.push_back(png);
+        }
+        return 0;
+    }
+
+    // The score of a render that ran: from the child's report of its comparison with the reference.
+    void scoreRender(const RubricTest& t, size_t i, const Substitution& sub, const std::string& child_report,
+                     const std::string& png, const std::string& diff, TestGrade& g) const {
+        try {
+            const BatchReport child = parseReportJson(readRegularFile(child_report, size_t(16) << 20));
+            if (child.results.empty() || !child.results.front().compare)
+                throw std::runtime_error("the render's report has no comparison");
+            const CompareResult& c = *child.results.front().compare;
+            if (c.verdict == CompareVerdict::SizeMismatch) throw std::runtime_error(child.results.front().message);
+            const double share = shareWithin(c);
+            g.score = std::round(t.weight * share * 100.0) / 100.0;
+            const std::string kept = joined(sub.kept);
+            g.output = "files: " + joined(sub.used) + (kept.empty() ? "" : " (not in the folder, the reference's: " + kept + ")") +
+                       "\n" + number(100.0 * share) + "% of the pixels within " + number(t.thresholds.fail) +
+                       "/255 of the reference (" + child.results.front().message + ")\ndiff: " + diff;
+            g.job.compare = c;
+            g.job.output = png;
+            g.job.diff = diff;
+            g.job.reference = references_[i];
+            g.job.status = c.failingPercent() > t.thresholds.fail_percent ? JobStatus::Failed : JobStatus::Ok;
+        } catch (const std::exception& e) {
+            g.output = std::string("the comparison failed: ") + e.what();
+            g.job.status = JobStatus::Error;
+        }
+    }
+
+    // The student's files rendered in place of the reference's and compared with it.
+    void renderSubmission(const RubricTest& t, size_t i, const Substitution& sub, const fs::path& dir, TestGrade& g) const {
+        const std::string png = (dir / (safeName(t.name) + ".png")).string();
+        const std::string diff = (dir / (safeName(t.name) + ".diff.png")).string();
+        const std::string child_report = (dir / ("." + safeName(t.name) + ".json")).string();
+        std::vector<std::string> args = childArgs(t.preset);
+        for (const std::string& s : sub.sets) args.insert(args.end(), {"--set", s});
+        if (!sub.shader_dir.empty()) args.insert(args.end(), {"--shader-dir", sub.shader_dir});
+        // The child compares with every pixel allowed to fail: the grade wants the figures, not exit 3.
+        args.insert(args.end(), {"--out", png, "--compare", references_[i], "--diff", diff, "--fail",
+                                 number(t.thresholds.fail), "--fail-percent", "100", "--report", child_report});
+        const ChildRun r = runChild(args, opt_.timeout_seconds, (dir / ".log").string());
+        if (r.timed_out) {
+            g.output = "the render did not finish in " + number(opt_.timeout_seconds) + " s (a shader that loops forever?)";
+            g.job.status = JobStatus::Error;
+        } else if (r.signal) {
+            g.output = "the render crashed (signal " + std::to_string(r.signal) + ", " + strsignal(r.signal) +
+                       "): the driver may have failed on the shader";
+            g.job.status = JobStatus::Error;
+        } else if (r.exit_code != 0 && r.exit_code != 3) {
+            g.output = (r.exit_code == 2 ? "the shaders do not compile or the render failed:\n" : "the render failed:\n") +
+                       firstLines(r.err);
+            g.job.status = JobStatus::Error;
+        } else {
+            scoreRender(t, i, sub, child_report, png, diff, g);
+        }
+        std::error_code ec;
+        fs::remove(child_report, ec);
+    }
+
+    // One rubric test of one student.
+    TestGrade gradeTest(size_t i, const fs::path& student, const std::string& who, const fs::path& dir) const {
+        const RubricTest& t = tests_[i];
+        const auto t0 = std::chrono::steady_clock::now();
+        TestGrade g;
+        g.name = t.name;
+        g.max_score = t.weight;
+        g.job.name = who + "/" + t.name;
+        g.job.preset = student.string();
+        g.job.max_score = t.weight;
+        const Substitution sub = substitute(scenes_[i], student, dirs_.shaders, dir / ("." + safeName(t.name)));
+        if (!sub.refused.empty()) {
+            g.output = "not graded: " + sub.refused;
+            g.job.status = JobStatus::Error;
+        } else if (sub.used.empty()) {
+            const std::string wanted = joined(sub.wanted);
+            g.output = "no shader to grade: the folder has " +
+                       (wanted.empty() ? std::string("no file named as one of the playground's shaders")
+                                       : "none of " + wanted + ", nor a file named as one of the playground's shaders");
+            g.job.status = JobStatus::Error;
+        } else {
+            renderSubmission(t, i, sub, dir, g);
+        }
+        std::error_code ec;
+        fs::remove_all(dir / ("." + safeName(t.name)), ec);
+        g.job.score = g.score;
+        g.job.message = g.output;
+        g.job.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return g;
+    }
+
+    // Every test of one student: its results.json, its line on stdout and in the CSV.
+    int gradeStudent(const fs::path& student) {
+        const std::string who = student.filename().string().empty() ? student.string() : student.filename().string();
+        const fs::path dir = out_ / safeName(who);
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        std::vector<TestGrade> grades;
+        double score = 0.0;
+        for (size_t i = 0; i < tests_.size(); ++i) {
+            grades.push_back(gradeTest(i, student, who, dir));
+            score += grades.back().score;
+            report_.results.push_back(grades.back().job);
+        }
+        fs::remove(dir / ".log", ec);
+        score = std::round(score * 100.0) / 100.0;
+        class_sum_ += score;
+        const std::string results = gradescopeJson(grades, score);
+        try {
+            writeFileAtomically((dir / "results.json").string(), results);
+            if (!opt_.gradescope.empty()) writeFileAtomically(opt_.gradescope, results);
+        } catch (const std::exception& e) {
+            std::cerr << "playground: " << e.what() << "\n";
+            return 2;
+        }
+        std::string line = who + ": " + number(score) + " / " + number(total_max_);
         for (const TestGrade& g : grades)
             if (g.job.status == JobStatus::Error) line += "\n  " + g.name + ": 0: " + g.output.substr(0, g.output.find('\n'));
         std::cout << line << std::endl;
-        std::string csv_name = who;
-        if (csv_name.find_first_of(",\"\n") != std::string::npos) {
-            std::string q = "\"";
-            for (char c : who) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-            csv_name = q + "\"";
-        }
-        csv += csv_name + "," + number(score) + "," + number(total_max) + "\n";
+        csv_ += csvField(who) + "," + number(score) + "," + number(total_max_) + "\n";
+        return 0;
     }
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    try {
-        writeFileAtomically((out / "grades.csv").string(), csv);
-        if (!opt.report.empty()) writeFileAtomically(opt.report, reportFor(opt.report, report));
-    } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
-        return 2;
-    }
-    std::cout << students.size() << " graded, mean "
-              << number(std::round(100.0 * class_sum / double(students.size())) / 100.0) << " / "
-              << number(total_max) << "; " << summaryLine(report) << std::endl;
-    return 0;
-}
 
+    const GradeOptions& opt_;
+    const ResourceDirs& dirs_;
+    const fs::path out_;
+    std::vector<RubricTest> tests_;
+    std::vector<fs::path> students_;
+    std::vector<std::string> references_;  // one PNG per test
+    std::vector<Scene> scenes_;            // the tests' presets, loaded
+    BatchReport report_;
+    std::string csv_ = "student,score,max_score\n";
+    double total_max_ = 0.0, class_sum_ = 0.0;
+};
+
+}  // namespace
+
+int runGrader(const GradeOptions& opt, const ResourceDirs& dirs) { return Grader(opt, dirs).run(); }
 }  // namespace sp
