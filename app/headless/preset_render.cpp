@@ -121,6 +121,113 @@ PresetRenderer::PresetRenderer(const HeadlessOptions& options, const ResourceDir
 
 PresetRenderer::~PresetRenderer() = default;
 
+namespace {
+
+// The right half of a split (--split, else the preset's own [compare], not under --probe, which inspects
+// the preset's scene), its scene and where its keys are.
+struct SplitScenes {
+    std::vector<Override> keys;
+    bool side_by_side = false;
+    Scene right;
+    PresetLocations right_where;
+    bool on() const { return !keys.empty(); }
+};
+
+SplitScenes loadSplit(const HeadlessOptions& opt, const Scene& scene, const std::string& preset_path) {
+    SplitScenes s;
+    s.keys = opt.split;
+    s.side_by_side = opt.side_by_side;
+    if (s.keys.empty() && opt.probes.empty() && !scene.compare.right.empty()) {
+        for (const auto& [k, v] : scene.compare.right) s.keys.push_back(Override{k, v});
+        s.side_by_side = scene.compare.mode == CompareMode::SideBySide;
+    }
+    if (!s.on()) return s;
+    try {
+        s.right = loadScene(opt, preset_path, &s.right_where, s.keys);
+    } catch (const PresetError& e) {
+        // The split's overrides are read as --set's: name the option the user wrote.
+        const std::string what = e.what();
+        if (what.rfind("--set ", 0) == 0) throw BadInput("--split " + what.substr(6));
+        throw;
+    }
+    return s;
+}
+
+void printMeshInfo(const Scene& scene, const Renderer& renderer) {
+    std::vector<MeshInfoEntry> entries;
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+        if (auto info = renderer.meshInfo(i)) entries.push_back({objectLabel(scene.objects[i], i), *info});
+    std::cout << meshInfoJson(entries) << std::flush;
+}
+
+void checkProbes(const HeadlessOptions& opt, const Scene& scene) {
+    for (const auto& [px, py] : opt.probes)
+        if (px >= scene.output.width || py >= scene.output.height)
+            throw BadInput("--probe " + std::to_string(px) + "," + std::to_string(py) + ": outside the " +
+                           std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
+}
+
+// --probe: the pixel inspector at each probed pixel of the last frame (its pixels in `rgb`), as JSON on stdout.
+void printProbes(const HeadlessOptions& opt, Renderer& renderer, const Scene& scene, const FrameInput& frame,
+                 const std::vector<uint8_t>& rgb) {
+    std::vector<Inspection> inspections;
+    for (const auto& [px, py] : opt.probes) {
+        const int gl_y = scene.output.height - 1 - py;  // the PNG's rows run top-down, GL's bottom-up
+        const size_t at = (size_t(py) * size_t(scene.output.width) + size_t(px)) * 3;
+        std::optional<ProbeSample> sample =
+            renderer.probe(scene, frame, px, gl_y, std::array<int, 3>{rgb[at], rgb[at + 1], rgb[at + 2]});
+        if (!sample) continue;
+        inspections.push_back(inspectFragment(scene, *sample, scene.output.width, scene.output.height));
+    }
+    std::cout << inspectionsJson(inspections) << std::flush;
+}
+
+// A split's divider and labels over the frame: each half names its value of every key that differs.
+void drawSplitOverlay(const Scene& scene, const SplitScenes& split, const SplitLayout& layout, int out_width,
+                      int width, int height) {
+    std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
+    for (const Override& o : split.keys) {
+        left_keys.emplace_back(o.key, presetValueLabel(scene, o.key, "(default)"));
+        right_keys.emplace_back(o.key, presetValueLabel(split.right, o.key, o.value));
+    }
+    SplitDecorations d;
+    d.width = float(out_width);
+    d.height = float(height);
+    d.divider = split.side_by_side ? -1.0f : float(layout.split_x) / float(width);
+    d.left_label = splitLabel(left_keys);
+    d.right_label = splitLabel(right_keys);
+    glViewport(0, 0, out_width, height);
+    OffscreenImGui overlay(std::max(13.0f, std::round(float(height) / 40.0f)));
+    overlay.draw(out_width, height, [&](ImDrawList* list, ImFont* font, float size) { drawSplitDecorations(list, d, font, size); });
+}
+
+// The frames to draw: up to the animation's last one for FrameRange::kAnimationEnd.
+FrameRange framesOf(const FrameRange& wanted, const AnimationSettings& animation, const std::string& preset_path) {
+    FrameRange frames = wanted;
+    if (frames.last == FrameRange::kAnimationEnd) {
+        frames.last = animationFrameCount(animation) - 1;
+        if (frames.last < frames.first)
+            throw BadInput(preset_path + ": a frame sequence needs --frames N or an [animation] with a duration");
+    }
+    return frames;
+}
+
+}  // namespace
+
+OffscreenTarget& PresetRenderer::targetFor(int width, int height, int msaa, const std::string& preset_path) {
+    if (!target_ || target_w_ != width || target_h_ != height || target_samples_ != msaa) {
+        target_.reset();
+        target_ = std::make_unique<OffscreenTarget>(width, height, msaa);
+        target_w_ = width;
+        target_h_ = height;
+        target_samples_ = msaa;
+    }
+    if (msaa && target_->samples() != msaa)
+        std::cerr << preset_path << ": warning: output.msaa " << msaa << " exceeds this driver's "
+                  << "maximum; using " << target_->samples() << "\n";
+    return *target_;
+}
+
 void PresetRenderer::render(const std::string& preset_path, const FrameRange& wanted,
                             const std::function<void(int frame, double fps, RgbImage&& image)>& emit) {
     const HeadlessOptions& opt = opt_;
@@ -131,101 +238,42 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& wa
     const bool bare = preset_path.empty() && !opt.mesh_info_source.empty();
     if (bare) scene.objects.front().mesh.source = opt.mesh_info_source;
     else scene = loadScene(opt, preset_path, &where);
-
-    // --split, else the preset's own [compare] (not under --probe, which inspects the preset's scene).
-    std::vector<Override> split_keys = opt.split;
-    bool side_by_side = opt.side_by_side;
-    if (split_keys.empty() && opt.probes.empty() && !scene.compare.right.empty()) {
-        for (const auto& [k, v] : scene.compare.right) split_keys.push_back(Override{k, v});
-        side_by_side = scene.compare.mode == CompareMode::SideBySide;
-    }
-    const bool split = !split_keys.empty();
-    Scene right;  // --split: the right half's scene
-    PresetLocations right_where;
-    if (split) {
-        try {
-            right = loadScene(opt, preset_path, &right_where, split_keys);
-        } catch (const PresetError& e) {
-            // The split's overrides are read as --set's: name the option the user wrote.
-            const std::string what = e.what();
-            if (what.rfind("--set ", 0) == 0) throw BadInput("--split " + what.substr(6));
-            throw;
-        }
-        Scene both = scene;  // the output's budget: side by side is twice as wide
-        if (side_by_side) both.output.width *= 2;
-        checkOutputBudget(opt, both, where, preset_path);
-    } else {
-        checkOutputBudget(opt, scene, where, preset_path);
-    }
+    SplitScenes split = loadSplit(opt, scene, preset_path);
+    Scene both = scene;  // the output's budget: side by side is twice as wide
+    if (split.on() && split.side_by_side) both.output.width *= 2;
+    checkOutputBudget(opt, both, where, preset_path);
     // The preset's absolute folder anchors its relative paths, however the preset path was written
     // ("x.toml", "./x.toml", "../presets/x.toml").
     const std::string preset_dir = bare ? fs::current_path().string() : presetFolder(preset_path);
     checkReport(renderer.prepare(scene, preset_dir), where, preset_path);
     if (opt.mesh_info) {
-        std::vector<MeshInfoEntry> entries;
-        for (size_t i = 0; i < scene.objects.size(); ++i)
-            if (auto info = renderer.meshInfo(i)) entries.push_back({objectLabel(scene.objects[i], i), *info});
-        std::cout << meshInfoJson(entries) << std::flush;
+        printMeshInfo(scene, renderer);
         if (!opt.mesh_info_with_image) return;
     }
-    for (const auto& [px, py] : opt.probes)
-        if (px >= scene.output.width || py >= scene.output.height)
-            throw BadInput("--probe " + std::to_string(px) + "," + std::to_string(py) + ": outside the " +
-                           std::to_string(scene.output.width) + "x" + std::to_string(scene.output.height) + " image");
+    checkProbes(opt, scene);
     const int width = scene.output.width, height = scene.output.height;
-    const int out_width = split && side_by_side ? 2 * width : width;
-    if (split) checkReport(renderer.prepare(right, preset_dir), right_where, preset_path);
-    if (!target_ || target_w_ != out_width || target_h_ != height || target_samples_ != scene.output.msaa) {
-        target_.reset();
-        target_ = std::make_unique<OffscreenTarget>(out_width, height, scene.output.msaa);
-        target_w_ = out_width;
-        target_h_ = height;
-        target_samples_ = scene.output.msaa;
-    }
-    OffscreenTarget& target = *target_;
-    if (scene.output.msaa && target.samples() != scene.output.msaa)
-        std::cerr << preset_path << ": warning: output.msaa " << scene.output.msaa << " exceeds this driver's "
-                  << "maximum; using " << target.samples() << "\n";
-    FrameInput frame{scene.output.width, scene.output.height, 0.0, 0};
+    const int out_width = split.on() && split.side_by_side ? 2 * width : width;
+    if (split.on()) checkReport(renderer.prepare(split.right, preset_dir), split.right_where, preset_path);
+    OffscreenTarget& target = targetFor(out_width, height, scene.output.msaa, preset_path);
+    FrameInput frame{width, height, 0.0, 0};
     // Side by side, the two images share an area twice as wide.
     CompareSettings compare = scene.compare;
-    compare.mode = side_by_side ? CompareMode::SideBySide : CompareMode::Split;
+    compare.mode = split.side_by_side ? CompareMode::SideBySide : CompareMode::Split;
     FrameInput whole = frame;
     whole.width = out_width;
     SplitLayout layout = splitLayout(compare, whole);
     // The frame as the PNG stores it: with a split's divider and labels drawn over it, GL errors checked.
     auto readFrame = [&]() {
-        if (split) {
-            // The divider and the labels: each half names its value of every key that differs.
-            std::vector<std::pair<std::string, std::string>> left_keys, right_keys;
-            for (const Override& o : split_keys) {
-                left_keys.emplace_back(o.key, presetValueLabel(scene, o.key, "(default)"));
-                right_keys.emplace_back(o.key, presetValueLabel(right, o.key, o.value));
-            }
-            SplitDecorations d;
-            d.width = float(out_width);
-            d.height = float(height);
-            d.divider = side_by_side ? -1.0f : float(layout.split_x) / float(width);
-            d.left_label = splitLabel(left_keys);
-            d.right_label = splitLabel(right_keys);
+        if (split.on()) {
             target.bind();
-            glViewport(0, 0, out_width, height);
-            OffscreenImGui overlay(std::max(13.0f, std::round(float(height) / 40.0f)));
-            overlay.draw(out_width, height, [&](ImDrawList* list, ImFont* font, float size) {
-                drawSplitDecorations(list, d, font, size);
-            });
+            drawSplitOverlay(scene, split, layout, out_width, width, height);
         }
         GLenum err = glGetError();
         if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error 0x" + std::to_string(err) + " while rendering");
         return RgbImage{out_width, height, target.readRgb()};
     };
-    const Scene base = scene, base_right = right;
-    FrameRange frames = wanted;
-    if (frames.last == FrameRange::kAnimationEnd) {
-        frames.last = animationFrameCount(base.animation) - 1;
-        if (frames.last < frames.first)
-            throw BadInput(preset_path + ": a frame sequence needs --frames N or an [animation] with a duration");
-    }
+    const Scene base = scene, base_right = split.right;
+    const FrameRange frames = framesOf(wanted, base.animation, preset_path);
     const double fps = base.animation.fps;
     for (int i = frames.first; i <= frames.last; ++i) {
         // A fixed clock: frame i is at t = i / fps, so the same preset gives the same pixels every run,
@@ -235,16 +283,16 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& wa
         frame.time_seconds = shaderTime(base.animation, t);
         if (base.animation.duration > 0.0f) {
             scene = animatedScene(base, t);
-            if (split) right = animatedScene(base_right, t);
+            if (split.on()) split.right = animatedScene(base_right, t);
         }
         target.bind();
-        if (!split) {
+        if (!split.on()) {
             renderer.draw(scene, frame);
         } else {
             // Each half drawn by its own scene: scissored halves of one view, or two views side by side.
             layout.left.frame_index = layout.right.frame_index = frame.frame_index;
             layout.left.time_seconds = layout.right.time_seconds = frame.time_seconds;
-            drawSplit(renderer, scene, right, preset_dir, layout);
+            drawSplit(renderer, scene, split.right, preset_dir, layout);
         }
         if (i < frames.last && !frames.every) {
             // Submit the frame as a swap would; the readback of the last waits for it.
@@ -254,19 +302,7 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& wa
         if (i < frames.last) emit(i, fps, readFrame());
     }
     std::vector<uint8_t> rgb = readFrame().rgb;
-    if (!opt.probes.empty()) {
-        std::vector<Inspection> inspections;
-        for (const auto& [px, py] : opt.probes) {
-            const int gl_y = scene.output.height - 1 - py;  // the PNG's rows run top-down, GL's bottom-up
-            const size_t at = (size_t(py) * size_t(scene.output.width) + size_t(px)) * 3;
-            std::optional<ProbeSample> sample =
-                renderer.probe(scene, frame, px, gl_y, std::array<int, 3>{rgb[at], rgb[at + 1], rgb[at + 2]});
-            if (!sample) continue;
-            inspections.push_back(inspectFragment(scene, *sample, scene.output.width, scene.output.height));
-        }
-        std::cout << inspectionsJson(inspections) << std::flush;
-    }
+    if (!opt.probes.empty()) printProbes(opt, renderer, scene, frame, rgb);
     emit(frames.last, fps, RgbImage{out_width, height, std::move(rgb)});
 }
-
 }  // namespace sp

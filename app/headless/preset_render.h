@@ -48,6 +48,9 @@ public:
                 const std::function<void(int frame, double fps, RgbImage&& image)>& emit);
 
 private:
+    // The target of the preset's size and samples: the last one while those stay the same.
+    OffscreenTarget& targetFor(int width, int height, int msaa, const std::string& preset_path);
+
     const HeadlessOptions& opt_;
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<OffscreenTarget> target_;  // kept while the size and samples stay the same
