@@ -216,6 +216,10 @@ private:
     // [debug] observer: the inset with the scene from the observer camera and the main camera's frustum.
     void drawObserver(const Scene& scene, const FrameInput& frame);
     std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
+    // The probe's two passes at pixel (x, y), and what they wrote there (render/renderer_probe.cpp).
+    struct ProbeOutputs;
+    void probePasses(const Scene& scene, const FrameInput& frame, int x, int y, bool exact, ProbeOutputs& out);
+    void describeFragment(const Scene& scene, const ProbeOutputs& out, ProbeSample& sample) const;
     // Prepares one object: its textures, program variant (and the warnings about them) and mesh.
     template <class ProgramFor>
     void prepareObject(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,

@@ -60,6 +60,16 @@ struct ProbeTarget {
     }
 };
 
+}  // namespace
+
+// What the probe's two passes read at the pixel: each pass's outputs, and the colour the first drew.
+struct Renderer::ProbeOutputs {
+    std::array<glm::vec4, kProbeOutputs> pass1{}, pass2{};
+    glm::vec3 colour{0.0f};
+};
+
+namespace {
+
 ProbeProgram probeProgramOf(const ProgramVariant& v, ShadingModel model) {
     ProbeProgram p;
     static_cast<VariantFlags&>(p) = v;
@@ -108,74 +118,87 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
             return sample;
         }
     }
-    std::array<glm::vec4, kProbeOutputs> pass1{}, pass2{};
-    // exact = false: the 2x2 target under a moved viewport (fast). exact = true: a target the frame's
-    // size, scissored to the pixel's quad, for when the fast one disagrees with the frame: moving the
-    // viewport rounds the vertices' window coordinates differently in their last bits, which decides
-    // a depth tie (z-fighting) the other way. The exact target is larger (up to the frame's size) and
-    // costs llvmpipe its allocation: 26 ms at the centre of a 1280x720 frame of the default preset, where
-    // the fast probe takes 1 ms (bench/inspector_bench.sh).
-    auto run = [&](bool exact) {
-        const int ox = x & ~1, oy = y & ~1;
-        // The exact target reaches only as far as the pixel's quad: the viewport stays the frame's, and what
-        // falls outside the target is not drawn.
-        ProbeTarget target(exact ? ox + 2 : 2, exact ? oy + 2 : 2);
-        const int px = exact ? x : x - ox, py = exact ? y : y - oy;
-        const gl::ScopedFramebuffer bound(target.fbo.id());
-        const gl::ScopedViewport viewport(exact ? 0 : -ox, exact ? 0 : -oy, frame.width, frame.height);
-        if (exact) {
-            glEnable(GL_SCISSOR_TEST);
-            glScissor(ox, oy, 2, 2);
-        } else {
-            glDisable(GL_SCISSOR_TEST);
-        }
-        glDisable(GL_BLEND);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        skybox_.bind();
-        for (int pass = 1; pass <= 2; ++pass) {
-            target.clear(scene.background.color);
-            // The frame's draws, each program swapped for its probe variant, with the ids the probe writes.
-            size_t object = 0;
-            DrawHooks hooks;
-            hooks.program = [&](const CachedProgram&, const ProgramVariant& variant) {
-                return programs_.get(probeVariant(variant, pass));
-            };
-            hooks.uniforms = [&](const CachedProgram& p, int part) {
-                glUniform1f(p.location(UniformId::ProbeObject), float(object));
-                glUniform1f(p.location(UniformId::ProbePart), float(part));
-            };
-            hooks.lines_and_points = false;
-            for (object = 0; object < scene.objects.size() && object < objects_.size(); ++object) {
-                const ObjectGpu& og = objects_[object];
-                if (!scene.objects[object].visible || !og.mesh || !og.variant) continue;
-                const CachedProgram* program = programs_.find(og.program_key);
-                if (!program) continue;
-                drawObject(scene, object, frame, *program, &hooks);
-                og.textures->unbind();
-            }
-            auto& out = pass == 1 ? pass1 : pass2;
-            for (int o = 0; o < kProbeOutputs; ++o) out[size_t(o)] = target.read(o + 1, px, py);
-            if (pass == 1) sample.probe_color = glm::vec3(target.read(0, px, py));
-        }
-        restoreRasterState();
-        glDisable(GL_SCISSOR_TEST);
-        skybox_.unbind();
-    };
-    run(false);
+    ProbeOutputs out;
+    probePasses(scene, frame, x, y, false, out);
+    sample.probe_color = out.colour;
     if (framebuffer) {
         const glm::ivec3 c = glm::ivec3(glm::round(glm::clamp(sample.probe_color, 0.0f, 1.0f) * 255.0f));
         const glm::ivec3 fb((*framebuffer)[0], (*framebuffer)[1], (*framebuffer)[2]);
         const glm::ivec3 d = glm::abs(c - fb);
         if (std::max({d.x, d.y, d.z}) > 1) {
-            run(true);
+            // exact = true: a target the frame's size, scissored to the pixel's quad, for when the fast one
+            // disagrees with the frame (probePasses says why).
+            probePasses(scene, frame, x, y, true, out);
+            sample.probe_color = out.colour;
             sample.exact = true;
         }
         sample.framebuffer = framebuffer;
     }
+    if (out.pass1[0].w < 0.0f) return sample;  // nothing drawn there: the background
+    describeFragment(scene, out, sample);
+    return sample;
+}
 
-    if (pass1[0].w < 0.0f) return sample;  // nothing drawn there: the background
+// exact = false: the 2x2 target under a moved viewport (fast). exact = true: a target the frame's
+// size, scissored to the pixel's quad, for when the fast one disagrees with the frame: moving the
+// viewport rounds the vertices' window coordinates differently in their last bits, which decides
+// a depth tie (z-fighting) the other way. The exact target is larger (up to the frame's size) and
+// costs llvmpipe its allocation: 26 ms at the centre of a 1280x720 frame of the default preset, where
+// the fast probe takes 1 ms (bench/inspector_bench.sh).
+void Renderer::probePasses(const Scene& scene, const FrameInput& frame, int x, int y, bool exact, ProbeOutputs& out) {
+    const int ox = x & ~1, oy = y & ~1;
+    // The exact target reaches only as far as the pixel's quad: the viewport stays the frame's, and what
+    // falls outside the target is not drawn.
+    ProbeTarget target(exact ? ox + 2 : 2, exact ? oy + 2 : 2);
+    const int px = exact ? x : x - ox, py = exact ? y : y - oy;
+    const gl::ScopedFramebuffer bound(target.fbo.id());
+    const gl::ScopedViewport viewport(exact ? 0 : -ox, exact ? 0 : -oy, frame.width, frame.height);
+    if (exact) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(ox, oy, 2, 2);
+    } else {
+        glDisable(GL_SCISSOR_TEST);
+    }
+    glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    skybox_.bind();
+    for (int pass = 1; pass <= 2; ++pass) {
+        target.clear(scene.background.color);
+        // The frame's draws, each program swapped for its probe variant, with the ids the probe writes.
+        size_t object = 0;
+        DrawHooks hooks;
+        hooks.program = [&](const CachedProgram&, const ProgramVariant& variant) {
+            return programs_.get(probeVariant(variant, pass));
+        };
+        hooks.uniforms = [&](const CachedProgram& p, int part) {
+            glUniform1f(p.location(UniformId::ProbeObject), float(object));
+            glUniform1f(p.location(UniformId::ProbePart), float(part));
+        };
+        hooks.lines_and_points = false;
+        for (object = 0; object < scene.objects.size() && object < objects_.size(); ++object) {
+            const ObjectGpu& og = objects_[object];
+            if (!scene.objects[object].visible || !og.mesh || !og.variant) continue;
+            const CachedProgram* program = programs_.find(og.program_key);
+            if (!program) continue;
+            drawObject(scene, object, frame, *program, &hooks);
+            og.textures->unbind();
+        }
+        auto& outputs = pass == 1 ? out.pass1 : out.pass2;
+        for (int o = 0; o < kProbeOutputs; ++o) outputs[size_t(o)] = target.read(o + 1, px, py);
+        if (pass == 1) out.colour = glm::vec3(target.read(0, px, py));
+    }
+    restoreRasterState();
+    glDisable(GL_SCISSOR_TEST);
+    skybox_.unbind();
+}
+
+// The fragment's quantities as the probe variants wrote them (shaders/probe.glsl), the object and
+// part that drew it, its program, surface and triangle.
+void Renderer::describeFragment(const Scene& scene, const ProbeOutputs& out, ProbeSample& sample) const {
+    const auto& pass1 = out.pass1;
+    const auto& pass2 = out.pass2;
     const int object = int(pass2[3].z + 0.5f), part = int(std::lround(pass2[3].w));
-    if (object < 0 || size_t(object) >= scene.objects.size() || size_t(object) >= objects_.size()) return sample;
+    if (object < 0 || size_t(object) >= scene.objects.size() || size_t(object) >= objects_.size()) return;
     const SceneObject& obj = scene.objects[size_t(object)];
     const ObjectGpu& og = objects_[size_t(object)];
     sample.hit = ProbeSample::Hit::Object;
@@ -213,7 +236,6 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
     const TextureSet* textures = drawn_part ? drawn_part->textures.get() : og.textures.get();
     if (const GpuTexture* t = textures ? textures->slot(TextureRole::Diffuse) : nullptr)
         sample.diffuse_texture = {t->width, t->height, t->levels};
-    return sample;
 }
 
 }  // namespace sp
