@@ -357,40 +357,60 @@ int runImportChild(int argc, char** argv) {
     runChild(fd, argv[5], limits, dataSegmentBytes());
 }
 
-LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits, LoadProgress* progress) {
-    int fds[2], err[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-    if (::pipe2(err, O_CLOEXEC | O_NONBLOCK) != 0) {
-        ::close(fds[0]);
-        ::close(fds[1]);
-        throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+namespace {
+
+// The reply of an import that succeeded: the mesh, its parts and materials, embedded images and
+// warnings, each array within the memory budget and every count checked before it is believed.
+void readModel(Reader& r, const ModelImportLimits& limits, LoadedModel& out) {
+    size_t budget = limits.memory_bytes;
+    r.array(out.mesh.vertices, budget);
+    r.array(out.mesh.indices, budget);
+    r.array(out.mesh.line_indices, budget);
+    r.array(out.mesh.point_indices, budget);
+    r.array(out.mesh.parts, budget);
+    out.origin = r.value<MeshOrigin>();
+    const uint32_t dependencies = r.value<uint32_t>();
+    if (dependencies > 256) throw std::runtime_error("the importer sent a malformed reply");
+    for (uint32_t i = 0; i < dependencies; ++i) out.dependencies.push_back(r.text());
+    const uint32_t materials = r.value<uint32_t>();
+    if (materials > out.mesh.parts.size()) throw std::runtime_error("the importer sent a malformed reply");
+    for (uint32_t i = 0; i < materials; ++i) out.materials.push_back(r.material());
+    // The parts must tile the triangle indices and name a material each.
+    size_t next = 0;
+    for (const MeshPart& part : out.mesh.parts) {
+        if (part.first != next || part.count % 3 != 0 || part.material >= materials ||
+            size_t(part.first) + part.count > out.mesh.indices.size())
+            throw std::runtime_error("the importer sent a malformed reply");
+        next = size_t(part.first) + part.count;
     }
-    std::optional<Subprocess> child = spawnChild(fds[1], err[1], path, limits);
-    if (!child) {
-        const size_t base = dataSegmentBytes();
-        const pid_t pid = ::fork();
-        if (pid < 0) {
-            for (int f : {fds[0], fds[1], err[0], err[1]}) ::close(f);
-            throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
-        }
-        if (pid == 0) {
-            ::close(fds[0]);
-            ::dup2(err[1], 2);  // the child's messages (assimp's, a sanitizer's) go to the parent
-            runChild(fds[1], path, limits, base);
-        }
-        child = Subprocess::adopt(pid);
+    if (!out.mesh.parts.empty() && next != out.mesh.indices.size())
+        throw std::runtime_error("the importer sent a malformed reply");
+    const uint32_t images = r.value<uint32_t>();
+    if (images > 65536) throw std::runtime_error("the importer sent a malformed reply");
+    for (uint32_t i = 0; i < images; ++i) {
+        EmbeddedImage img;
+        img.bytes = r.text(std::min(budget, kMaxModelFileBytes));
+        budget -= img.bytes.size();
+        img.width = r.value<int>();
+        img.height = r.value<int>();
+        out.images.push_back(std::move(img));
     }
-    ::close(fds[1]);
-    ::close(err[1]);
-    const std::string memory_text = "needs more than the model memory budget of " +
-                                    std::to_string(limits.memory_bytes >> 20) +
-                                    " MiB to import (--model-memory-limit raises it)";
-    Reader r{fds[0],
-             std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(limits.seconds * 1000.0)),
-             progress ? &progress->cancel : nullptr};
-    LoadedModel out;
-    std::string failure;
+    const uint32_t n = r.value<uint32_t>();
+    if (n > kMaxWarnings) throw std::runtime_error("the importer sent a malformed reply");
+    for (uint32_t i = 0; i < n; ++i) out.warnings.push_back(r.text());
+}
+
+// How the child's reply ended.
+struct Reply {
+    std::string failure;   // why the import failed; "" when it did not
     bool timed_out = false, replied = false, cancelled = false;
+};
+
+// Reads the child's progress and its reply into `out`; a reply that is malformed, late or cancelled
+// is said in the Reply, never thrown.
+Reply readReply(Reader& r, const std::string& path, const ModelImportLimits& limits, const std::string& memory_text,
+                LoadProgress* progress, LoadedModel& out) {
+    Reply reply;
     try {
         if (r.value<uint32_t>() != kMagic) throw std::runtime_error("the importer sent a malformed reply");
         uint8_t status = r.value<uint8_t>();
@@ -402,80 +422,90 @@ LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limi
             status = r.value<uint8_t>();
         }
         if (status == kOk) {
-            size_t budget = limits.memory_bytes;
-            r.array(out.mesh.vertices, budget);
-            r.array(out.mesh.indices, budget);
-            r.array(out.mesh.line_indices, budget);
-            r.array(out.mesh.point_indices, budget);
-            r.array(out.mesh.parts, budget);
-            out.origin = r.value<MeshOrigin>();
-            const uint32_t dependencies = r.value<uint32_t>();
-            if (dependencies > 256) throw std::runtime_error("the importer sent a malformed reply");
-            for (uint32_t i = 0; i < dependencies; ++i) out.dependencies.push_back(r.text());
-            const uint32_t materials = r.value<uint32_t>();
-            if (materials > out.mesh.parts.size()) throw std::runtime_error("the importer sent a malformed reply");
-            for (uint32_t i = 0; i < materials; ++i) out.materials.push_back(r.material());
-            // The parts must tile the triangle indices and name a material each.
-            size_t next = 0;
-            for (const MeshPart& part : out.mesh.parts) {
-                if (part.first != next || part.count % 3 != 0 || part.material >= materials ||
-                    size_t(part.first) + part.count > out.mesh.indices.size())
-                    throw std::runtime_error("the importer sent a malformed reply");
-                next = size_t(part.first) + part.count;
-            }
-            if (!out.mesh.parts.empty() && next != out.mesh.indices.size())
-                throw std::runtime_error("the importer sent a malformed reply");
-            const uint32_t images = r.value<uint32_t>();
-            if (images > 65536) throw std::runtime_error("the importer sent a malformed reply");
-            for (uint32_t i = 0; i < images; ++i) {
-                EmbeddedImage img;
-                img.bytes = r.text(std::min(budget, kMaxModelFileBytes));
-                budget -= img.bytes.size();
-                img.width = r.value<int>();
-                img.height = r.value<int>();
-                out.images.push_back(std::move(img));
-            }
-            const uint32_t n = r.value<uint32_t>();
-            if (n > kMaxWarnings) throw std::runtime_error("the importer sent a malformed reply");
-            for (uint32_t i = 0; i < n; ++i) out.warnings.push_back(r.text());
+            readModel(r, limits, out);
         } else if (status == kOutOfMemory) {
-            failure = path + ": " + memory_text;
-            replied = true;
+            reply.failure = path + ": " + memory_text;
+            reply.replied = true;
         } else {
-            failure = r.text();
-            replied = true;  // the child said why itself; what it printed besides is noise
+            reply.failure = r.text();
+            reply.replied = true;  // the child said why itself; what it printed besides is noise
         }
     } catch (const Deadline&) {
-        timed_out = true;
+        reply.timed_out = true;
     } catch (const Cancelled&) {
-        cancelled = true;
+        reply.cancelled = true;
     } catch (const std::exception& e) {
-        failure = e.what();
+        reply.failure = e.what();
     }
-    ::close(fds[0]);
-    if (timed_out || cancelled || !failure.empty()) child->kill(SIGKILL);
-    const ExitStatus status = child->wait();
-    const std::string child_err = drain(err[0]);
-    ::close(err[0]);
-    if (cancelled) throw LoadCancelled(path);
-    if (timed_out)
+    return reply;
+}
+
+// The child started: spawned from the program that answers kImportChildFlag, else forked from here.
+Subprocess startImporter(int fds[2], int err[2], const std::string& path, const ModelImportLimits& limits) {
+    std::optional<Subprocess> child = spawnChild(fds[1], err[1], path, limits);
+    if (child) return std::move(*child);
+    const size_t base = dataSegmentBytes();
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        for (int f : {fds[0], fds[1], err[0], err[1]}) ::close(f);
+        throw std::runtime_error(std::string("cannot start the model importer: ") + std::strerror(errno));
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        ::dup2(err[1], 2);  // the child's messages (assimp's, a sanitizer's) go to the parent
+        runChild(fds[1], path, limits, base);
+    }
+    return Subprocess::adopt(pid);
+}
+
+// Throws the AssetError (or LoadCancelled) of an import that did not succeed.
+void throwFailure(const std::string& path, const ModelImportLimits& limits, const std::string& memory_text, Reply reply,
+                  const ExitStatus& status, const std::string& child_err) {
+    if (reply.cancelled) throw LoadCancelled(path);
+    if (reply.timed_out)
         throw AssetError(path, "import took longer than the model time limit of " + secondsText(limits.seconds) +
                                    " s and was stopped (--model-time-limit raises it)");
-    if (failure.empty() && !status.success())
-        failure = "the importer did not finish";
-    if (!failure.empty() && reportsOutOfMemory(child_err)) throw AssetError(path, memory_text);
-    if (!failure.empty()) {
-        if (status.signal != 0 && status.signal != SIGKILL) {
-            const int sig = status.signal;
-            if (sig == SIGXCPU) throw AssetError(path, "import used more CPU time than the model time limit allows");
-            throw AssetError(path, std::string("the model importer crashed on this file (signal ") +
-                                       std::to_string(sig) + ", " + strsignal(sig) + "); the file is broken or unsupported" +
-                                       lastWords(child_err));
-        }
-        if (!replied) failure += lastWords(child_err);
-        if (failure.rfind(path + ": ", 0) == 0) throw AssetError(path, failure.substr(path.size() + 2));
-        throw AssetError(path, failure);
+    if (reply.failure.empty() && !status.success()) reply.failure = "the importer did not finish";
+    if (reply.failure.empty()) return;
+    if (reportsOutOfMemory(child_err)) throw AssetError(path, memory_text);
+    if (status.signal != 0 && status.signal != SIGKILL) {
+        const int sig = status.signal;
+        if (sig == SIGXCPU) throw AssetError(path, "import used more CPU time than the model time limit allows");
+        throw AssetError(path, std::string("the model importer crashed on this file (signal ") + std::to_string(sig) +
+                                   ", " + strsignal(sig) + "); the file is broken or unsupported" + lastWords(child_err));
     }
+    if (!reply.replied) reply.failure += lastWords(child_err);
+    if (reply.failure.rfind(path + ": ", 0) == 0) throw AssetError(path, reply.failure.substr(path.size() + 2));
+    throw AssetError(path, reply.failure);
+}
+
+}  // namespace
+
+LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits, LoadProgress* progress) {
+    int fds[2], err[2];
+    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    if (::pipe2(err, O_CLOEXEC | O_NONBLOCK) != 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    }
+    Subprocess child = startImporter(fds, err, path, limits);
+    ::close(fds[1]);
+    ::close(err[1]);
+    const std::string memory_text = "needs more than the model memory budget of " +
+                                    std::to_string(limits.memory_bytes >> 20) +
+                                    " MiB to import (--model-memory-limit raises it)";
+    Reader r{fds[0],
+             std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(limits.seconds * 1000.0)),
+             progress ? &progress->cancel : nullptr};
+    LoadedModel out;
+    const Reply reply = readReply(r, path, limits, memory_text, progress, out);
+    ::close(fds[0]);
+    if (reply.timed_out || reply.cancelled || !reply.failure.empty()) child.kill(SIGKILL);
+    const ExitStatus status = child.wait();
+    const std::string child_err = drain(err[0]);
+    ::close(err[0]);
+    throwFailure(path, limits, memory_text, reply, status, child_err);
     return out;
 }
 

@@ -147,7 +147,6 @@ const std::set<std::string> kDeclarativeTables = {
 
 // Issue #22, part 6: still to be split into named steps. Take a function off when it is.
 const std::set<std::string> kNotYetSplit = {
-    "app/io/model_import_sandbox.cpp:loadModelFile",
     "app/window/window_app.cpp:WindowApp::init",
     "app/io/obj_reader.cpp:finish",
     "app/window/ui_layer.cpp:UiLayer::draw",
