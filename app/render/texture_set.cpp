@@ -124,6 +124,65 @@ void TextureCache::prune() {
     for (auto it = entries_.begin(); it != entries_.end();) it = it->second.use_count() == 1 ? entries_.erase(it) : std::next(it);
 }
 
+namespace {
+
+// Slot `i`'s image: the model file's embedded one ("*N"), a built-in, or a file; a missing or broken
+// one is the missing-texture pattern, with the reason in `error` and the file to watch for its return.
+GpuTexture loadSlot(const std::string& source, const std::string& path, int i, bool mipmaps, const std::string& preset_dir,
+                    const std::string& assets_dir, const EmbeddedTextures* embedded) {
+    const bool inside = embedded && source.size() > 1 && source[0] == '*';
+    Image img;
+    std::string error;
+    try {
+        if (inside) {
+            img = embeddedImage(*embedded, source);
+        } else if (auto builtin = makeProceduralTexture(source, TextureRole(i))) {
+            img = std::move(*builtin);
+        } else if (path.empty()) {
+            error = source + " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
+                    (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
+        } else {
+            img = loadImageFile(path);
+        }
+    } catch (const AssetError& e) {
+        error = e.what();
+    }
+    if (!error.empty()) img = makeMissingTexture();
+    GpuTexture t = uploadTexture2D(img, mipmaps, slotKey(i));
+    // A missing file is watched where the preset's folder would hold it: creating it loads it.
+    if (inside) {
+        t.watch = embedded->owner;
+    } else if (path.empty() && !isBuiltinTexture(source)) {
+        std::filesystem::path p(source);
+        t.watch = (p.is_absolute() ? p : std::filesystem::path(preset_dir) / p).lexically_normal().string();
+    } else {
+        t.watch = path;
+    }
+    t.error = error;
+    return t;
+}
+
+}  // namespace
+
+// The "mip_levels" view samples a texture of the diffuse texture's size whose every level is one colour.
+void TextureSet::prepareMipLevels(bool mipmaps) {
+    const GpuTexture* d = slot(TextureRole::Diffuse);
+    const int w = d ? d->width : 256, h = d ? d->height : 256;
+    std::string key = std::to_string(w) + "x" + std::to_string(h) + (mipmaps ? "m" : "");
+    if (key == mip_levels_key_) return;
+    mip_levels_key_ = key;
+    mip_levels_ = GpuTexture{};
+    mip_levels_.texture = gl::makeTexture2D("mip level colours");
+    mip_levels_.width = w;
+    mip_levels_.height = h;
+    mip_levels_.levels = mipmaps ? mipLevelCount(w, h) : 1;
+    glBindTexture(GL_TEXTURE_2D, mip_levels_.texture.id());
+    for (int level = 0; level < mip_levels_.levels; ++level)
+        uploadImage(GL_TEXTURE_2D, level, makeMipLevelImage(std::max(w >> level, 1), std::max(h >> level, 1), level));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip_levels_.levels - 1);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir,
                          const std::string& assets_dir, const std::string& key_prefix, TextureCache& cache,
                          std::vector<AssetProblem>& errors, std::vector<std::string>& warnings,
@@ -131,7 +190,6 @@ void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::s
     for (int i = 0; i < kSlots; ++i) {
         Slot& slot = slots_[size_t(i)];
         const std::string& source = slotSource(ts, i);
-        const TextureRole role = TextureRole(i);
         // "*N": the N-th image inside the model file.
         const bool inside = embedded && source.size() > 1 && source[0] == '*';
         std::string path = source.empty() || isBuiltinTexture(source) ? ""
@@ -146,61 +204,14 @@ void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::s
             slot = Slot{};
             continue;
         }
-        auto gpu = cache.get(key, [&] {
-            Image img;
-            std::string error;
-            try {
-                if (inside) {
-                    img = embeddedImage(*embedded, source);
-                } else if (auto builtin = makeProceduralTexture(source, role)) {
-                    img = std::move(*builtin);
-                } else if (path.empty()) {
-                    error = source +
-                            " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
-                            (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
-                } else {
-                    img = loadImageFile(path);
-                }
-            } catch (const AssetError& e) {
-                error = e.what();
-            }
-            if (!error.empty()) img = makeMissingTexture();
-            GpuTexture t = uploadTexture2D(img, ts.mipmaps, slotKey(i));
-            // A missing file is watched where the preset's folder would hold it: creating it loads it.
-            if (inside) {
-                t.watch = embedded->owner;
-            } else if (path.empty() && !isBuiltinTexture(source)) {
-                std::filesystem::path p(source);
-                t.watch = (p.is_absolute() ? p : std::filesystem::path(preset_dir) / p).lexically_normal().string();
-            } else {
-                t.watch = path;
-            }
-            t.error = error;
-            return t;
-        });
+        auto gpu = cache.get(key, [&] { return loadSlot(source, path, i, ts.mipmaps, preset_dir, assets_dir, embedded); });
         if (gpu != slot.gpu) ++generation_;
         slot.key = key;
         slot.gpu = gpu;
         if (!gpu->error.empty()) errors.push_back({key_prefix + slotKey(i), gpu->error});
     }
 
-    // The "mip_levels" view samples a texture of the diffuse texture's size whose every level is one colour.
-    const GpuTexture* d = slot(TextureRole::Diffuse);
-    const int w = d ? d->width : 256, h = d ? d->height : 256;
-    std::string key = std::to_string(w) + "x" + std::to_string(h) + (ts.mipmaps ? "m" : "");
-    if (view == DebugView::MipLevels && key != mip_levels_key_) {
-        mip_levels_key_ = key;
-        mip_levels_ = GpuTexture{};
-        mip_levels_.texture = gl::makeTexture2D("mip level colours");
-        mip_levels_.width = w;
-        mip_levels_.height = h;
-        mip_levels_.levels = ts.mipmaps ? mipLevelCount(w, h) : 1;
-        glBindTexture(GL_TEXTURE_2D, mip_levels_.texture.id());
-        for (int level = 0; level < mip_levels_.levels; ++level)
-            uploadImage(GL_TEXTURE_2D, level, makeMipLevelImage(std::max(w >> level, 1), std::max(h >> level, 1), level));
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, mip_levels_.levels - 1);
-        glBindTexture(GL_TEXTURE_2D, 0);
-    }
+    if (view == DebugView::MipLevels) prepareMipLevels(ts.mipmaps);
 
     const bool any = std::any_of(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.key.empty(); });
     if ((any || view == DebugView::MipLevels) && usesMipmaps(ts.min_filter) && !ts.mipmaps)

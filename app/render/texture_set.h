@@ -105,6 +105,7 @@ public:
     std::set<std::string> files() const;
 
 private:
+    void prepareMipLevels(bool mipmaps);
     struct Slot {
         std::string key;  // source | resolved path | mipmaps; empty = not loaded
         std::shared_ptr<const GpuTexture> gpu;

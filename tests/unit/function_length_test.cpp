@@ -152,7 +152,6 @@ const std::set<std::string> kNotYetSplit = {
     "app/window/ui_layer.cpp:UiLayer::draw",
     "app/ui/texture_panels.cpp:drawTexturesPanel",
     "app/ui/inspector_panel.cpp:drawInspectorPanel",
-    "app/render/texture_set.cpp:TextureSet::prepare",
 };
 
 TEST(FunctionLength, TheCounterFindsFunctionsAndTheirLines) {
