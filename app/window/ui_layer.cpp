@@ -53,73 +53,76 @@ uint64_t UiLayer::hashDrawData(const ImDrawData* d, int width, int height) {
     return h.h;
 }
 
+void UiLayer::resize(int width, int height) {
+    texture_.reset();
+    fbo_.reset();
+    texture_ = gl::makeTexture2D("ui layer");
+    const GLuint id = texture_.id();
+    glBindTexture(GL_TEXTURE_2D, id);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    fbo_ = gl::FramebufferBuilder("ui layer").texture(GL_COLOR_ATTACHMENT0, id).build();
+    width_ = width;
+    height_ = height;
+    valid_ = false;
+}
+
+void UiLayer::rerender(ImDrawData* data, int width, int height) {
+    // ImGui's own blending over transparent black leaves premultiplied colour and the right alpha.
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+    glViewport(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(data);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    // The rectangles it covers: each draw list's vertex bounds (its clip
+    // rectangles can span the whole viewport).
+    rects_.clear();
+    const float sx = data->FramebufferScale.x, sy = data->FramebufferScale.y;
+    for (int i = 0; i < data->CmdListsCount; ++i) {
+        const ImDrawList* list = data->CmdLists[i];
+        float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+        for (const ImDrawVert& v : list->VtxBuffer) {
+            x0 = std::min(x0, v.pos.x - data->DisplayPos.x);
+            y0 = std::min(y0, v.pos.y - data->DisplayPos.y);
+            x1 = std::max(x1, v.pos.x - data->DisplayPos.x);
+            y1 = std::max(y1, v.pos.y - data->DisplayPos.y);
+        }
+        if (x1 <= x0 || y1 <= y0) continue;
+        Rect r{std::max(0, int(x0 * sx)), std::max(0, height - int(y1 * sy + 0.999f)),
+               std::min(width, int(x1 * sx + 0.999f)), std::min(height, height - int(y0 * sy)),
+               list == ImGui::GetForegroundDrawList()};
+        if (r.x1 > r.x0 && r.y1 > r.y0) rects_.push_back(r);
+    }
+    // Opaque rectangles first, then the blended ones over them.
+    std::stable_partition(rects_.begin(), rects_.end(), [](const Rect& r) { return !r.blend; });
+    ++rerenders_;
+    // The quads change with the rectangles only: uploading them every
+    // frame would make llvmpipe wait for the frame still using them.
+    std::vector<float> v;
+    blended_vertices_ = 0;
+    for (const Rect& r : rects_) {
+        if (r.blend) blended_vertices_ += 6;
+        const float x0 = float(r.x0), y0 = float(r.y0), x1 = float(r.x1), y1 = float(r.y1);
+        v.insert(v.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, quads_.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    quad_vertices_ = GLsizei(v.size() / 2);
+}
+
 void UiLayer::draw(ImDrawData* data, int width, int height) {
     if (!data || data->CmdListsCount == 0 || width <= 0 || height <= 0) return;
-    if (width != width_ || height != height_) {
-        texture_.reset();
-        fbo_.reset();
-        texture_ = gl::makeTexture2D("ui layer");
-        const GLuint id = texture_.id();
-        glBindTexture(GL_TEXTURE_2D, id);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glBindTexture(GL_TEXTURE_2D, 0);
-        fbo_ = gl::FramebufferBuilder("ui layer").texture(GL_COLOR_ATTACHMENT0, id).build();
-        width_ = width;
-        height_ = height;
-        valid_ = false;
-    }
-
+    if (width != width_ || height != height_) resize(width, height);
     const uint64_t hash = hashDrawData(data, width, height);
     if (!valid_ || hash != hash_) {
-        // Re-render the layer: ImGui's own blending over transparent black
-        // leaves premultiplied colour and the right alpha.
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
-        glViewport(0, 0, width, height);
-        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        ImGui_ImplOpenGL3_RenderDrawData(data);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        // The rectangles it covers: each draw list's vertex bounds (its clip
-        // rectangles can span the whole viewport).
-        rects_.clear();
-        const float sx = data->FramebufferScale.x, sy = data->FramebufferScale.y;
-        for (int i = 0; i < data->CmdListsCount; ++i) {
-            const ImDrawList* list = data->CmdLists[i];
-            float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
-            for (const ImDrawVert& v : list->VtxBuffer) {
-                x0 = std::min(x0, v.pos.x - data->DisplayPos.x);
-                y0 = std::min(y0, v.pos.y - data->DisplayPos.y);
-                x1 = std::max(x1, v.pos.x - data->DisplayPos.x);
-                y1 = std::max(y1, v.pos.y - data->DisplayPos.y);
-            }
-            if (x1 <= x0 || y1 <= y0) continue;
-            Rect r{std::max(0, int(x0 * sx)), std::max(0, height - int(y1 * sy + 0.999f)),
-                   std::min(width, int(x1 * sx + 0.999f)), std::min(height, height - int(y0 * sy)),
-                   list == ImGui::GetForegroundDrawList()};
-            if (r.x1 > r.x0 && r.y1 > r.y0) rects_.push_back(r);
-        }
-        // Opaque rectangles first, then the blended ones over them.
-        std::stable_partition(rects_.begin(), rects_.end(), [](const Rect& r) { return !r.blend; });
+        rerender(data, width, height);
         hash_ = hash;
         valid_ = true;
-        ++rerenders_;
-        // The quads change with the rectangles only: uploading them every
-        // frame would make llvmpipe wait for the frame still using them.
-        std::vector<float> v;
-        blended_vertices_ = 0;
-        for (const Rect& r : rects_) {
-            if (r.blend) blended_vertices_ += 6;
-            const float x0 = float(r.x0), y0 = float(r.y0), x1 = float(r.x1), y1 = float(r.y1);
-            v.insert(v.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
-        }
-        glBindBuffer(GL_ARRAY_BUFFER, quads_.id());
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
-        glBindBuffer(GL_ARRAY_BUFFER, 0);
-        quad_vertices_ = GLsizei(v.size() / 2);
     }
-
     // Composite: the panels are opaque (setOpaqueStyle), so each rectangle is
     // copied, not blended: llvmpipe writes the pixels without reading them.
     if (quad_vertices_ == 0) return;

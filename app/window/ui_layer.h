@@ -42,6 +42,8 @@ public:
     static void sampleFontNearest();
 
 private:
+    void resize(int width, int height);                      // the layer's texture and framebuffer, of the window's size
+    void rerender(ImDrawData* data, int width, int height);  // the panels into the layer, and the rectangles they cover
     struct Rect {
         int x0, y0, x1, y1;  // framebuffer pixels, origin bottom left
         bool blend = false;  // the foreground list (split labels, the probe marker): not opaque, blended

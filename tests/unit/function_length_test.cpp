@@ -149,7 +149,6 @@ const std::set<std::string> kDeclarativeTables = {
 const std::set<std::string> kNotYetSplit = {
     "app/window/window_app.cpp:WindowApp::init",
     "app/io/obj_reader.cpp:finish",
-    "app/window/ui_layer.cpp:UiLayer::draw",
     "app/ui/texture_panels.cpp:drawTexturesPanel",
     "app/ui/inspector_panel.cpp:drawInspectorPanel",
 };
