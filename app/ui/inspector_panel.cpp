@@ -51,6 +51,94 @@ void matrix(const char* name, const glm::mat4& m, const std::string& formula) {
 
 }  // namespace
 
+namespace {
+
+void geometrySection(const Inspection& r) {
+    if (!ImGui::CollapsingHeader("Geometry")) return;
+    row("p (world)", formatVector(r.p));
+    row("n interpolated", formatVector(r.n_interp));
+    row("n", formatVector(r.n));
+    row("u_v", formatVector(r.u_v));
+    row("uv", vec2Text(r.uv_in) + (r.uv != r.uv_in ? " -> " + vec2Text(r.uv) + " (parallax)" : ""));
+    row("texel", formatVector(r.texel) + (r.specular_scale != 1.0f ? ", specular map " + formatNumber(r.specular_scale) : ""));
+    if (r.mip.sampled) {
+        ImGui::TextDisabled("mip");
+        ImGui::SameLine(110.0f);
+        ImGui::TextWrapped("%s", r.mip.how.c_str());
+    }
+    row("C_o", formatVector(r.c_o));
+}
+
+void lightSections(const Inspection& r) {
+    for (const LightInspection& l : r.lights) {
+        const std::string header =
+            "Light " + std::to_string(l.index) + (l.enabled ? "" : " (off)") + "###light" + std::to_string(l.index);
+        if (!ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen) || !l.enabled) continue;
+        row("u_l", formatVector(l.u_l));
+        row("u_r", formatVector(l.u_r));
+        row("d, attenuation", formatNumber(l.distance) + ", " + formatNumber(l.attenuation) + " -> C_l = " + formatVector(l.c_l));
+        term("ambient", l.ambient);
+        term("diffuse", l.diffuse);
+        term("specular", l.specular);
+    }
+    if (ImGui::CollapsingHeader("Sum and after", ImGuiTreeNodeFlags_DefaultOpen)) {
+        term("sum", r.lit);
+        if (r.environment) term("environment", r.after_environment);
+        if (r.toon_levels) term("toon", r.after_toon);
+        if (r.fog) term("fog", r.after_fog);
+    }
+}
+
+void depthAndChainSections(const Inspection& r) {
+    if (ImGui::CollapsingHeader("Depth")) {
+        row("z_eye", formatNumber(r.z_eye));
+        row("z_ndc", formatNumber(r.z_ndc));
+        row("depth buffer",
+            "d = (z_ndc + 1) / 2 = " + formatNumber(r.depth) + " = " + std::to_string(r.depth_bits) + " / (2^24 - 1)");
+    }
+    if (ImGui::CollapsingHeader("Transformation chain")) {
+        for (const VertexTrace& v : r.trace) {
+            ImGui::Text("vertex %u", v.index);
+            row("  local", formatVector(v.local));
+            row("  world", formatVector(v.world));
+            row("  eye", formatVector(glm::vec3(v.eye)));
+            row("  clip", formatVector(glm::vec3(v.clip)) + ", w " + formatNumber(v.clip.w));
+            row("  NDC", formatVector(v.ndc));
+            row("  window", formatVector(v.window));
+        }
+    }
+}
+
+// What the probe found on an object: the triangle, then each stage's numbers in its section.
+void objectInspection(const Inspection& r) {
+    row("object", r.object_label + (r.material.empty() ? "" : ", material " + r.material) +
+                      (r.instance ? ", instance " + std::to_string(r.instance) : ""));
+    row("triangle", std::to_string(r.triangle) + ", vertices " + std::to_string(r.indices[0]) + ", " +
+                        std::to_string(r.indices[1]) + ", " + std::to_string(r.indices[2]));
+    row("barycentric", "(alpha, beta, gamma) = " + formatVector(r.barycentric));
+    row("shading", r.shading_model + ", lit at the " + r.evaluated_at);
+    geometrySection(r);
+    lightSections(r);
+    depthAndChainSections(r);
+}
+
+// The final colour beside the framebuffer's, and the notes.
+void finalColour(const Inspection& r) {
+    ImGui::Separator();
+    swatch("##final", r.final_255);
+    ImGui::SameLine();
+    ImGui::Text("final %s", rgbText(r.final_255).c_str());
+    if (r.framebuffer) {
+        ImGui::SameLine();
+        swatch("##fb", *r.framebuffer);
+        ImGui::SameLine();
+        ImGui::Text("framebuffer %s", rgbText(*r.framebuffer).c_str());
+    }
+    for (const std::string& n : r.notes) ImGui::TextWrapped("%s", n.c_str());
+}
+
+}  // namespace
+
 InspectorAction drawInspectorPanel(const InspectorView& view) {
     InspectorAction action;
     if (view.armed) ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "Click a pixel of the view to inspect it (I)");
@@ -66,76 +154,9 @@ InspectorAction drawInspectorPanel(const InspectorView& view) {
     }
     const Inspection& r = *view.result;
     row("pixel", std::to_string(r.x) + ", " + std::to_string(r.y) + " (from the top-left)");
-    if (r.hit != "object") {
-        row("hit", r.hit == "background" ? "the background" : "light marker " + std::to_string(r.object));
-    } else {
-        row("object", r.object_label + (r.material.empty() ? "" : ", material " + r.material) +
-                          (r.instance ? ", instance " + std::to_string(r.instance) : ""));
-        row("triangle", std::to_string(r.triangle) + ", vertices " + std::to_string(r.indices[0]) + ", " +
-                            std::to_string(r.indices[1]) + ", " + std::to_string(r.indices[2]));
-        row("barycentric", "(alpha, beta, gamma) = " + formatVector(r.barycentric));
-        row("shading", r.shading_model + ", lit at the " + r.evaluated_at);
-        if (ImGui::CollapsingHeader("Geometry")) {
-            row("p (world)", formatVector(r.p));
-            row("n interpolated", formatVector(r.n_interp));
-            row("n", formatVector(r.n));
-            row("u_v", formatVector(r.u_v));
-            row("uv", vec2Text(r.uv_in) + (r.uv != r.uv_in ? " -> " + vec2Text(r.uv) + " (parallax)" : ""));
-            row("texel", formatVector(r.texel) + (r.specular_scale != 1.0f ? ", specular map " + formatNumber(r.specular_scale) : ""));
-            if (r.mip.sampled) {
-                ImGui::TextDisabled("mip");
-                ImGui::SameLine(110.0f);
-                ImGui::TextWrapped("%s", r.mip.how.c_str());
-            }
-            row("C_o", formatVector(r.c_o));
-        }
-        for (const LightInspection& l : r.lights) {
-            const std::string header = "Light " + std::to_string(l.index) + (l.enabled ? "" : " (off)") + "###light" +
-                                       std::to_string(l.index);
-            if (!ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen) || !l.enabled) continue;
-            row("u_l", formatVector(l.u_l));
-            row("u_r", formatVector(l.u_r));
-            row("d, attenuation", formatNumber(l.distance) + ", " + formatNumber(l.attenuation) + " -> C_l = " +
-                                      formatVector(l.c_l));
-            term("ambient", l.ambient);
-            term("diffuse", l.diffuse);
-            term("specular", l.specular);
-        }
-        if (ImGui::CollapsingHeader("Sum and after", ImGuiTreeNodeFlags_DefaultOpen)) {
-            term("sum", r.lit);
-            if (r.environment) term("environment", r.after_environment);
-            if (r.toon_levels) term("toon", r.after_toon);
-            if (r.fog) term("fog", r.after_fog);
-        }
-        if (ImGui::CollapsingHeader("Depth")) {
-            row("z_eye", formatNumber(r.z_eye));
-            row("z_ndc", formatNumber(r.z_ndc));
-            row("depth buffer", "d = (z_ndc + 1) / 2 = " + formatNumber(r.depth) + " = " + std::to_string(r.depth_bits) +
-                                    " / (2^24 - 1)");
-        }
-        if (ImGui::CollapsingHeader("Transformation chain")) {
-            for (const VertexTrace& v : r.trace) {
-                ImGui::Text("vertex %u", v.index);
-                row("  local", formatVector(v.local));
-                row("  world", formatVector(v.world));
-                row("  eye", formatVector(glm::vec3(v.eye)));
-                row("  clip", formatVector(glm::vec3(v.clip)) + ", w " + formatNumber(v.clip.w));
-                row("  NDC", formatVector(v.ndc));
-                row("  window", formatVector(v.window));
-            }
-        }
-    }
-    ImGui::Separator();
-    swatch("##final", r.final_255);
-    ImGui::SameLine();
-    ImGui::Text("final %s", rgbText(r.final_255).c_str());
-    if (r.framebuffer) {
-        ImGui::SameLine();
-        swatch("##fb", *r.framebuffer);
-        ImGui::SameLine();
-        ImGui::Text("framebuffer %s", rgbText(*r.framebuffer).c_str());
-    }
-    for (const std::string& n : r.notes) ImGui::TextWrapped("%s", n.c_str());
+    if (r.hit != "object") row("hit", r.hit == "background" ? "the background" : "light marker " + std::to_string(r.object));
+    else objectInspection(r);
+    finalColour(r);
     return action;
 }
 

@@ -150,7 +150,6 @@ const std::set<std::string> kNotYetSplit = {
     "app/window/window_app.cpp:WindowApp::init",
     "app/io/obj_reader.cpp:finish",
     "app/ui/texture_panels.cpp:drawTexturesPanel",
-    "app/ui/inspector_panel.cpp:drawInspectorPanel",
 };
 
 TEST(FunctionLength, TheCounterFindsFunctionsAndTheirLines) {
