@@ -491,19 +491,14 @@ struct ObjParser {
         }
     }
 
-    LoadedModel finish() {
-        LoadedModel out;
-        MeshData& mesh = out.mesh;
-        // A point cloud (vertices, no faces) is drawn as its points.
-        const bool faces = lines.size() + points.size() > 0 ||
-                           std::any_of(triangles.begin(), triangles.end(), [](const auto& t) { return !t.empty(); });
-        if (!faces)
-            for (size_t i = 0; i < positions.size(); ++i) points.push_back(corners.id(Corner{int64_t(i), -1, -1}));
+    // The vertices, from the corners; a corner naming what does not exist (or is not finite) is bad.
+    // The parser's arrays are freed once read.
+    std::vector<bool> buildVertices(MeshData& mesh, bool& all_normals, bool& all_uvs) {
         const std::vector<Corner>& keys = corners.keys();
-        // The vertices, from the corners; a corner naming what does not exist (or is not finite) is bad.
         mesh.vertices.resize(keys.size());
         std::vector<bool> bad(keys.size(), false);
-        bool all_normals = !keys.empty(), all_uvs = !keys.empty();
+        all_normals = !keys.empty();
+        all_uvs = !keys.empty();
         auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
         for (size_t i = 0; i < keys.size(); ++i) {
             const Corner& c = keys[i];
@@ -531,8 +526,11 @@ struct ObjParser {
         std::vector<glm::vec3>().swap(normals);
         std::vector<glm::vec2>().swap(uvs);
         std::vector<glm::vec3>().swap(colors);
+        return bad;
+    }
 
-        // Faces using a bad vertex are dropped; the triangles by material into one list, a part each.
+    // The materials of every mtllib the file names, by name.
+    std::map<std::string, FileMaterial> readLibraries(LoadedModel& out) {
         std::map<std::string, FileMaterial> library;
         for (const std::string& lib : libraries) {
             std::string w = lib;
@@ -541,6 +539,12 @@ struct ObjParser {
             out.dependencies.push_back(file);
             for (auto& [name, m] : readMtl(file, dir, warnings)) library.emplace(name, std::move(m));
         }
+        return library;
+    }
+
+    // Faces using a bad vertex are dropped; the triangles by material into one list, a part each.
+    void buildParts(LoadedModel& out, const std::map<std::string, FileMaterial>& library, const std::vector<bool>& bad) {
+        MeshData& mesh = out.mesh;
         bool any_material = false;
         const bool any_bad = std::find(bad.begin(), bad.end(), true) != bad.end();
         for (size_t s = 0; s < triangles.size(); ++s) {
@@ -575,21 +579,39 @@ struct ObjParser {
             if (!bad[lines[k]] && !bad[lines[k + 1]]) mesh.line_indices.insert(mesh.line_indices.end(), {lines[k], lines[k + 1]});
         for (uint32_t i : points)
             if (!bad[i]) mesh.point_indices.push_back(i);
-        // Files without (valid) normals get smooth ones: n_i = sum n_t / |sum n_t| per vertex.
-        if (!all_normals) {
-            if (!normals.empty() || std::any_of(keys.begin(), keys.end(), [](const Corner& c) { return c.n >= 0; }))
-                warnings.push_back("some vertices have no or invalid normals; computed them all from the faces");
-            computeSmoothNormals(mesh);
-        }
-        out.origin = {all_normals, all_uvs, any_color};
+    }
+
+    static size_t degenerateTriangles(const MeshData& mesh) {
         size_t degenerate = 0;
         for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
             const glm::vec3 &a = mesh.vertices[mesh.indices[t]].position, &b = mesh.vertices[mesh.indices[t + 1]].position,
                             &c = mesh.vertices[mesh.indices[t + 2]].position;
             if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) ++degenerate;
         }
+        return degenerate;
+    }
+
+    LoadedModel finish() {
+        LoadedModel out;
+        MeshData& mesh = out.mesh;
+        // A point cloud (vertices, no faces) is drawn as its points.
+        const bool faces = lines.size() + points.size() > 0 ||
+                           std::any_of(triangles.begin(), triangles.end(), [](const auto& t) { return !t.empty(); });
+        if (!faces)
+            for (size_t i = 0; i < positions.size(); ++i) points.push_back(corners.id(Corner{int64_t(i), -1, -1}));
+        bool all_normals = false, all_uvs = false;
+        const std::vector<bool> bad = buildVertices(mesh, all_normals, all_uvs);
+        buildParts(out, readLibraries(out), bad);
+        // Files without (valid) normals get smooth ones: n_i = sum n_t / |sum n_t| per vertex.
+        if (!all_normals) {
+            const std::vector<Corner>& keys = corners.keys();
+            if (!normals.empty() || std::any_of(keys.begin(), keys.end(), [](const Corner& c) { return c.n >= 0; }))
+                warnings.push_back("some vertices have no or invalid normals; computed them all from the faces");
+            computeSmoothNormals(mesh);
+        }
+        out.origin = {all_normals, all_uvs, any_color};
         out.warnings = std::move(warnings);
-        summarizeModel(out, skipped_faces, degenerate, path);
+        summarizeModel(out, skipped_faces, degenerateTriangles(mesh), path);
         return out;
     }
 };
