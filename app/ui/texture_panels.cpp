@@ -83,14 +83,11 @@ void setupMagnifiedQuad(Scene& s, SceneObject& o) {
     s.camera.near = std::min(s.camera.near, 0.05f);
 }
 
-bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
-    TextureSettings& t = object.texture;
-    bool c = false;
-    std::string* sources[4] = {&t.diffuse, &t.normal, &t.height, &t.specular};
-    for (int i = 0; i < 4; ++i) c |= drawSlot(i, *sources[i], v.slots[i], v.image_files);
+namespace {
 
-    ImGui::Separator();
-    ImGui::TextDisabled("sampler");
+// The sampler state of [texture]: filters, mipmaps, level of detail, anisotropy, wrap modes, uv transform.
+bool samplerWidgets(TextureSettings& t, const TexturesView& v) {
+    bool c = false;
     const auto& S = schema::presetSchema();
     c |= ui::keyWidget(S.texture, "mag_filter", &t, "mag filter",
                        "Magnification (a texel covers several pixels): nearest = the closest texel, blocky; "
@@ -118,24 +115,23 @@ bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
     c |= ui::keyWidget(S.texture, "uv_scale", &t, "uv scale", "Scale 3 shows coordinates 0..3, so the wrap mode shows.");
     c |= ui::keyWidget(S.texture, "uv_offset", &t, "uv offset");
 
-    ImGui::Separator();
-    ImGui::TextDisabled("normal mapping");
-    c |= ui::keyWidget(S.normal_map, "enabled", &object.normal_map, "enabled",
+    return c;
+}
+
+bool normalMapWidgets(NormalMapSettings& n) {
+    const auto& S = schema::presetSchema();
+    bool c = false;
+    c |= ui::keyWidget(S.normal_map, "enabled", &n, "enabled",
                        "Phong shading only: the map's normal, taken to world space by TBN = (T, B, N).");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(150);
-    c |= ui::keyWidget(S.normal_map, "strength", &object.normal_map, "strength");
+    c |= ui::keyWidget(S.normal_map, "strength", &n, "strength");
 
-    ImGui::Separator();
-    ImGui::TextDisabled("camera shortcuts");
-    if (ImGui::Button("receding plane")) setupRecedingPlane(scene, object), c = true;
-    ui::tip("A plane to the horizon: far texels shrink below a pixel (minification, mipmaps, anisotropy).");
-    ImGui::SameLine();
-    if (ImGui::Button("magnified quad")) setupMagnifiedQuad(scene, object), c = true;
-    ui::tip("A quad seen up close: each texel covers many pixels (magnification).");
+    return c;
+}
 
-    ImGui::Separator();
-    ImGui::TextDisabled("previews (click one for its mip chain)");
+// Each slot's texture, small; a click shows its mip chain below.
+void slotPreviews(TexturesView& v) {
     for (int i = 0; i < 4; ++i) {
         if (i) ImGui::SameLine();
         ImGui::BeginGroup();
@@ -153,6 +149,10 @@ bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
         ImGui::TextColored(v.preview_slot == i ? ImVec4(1, 1, 0.4f, 1) : ImVec4(0.6f, 0.6f, 0.6f, 1), "%s", kSlotNames[i]);
         ImGui::EndGroup();
     }
+}
+
+// The shown slot's mip levels, level 0 at 128 pixels and each next one half the size.
+void mipChain(const TexturesView& v) {
     const TextureSlotView& shown = v.slots[std::clamp(v.preview_slot, 0, 3)];
     if (shown.texture) {
         ImGui::Text("%s: %d mip level%s", kSlotNames[std::clamp(v.preview_slot, 0, 3)], int(v.mip_chain.size()),
@@ -175,6 +175,36 @@ bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
             x += std::max(size, ImGui::GetItemRectSize().x) + ImGui::GetStyle().ItemSpacing.x;
         }
     }
+}
+
+}  // namespace
+
+bool drawTexturesPanel(Scene& scene, SceneObject& object, TexturesView& v) {
+    TextureSettings& t = object.texture;
+    bool c = false;
+    std::string* sources[4] = {&t.diffuse, &t.normal, &t.height, &t.specular};
+    for (int i = 0; i < 4; ++i) c |= drawSlot(i, *sources[i], v.slots[i], v.image_files);
+
+    ImGui::Separator();
+    ImGui::TextDisabled("sampler");
+    c |= samplerWidgets(t, v);
+
+    ImGui::Separator();
+    ImGui::TextDisabled("normal mapping");
+    c |= normalMapWidgets(object.normal_map);
+
+    ImGui::Separator();
+    ImGui::TextDisabled("camera shortcuts");
+    if (ImGui::Button("receding plane")) setupRecedingPlane(scene, object), c = true;
+    ui::tip("A plane to the horizon: far texels shrink below a pixel (minification, mipmaps, anisotropy).");
+    ImGui::SameLine();
+    if (ImGui::Button("magnified quad")) setupMagnifiedQuad(scene, object), c = true;
+    ui::tip("A quad seen up close: each texel covers many pixels (magnification).");
+
+    ImGui::Separator();
+    ImGui::TextDisabled("previews (click one for its mip chain)");
+    slotPreviews(v);
+    mipChain(v);
     return c;
 }
 

@@ -148,7 +148,6 @@ const std::set<std::string> kDeclarativeTables = {
 // Issue #22, part 6: still to be split into named steps. Take a function off when it is.
 const std::set<std::string> kNotYetSplit = {
     "app/window/window_app.cpp:WindowApp::init",
-    "app/ui/texture_panels.cpp:drawTexturesPanel",
 };
 
 TEST(FunctionLength, TheCounterFindsFunctionsAndTheirLines) {
