@@ -53,6 +53,8 @@ GlfwWindow::GlfwWindow(const WindowOptions& o) {
     glfwSetKeyCallback(window_, onKey);
     glfwSetScrollCallback(window_, onScroll);
     glfwSetMouseButtonCallback(window_, onMouseButton);
+    glfwSetCursorPosCallback(window_, onCursorPos);
+    glfwGetCursorPos(window_, &event_x_, &event_y_);
 }
 
 namespace {
@@ -86,11 +88,19 @@ void GlfwWindow::onScroll(GLFWwindow* w, double, double dy) {
     static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.scroll += dy;
 }
 
+void GlfwWindow::onCursorPos(GLFWwindow* w, double x, double y) {
+    GlfwWindow* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
+    self->event_x_ = x;
+    self->event_y_ = y;
+}
+
 void GlfwWindow::onMouseButton(GLFWwindow* w, int button, int action, int) {
     if (action != GLFW_PRESS && action != GLFW_RELEASE) return;
-    double x = 0, y = 0;
-    glfwGetCursorPos(w, &x, &y);
-    static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w))->input_.mouse_buttons.push_back({button, action == GLFW_PRESS, x, y});
+    // Where the cursor was when the button went down or up: the last motion event before it, in event
+    // order. glfwGetCursorPos would ask the X server where the pointer is now, which on a loaded machine
+    // (a frame later than the events) is already where a drag ended.
+    GlfwWindow* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(w));
+    self->input_.mouse_buttons.push_back({button, action == GLFW_PRESS, self->event_x_, self->event_y_});
 }
 
 InputEvents GlfwWindow::takeInput() { return std::exchange(input_, InputEvents{}); }

@@ -92,10 +92,12 @@ public:
 private:
     static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
     static void onScroll(GLFWwindow* w, double dx, double dy);
+    static void onCursorPos(GLFWwindow* w, double x, double y);
     static void onMouseButton(GLFWwindow* w, int button, int action, int mods);
 
     GLFWwindow* window_ = nullptr;
     InputEvents input_;
+    double event_x_ = 0.0, event_y_ = 0.0;  // the cursor at the last motion event (onCursorPos)
 };
 
 }  // namespace sp

@@ -67,6 +67,12 @@ public:
     int exitCode() const { return exit_code_; }
 
 private:
+    // init()'s steps; each returns an exit code when the window cannot start, else -1.
+    int openFirstPreset();
+    int openWindow();
+    void initImGui();
+    int initRenderer();
+    void listPanelFiles();
     bool waitForWork(const LoadingStatus& loading);
     void handleInput(const InputEvents& input, const LoadingStatus& loading, bool& cancel_load);
     void drawPanels(const LoadingStatus& loading, bool& cancel_load);
@@ -118,6 +124,21 @@ private:
 
 int WindowApp::init() {
     s_.show_ui = !opt_.hide_ui;
+    if (int code = openFirstPreset(); code >= 0) return code;
+    if (int code = openWindow(); code >= 0) return code;
+    initImGui();
+    if (int code = initRenderer(); code >= 0) return code;
+    listPanelFiles();
+    reload_ = std::make_unique<LiveReload>(opt_.log_reload_timing);
+    timing_ = std::make_unique<FrameTiming>(opt_.log_frame_times);
+    mouse_ = std::make_unique<MouseInput>(*window_);
+    last_time_ = window_->time();
+    active_until_ = window_->time() + 1.0;
+    return -1;
+}
+
+// What the window remembers, and the preset it opens: --preset, else the last one, else default.toml.
+int WindowApp::openFirstPreset() {
     const std::string config = configFolder();
     if (!config.empty()) {
         ini_ = (fs::path(config) / "imgui.ini").string();
@@ -148,6 +169,10 @@ int WindowApp::init() {
             return kExitBadInput;
         }
     }
+    return -1;
+}
+
+int WindowApp::openWindow() {
     try {
         WindowOptions wo{remembered_.width, remembered_.height, "Shader Playground", opt_.vsync};
         if (remembered_.x && remembered_.y) {
@@ -164,7 +189,11 @@ int WindowApp::init() {
         std::cerr << "playground: " << e.what() << "\n";
         return kExitEnvironment;
     }
+    return -1;
+}
 
+// Dear ImGui over the window, at the UI scale: --ui-scale, else the remembered one, else the monitor's.
+void WindowApp::initImGui() {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     imgui_ = true;
@@ -183,7 +212,10 @@ int WindowApp::init() {
     ImGui_ImplGlfw_InitForOpenGL(window_->handle(), true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     ui_scale_.backendReady();
+}
 
+// The renderer, with the window's loading threads, watchdog and UI layer.
+int WindowApp::initRenderer() {
     // Model files are uploaded on their loading thread, through a context sharing the window's
     // (made before the renderer, so that it outlives the renderer's threads).
     upload_context_ = window_->createUploadContext();
@@ -201,6 +233,11 @@ int WindowApp::init() {
         std::cerr << "playground: " << e.what() << "\n";
         return kExitBadInput;
     }
+    return -1;
+}
+
+// The presets, lessons, models, images and skyboxes the panels offer.
+void WindowApp::listPanelFiles() {
     s_.presets.files = listFiles({dirs_.presets, presetDir(s_)}, {".toml"}, false);
     const std::string list = (fs::path(dirs_.presets) / "lessons.txt").string();
     std::error_code ec;
@@ -214,12 +251,6 @@ int WindowApp::init() {
     s_.mesh_files = listFiles({dirs_.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
     s_.textures.image_files = listFiles({dirs_.assets}, imageFileExtensions(), true);
     s_.textures.skybox_dirs = skyboxFolders(dirs_.assets);
-    reload_ = std::make_unique<LiveReload>(opt_.log_reload_timing);
-    timing_ = std::make_unique<FrameTiming>(opt_.log_frame_times);
-    mouse_ = std::make_unique<MouseInput>(*window_);
-    last_time_ = window_->time();
-    active_until_ = window_->time() + 1.0;
-    return -1;
 }
 
 // Sleeps until an event when nothing moves; returns whether it did.

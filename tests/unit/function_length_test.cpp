@@ -1,7 +1,7 @@
 // No function under app/ is over 80 lines, outside declarative tables (the preset schema's
-// declarations, the uniform table): a long function is split into named steps. The functions
-// still waiting to be split are listed below, and the list can only shrink: the test fails on a
-// new long function, and on a listed one that is short now (take it off the list).
+// declarations): a long function is split into named steps. A function that must wait to be split
+// goes into kNotYetSplit with the issue that will split it; the list can only shrink: the test fails
+// on a new long function, and on a listed one that is short now (take it off the list).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +12,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "source_file.h"
 
 namespace {
 
@@ -133,22 +135,15 @@ std::vector<Function> functions(const std::string& text) {
     return out;
 }
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sp::test::readSourceFile;
 
 // Declarative tables: one row a key or uniform, where the length is the number of rows.
 const std::set<std::string> kDeclarativeTables = {
     "app/scene/schema.cpp:declareSceneTables", "app/scene/schema.cpp:declareObjectTables",
 };
 
-// Issue #22, part 6: still to be split into named steps. Take a function off when it is.
-const std::set<std::string> kNotYetSplit = {
-    "app/window/window_app.cpp:WindowApp::init",
-};
+// Still to be split into named steps (none since issue #22 split the last eighteen). Take one off when it is.
+const std::set<std::string> kNotYetSplit = {};
 
 TEST(FunctionLength, TheCounterFindsFunctionsAndTheirLines) {
     const std::string text =
@@ -176,7 +171,7 @@ TEST(FunctionLength, NoFunctionIsOver80LinesOutsideTheTables) {
         const std::string ext = e.path().extension().string();
         if (!e.is_regular_file() || (ext != ".cpp" && ext != ".h")) continue;
         const std::string file = fs::relative(e.path(), fs::path(SP_SOURCE_DIR)).string();
-        for (const Function& f : functions(readFile(e.path()))) {
+        for (const Function& f : functions(readSourceFile(e.path()))) {
             ++count;
             const std::string key = file + ":" + f.name;
             seen.insert(key);

@@ -5,6 +5,8 @@
 // must fail.
 #include <gtest/gtest.h>
 
+#include "source_file.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -57,12 +59,7 @@ std::set<std::string> nameList(const std::string& cell) {
     return out;
 }
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sp::test::readSourceFile;
 
 // The rows of the table in docs/architecture.md: | rank | `folder` | may include | libraries | owns |
 Table parseTable(const std::string& markdown) {
@@ -209,7 +206,7 @@ std::string joined(const std::vector<std::string>& lines) {
 
 const fs::path kRoot = SP_SOURCE_DIR;
 
-Table projectTable() { return parseTable(readFile(kRoot / "docs" / "architecture.md")); }
+Table projectTable() { return parseTable(readSourceFile(kRoot / "docs" / "architecture.md")); }
 
 std::vector<std::string> appFolders() {
     std::vector<std::string> out;
@@ -222,7 +219,7 @@ std::vector<std::string> appFolders() {
 std::map<std::string, std::string> targetOwners() {
     std::map<std::string, std::string> owner;
     for (const std::string& folder : appFolders()) {
-        const std::string text = readFile(kRoot / "app" / folder / "CMakeLists.txt");
+        const std::string text = readSourceFile(kRoot / "app" / folder / "CMakeLists.txt");
         size_t pos = 0;
         while ((pos = text.find("add_library(", pos)) != std::string::npos) {
             std::istringstream in(text.substr(pos + 12, 80));
@@ -264,7 +261,7 @@ TEST(Layering, EveryIncludeUnderAppIsAnEdgeTheTableAllows) {
         ASSERT_NE(rel.parent_path(), fs::path()) << "app/" << rel.string() << " is in no folder (no layer)";
         const std::string folder = rel.begin()->string();
         const std::string name = fs::relative(e.path(), kRoot / "app" / folder).string();
-        for (const std::string& v : checkIncludes(table, folder, name, readFile(e.path()))) violations.push_back(v);
+        for (const std::string& v : checkIncludes(table, folder, name, readSourceFile(e.path()))) violations.push_back(v);
         ++files;
     }
     EXPECT_GT(files, 100u);
@@ -281,11 +278,11 @@ TEST(Layering, EveryFolderIsATargetThatLinksOnlyWhatTheTableAllows) {
         EXPECT_TRUE(std::any_of(owner.begin(), owner.end(), [&](const auto& kv) { return kv.second == folder; }))
             << "app/" << folder << "/CMakeLists.txt declares no library";
         if (table.count(folder))
-            for (const std::string& v : checkLinks(table, folder, readFile(cmake), owner)) violations.push_back(v);
+            for (const std::string& v : checkLinks(table, folder, readSourceFile(cmake), owner)) violations.push_back(v);
     }
     EXPECT_TRUE(violations.empty()) << joined(violations);
     // The GL library needs no file format: neither assimp nor libpng reaches it.
-    const std::string gl = readFile(kRoot / "app" / "gl" / "CMakeLists.txt");
+    const std::string gl = readSourceFile(kRoot / "app" / "gl" / "CMakeLists.txt");
     EXPECT_EQ(gl.find("sp_io"), std::string::npos);
     EXPECT_EQ(gl.find("assimp"), std::string::npos);
 }

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "source_file.h"
+
 #include "scene/schema.h"
 
 namespace sp {
@@ -18,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readFile(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sp::test::readSourceFile;
 
 std::string trim(const std::string& s) {
     const size_t a = s.find_first_not_of(" \t\n");
@@ -117,7 +114,7 @@ TEST(PanelKeys, EveryWidgetNamesAKeyTheSchemaHas) {
         for (const auto& e : fs::directory_iterator(fs::path(SP_SOURCE_DIR) / "app" / folder))
             if (e.path().extension() == ".cpp")
                 for (const std::string& v :
-                     checkPanelKeys(std::string(folder) + "/" + e.path().filename().string(), readFile(e.path()), &checked))
+                     checkPanelKeys(std::string(folder) + "/" + e.path().filename().string(), readSourceFile(e.path()), &checked))
                     violations.push_back(v);
     EXPECT_GT(checked, 50u);
     std::string all;

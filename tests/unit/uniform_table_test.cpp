@@ -9,17 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include "source_file.h"
+
 #include "render/uniform_table.h"
 
 namespace sp {
 namespace {
 
-std::string readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using sp::test::readSourceFile;
 
 TEST(UniformTable, RowsAreUniqueAndEveryDrawRowSetsItsValue) {
     std::set<std::string> names;
@@ -45,7 +42,7 @@ TEST(UniformTable, TheBuiltInShadersDeclareEveryRowAndNoOther) {
                            "skybox.vert", "surface.glsl", "textures.glsl",     "unlit.frag"};
     std::set<std::string> declared;
     for (const char* f : files) {
-        std::istringstream in(readFile(dir + f));
+        std::istringstream in(readSourceFile(dir + f));
         std::string line;
         while (std::getline(in, line)) {
             std::istringstream words(line);
@@ -64,7 +61,7 @@ TEST(UniformTable, TheBuiltInShadersDeclareEveryRowAndNoOther) {
 }
 
 TEST(UniformTable, DocsListEveryUniform) {
-    const std::string doc = readFile(std::string(SP_SOURCE_DIR) + "/docs/custom_shaders.md");
+    const std::string doc = readSourceFile(std::string(SP_SOURCE_DIR) + "/docs/custom_shaders.md");
     const std::string begin = "<!-- uniforms: generated from app/render/uniform_table.cpp -->\n",
                       end = "<!-- end of uniforms -->";
     const size_t a = doc.find(begin), b = doc.find(end);
