@@ -18,6 +18,10 @@ add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/= -ffile-prefix-map=
 option(SP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SP_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 if(SP_SANITIZE OR SP_FUZZ)
+  # -O1 -g1, the optimization ASan's authors advise, with line tables enough for its stack traces: the
+  # sanitizer build of the whole tree then compiles in about half the time of -O2 -g (CLI11's
+  # command_line.cpp: 36 s against 74 s here), which keeps scripts/test.sh under CI's 45 minutes.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(SP_SANITIZER_BUILD=1)

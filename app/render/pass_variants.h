@@ -1,5 +1,5 @@
-// The programs of the renderer's own passes (picking, normal lines, gizmos, the skybox): shared by
-// the files the renderer's passes are in (renderer.cpp, renderer_overlays.cpp, renderer_picking.cpp).
+// The programs of the renderer's own passes (picking, normal lines, gizmos, the skybox, light markers and
+// the outline): shared by the files the passes are in (renderer.cpp, debug_overlays.cpp, picker.cpp).
 #pragma once
 
 #include "render/program_cache.h"
@@ -23,6 +23,16 @@ inline ProgramVariant gizmoVariant() {
     v.kind = ProgramKind::Gizmo;
     return v;
 }
+// Light markers and the selection outline: C = C_o, no fog, no debug view, the scene's lights.
+inline ProgramVariant unlitVariant(const Scene& scene) {
+    SceneObject plain;
+    Scene bare;
+    bare.lights = scene.lights;
+    ProgramVariant v = variantFor(bare, plain, "");
+    v.kind = ProgramKind::Unlit;
+    return v;
+}
+
 inline ProgramVariant skyboxVariant() {
     ProgramVariant v;
     v.kind = ProgramKind::Skybox;

@@ -231,7 +231,7 @@ void ProgramCache::build(Entry& entry) {
     try {
         for (auto& [stage, path] : stageFiles(entry.variant)) {
             std::vector<std::string> library{shader_dir_};
-            if (!entry.variant.preset_dir.empty()) library.push_back(entry.variant.preset_dir);
+            if (preset_includes_ && !entry.variant.preset_dir.empty()) library.push_back(entry.variant.preset_dir);
             stages.push_back({stage, expandShaderFile(path, entry.variant.defines(), library, &files)});
             all_text += stages.back().source.text;
         }

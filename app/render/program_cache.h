@@ -123,6 +123,10 @@ public:
     using Trial = std::function<std::optional<std::string>(const CachedProgram&, const ProgramVariant&)>;
     void setTrial(Trial trial) { trial_ = std::move(trial); }
 
+    // Off: an #include resolves beside the including file and in the shader folder only, never in the
+    // preset's folder (--no-preset-includes: the grader renders a student's files beside a teacher's preset).
+    void setPresetIncludes(bool on) { preset_includes_ = on; }
+
     const std::string& shaderDir() const { return shader_dir_; }
     size_t size() const { return entries_.size(); }
     uint64_t builds() const { return builds_; }
@@ -137,6 +141,7 @@ private:
     void build(Entry& entry);
 
     std::string shader_dir_;
+    bool preset_includes_ = true;
     std::map<std::string, Entry> entries_;
     uint64_t builds_ = 0;
     Trial trial_;

@@ -8,9 +8,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "geometry/builtin_meshes.h"
 #include "io/mesh_source.h"
 #include "io/model_loader.h"
+#include "render/object_uniforms.h"
 #include "render/offscreen_target.h"
 #include "render/pass_variants.h"
 #include "render/raster_state.h"
@@ -29,6 +29,7 @@ Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
       programs_(paths_.shader_dir),
       mesh_cache_(paths_.assets_dir, model_limits_) {
     max_anisotropy_ = TextureSet().maxAnisotropy();
+    programs_.setPresetIncludes(paths_.preset_includes);
 }
 
 void Renderer::enableProgramTrials(double seconds) {
@@ -53,23 +54,13 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, con
         og.textures->bind(scene->objects[index].texture);
         skybox_.bind();
         glUseProgram(program.id());
-        setUniforms(program, *scene, scene->objects[index], FrameInput{ProgramTrial::kSize, ProgramTrial::kSize, 0.0, 0});
+        setObjectUniforms(program, *scene, scene->objects[index], FrameInput{ProgramTrial::kSize, ProgramTrial::kSize, 0.0, 0});
         og.mesh->drawTriangles();
         glUseProgram(0);
         glBindVertexArray(0);
         og.textures->unbind();
         skybox_.unbind();
     });
-}
-
-ProgramVariant Renderer::unlitVariant(const Scene& scene) const {
-    // Light markers and the selection outline: C = C_o, no fog, no debug view.
-    SceneObject plain;
-    Scene bare;
-    bare.lights = scene.lights;
-    ProgramVariant v = variantFor(bare, plain, "");
-    v.kind = ProgramKind::Unlit;
-    return v;
 }
 
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
@@ -87,7 +78,8 @@ PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_di
     mesh_cache_.endPrepare(report.warnings);
     report.loading |= loading().active;
     texture_cache_.prune();
-    prepareOverlays(scene, program);
+    if (skybox_.ready()) program(skyboxVariant());
+    overlays_.prepare(scene, program);
     return report;
 }
 
@@ -131,20 +123,6 @@ void Renderer::prepareObject(const Scene& scene, size_t i, const std::string& pr
         unlit.kind = ProgramKind::Unlit;
         program(unlit);
         og.unlit_key = unlit.key();
-    }
-}
-
-template <class ProgramFor>
-void Renderer::prepareOverlays(const Scene& scene, ProgramFor&& program) {
-    if (skybox_.ready()) program(skyboxVariant());
-    if (scene.debug.axes || scene.debug.light_lines || scene.debug.observer) program(gizmoVariant());
-    if (scene.debug.normal_lines > 0.0f)
-        for (const SceneObject& o : scene.objects) program(normalLinesVariant(o.instances.total() > 1));
-    // The light markers' program (the selection outline's is built at its first draw: the window's alone).
-    if (scene.debug.show_lights) {
-        program(unlitVariant(scene));
-        if (!marker_mesh_)
-            if (auto sphere = makeBuiltinMesh("sphere", 12)) marker_mesh_ = std::make_unique<GpuMesh>(*sphere);
     }
 }
 
@@ -203,31 +181,6 @@ void Renderer::prepareParts(const Scene& scene, size_t i, const std::string& pre
     }
 }
 
-void Renderer::setUniforms(const CachedProgram& p, const Scene& scene, const SceneObject& object,
-                           const FrameInput& frame, const Surface* surface) const {
-    // Every uniform of the renderer's table (render/uniform_table.h) that the program uses.
-    setDrawUniforms(p.locations(), uniformInputs(scene, object, frame.width, frame.height, frame.time_seconds, surface));
-
-    // A custom program's own uniforms: the scene's [uniforms] value, else the annotation's default.
-    for (const CustomUniform& u : p.custom_uniforms) {
-        float v[4] = {0, 0, 0, 0};
-        auto it = scene.uniforms.find(u.name);
-        for (int i = 0; i < u.components; ++i)
-            v[i] = it != scene.uniforms.end() && size_t(i) < it->second.values.size() ? float(it->second.values[size_t(i)])
-                                                                                     : u.defaults[size_t(i)];
-        switch (u.type) {
-            case GL_FLOAT: glUniform1f(u.location, v[0]); break;
-            case GL_FLOAT_VEC2: glUniform2fv(u.location, 1, v); break;
-            case GL_FLOAT_VEC3: glUniform3fv(u.location, 1, v); break;
-            case GL_FLOAT_VEC4: glUniform4fv(u.location, 1, v); break;
-            case GL_INT: glUniform1i(u.location, int(std::lround(v[0]))); break;
-            case GL_BOOL: glUniform1i(u.location, v[0] != 0.0f ? 1 : 0); break;
-            default: break;
-        }
-    }
-}
-
-
 void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame, const CachedProgram& program,
                           const DrawHooks* hooks) {
     const SceneObject& obj = scene.objects[i];
@@ -242,7 +195,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
         og.textures->bind(obj.texture);
         if (const CachedProgram* p = choose(program, *og.variant)) {
             glUseProgram(p->id());
-            setUniforms(*p, scene, obj, frame);
+            setObjectUniforms(*p, scene, obj, frame);
             if (hooks && hooks->uniforms) hooks->uniforms(*p, -1);
             og.mesh->drawTriangles(copies);
             ++draw_calls_;
@@ -257,7 +210,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
         if (!p) continue;
         part.textures->bind(part.surface.texture);
         glUseProgram(p->id());
-        setUniforms(*p, scene, obj, frame, &part.surface);
+        setObjectUniforms(*p, scene, obj, frame, &part.surface);
         if (hooks && hooks->uniforms) hooks->uniforms(*p, int(k));
         og.mesh->drawTriangleRange(part.range.first, part.range.count, copies);
         ++draw_calls_;
@@ -266,7 +219,7 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
     if (og.mesh->hasLinesOrPoints() && (!hooks || hooks->lines_and_points)) {
         if (const CachedProgram* u = programs_.find(og.unlit_key)) {
             glUseProgram(u->id());
-            setUniforms(*u, scene, obj, frame);
+            setObjectUniforms(*u, scene, obj, frame);
             glPointSize(4.0f);
             og.mesh->drawLines(copies);
             og.mesh->drawPoints(copies);
@@ -275,8 +228,23 @@ void Renderer::drawObject(const Scene& scene, size_t i, const FrameInput& frame,
     }
 }
 
+PassContext Renderer::passContext() {
+    return PassContext{programs_, [this](size_t i) -> const GpuMesh* {
+                           return i < objects_.size() ? objects_[i].mesh.get() : nullptr;
+                       }};
+}
+
 void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     trial_.setFramePixels(double(frame.width) * double(frame.height));
+    draw_calls_ = 0;
+    drawFrame(scene, frame);
+}
+
+PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {
+    return picker_.pick(scene, frame, x, y, passContext(), overlays_);
+}
+
+void Renderer::drawFrame(const Scene& scene, const FrameInput& frame) {
     glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
     const Vec3& bg = scene.background.color;
     glClearColor(bg[0], bg[1], bg[2], 1.0f);
@@ -291,7 +259,6 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!scissored) glDisable(GL_SCISSOR_TEST);
-    draw_calls_ = 0;
 
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
     if (skybox_.ready()) {
@@ -315,13 +282,9 @@ void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     }
     restoreRasterState();
     skybox_.unbind();
-    if (scene.debug.normal_lines > 0.0f) drawNormalLines(scene, frame);
-    if (scene.debug.show_lights) drawLightMarkers(scene, frame, nullptr);
-    drawGizmos(scene, frame);
-    if (frame.selected_object >= 0 && size_t(frame.selected_object) < scene.objects.size())
-        drawOutline(scene, size_t(frame.selected_object), frame);
-    restoreRasterState();
-    if (scene.debug.observer && !in_observer_) drawObserver(scene, frame);
+    const int overlay_calls =
+        overlays_.draw(scene, frame, passContext(), [this](const Scene& s, const FrameInput& f) { drawFrame(s, f); });
+    draw_calls_ += overlay_calls;
 }
 
 bool Renderer::reloadChanged(const std::set<std::string>& files) {

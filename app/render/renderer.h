@@ -6,16 +6,12 @@
 // size are inputs (FrameInput); nothing here reads a clock, GLFW or ImGui.
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <functional>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "geometry/mesh_analysis.h"
@@ -24,10 +20,12 @@
 #include "io/load_progress.h"
 #include "io/model_loader.h"
 #include "platform/gl_context.h"
-#include "render/gizmos.h"
+#include "render/debug_overlays.h"
+#include "render/frame_input.h"
 #include "render/gpu_mesh.h"
 #include "render/mesh_cache.h"
 #include "render/offscreen_target.h"
+#include "render/picker.h"
 #include "render/probe_sample.h"
 #include "render/program_cache.h"
 #include "render/program_trial.h"
@@ -41,17 +39,10 @@ namespace sp {
 struct ResourcePaths {
     std::string shader_dir;
     std::string assets_dir;
+    bool preset_includes = true;  // the preset's folder is an #include root (ProgramCache::setPresetIncludes)
 };
 
-struct FrameInput {
-    int width = 1;
-    int height = 1;
-    double time_seconds = 0.0;
-    uint64_t frame_index = 0;
-    int selected_object = -1;  // outlined (the window's selection); -1 none
-    // Where the frame's viewport starts in the bound framebuffer (a split view's right image).
-    int origin_x = 0, origin_y = 0;
-};
+// FrameInput: render/frame_input.h.
 
 // What prepare() found wrong or worth saying. On any error, the previous
 // good mesh and program stay in use.
@@ -77,11 +68,7 @@ struct RenderStats {
 
 // MeshInfo and LoadingStatus: render/mesh_cache.h.
 
-// What a click hit: an object or a light marker, or nothing (-1).
-struct PickResult {
-    int object = -1;
-    int light = -1;
-};
+// PickResult: render/picker.h.
 
 // slowTrialRejection, the watchdog's second check: render/program_trial.h.
 
@@ -189,9 +176,6 @@ private:
         std::vector<std::string> mesh_dependencies;
         std::vector<PartGpu> parts;  // empty: the whole mesh with the object's own surface
     };
-    // `surface`: a part's material and textures instead of the object's.
-    void setUniforms(const CachedProgram& program, const Scene& scene, const SceneObject& object,
-                     const FrameInput& frame, const Surface* surface = nullptr) const;
     // The parts of a model drawn with its file's materials: their textures and programs.
     template <class ProgramFor>
     void prepareParts(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,
@@ -208,13 +192,11 @@ private:
     };
     void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program,
                     const DrawHooks* hooks = nullptr);
-    void drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program);
-    void drawOutline(const Scene& scene, size_t index, const FrameInput& frame);
-    void drawNormalLines(const Scene& scene, const FrameInput& frame);
-    // [debug] axes, light_lines (render/gizmos.h), through the scene camera's view-projection.
-    void drawGizmos(const Scene& scene, const FrameInput& frame);
-    // [debug] observer: the inset with the scene from the observer camera and the main camera's frustum.
-    void drawObserver(const Scene& scene, const FrameInput& frame);
+    // The scene and its overlays into the bound framebuffer, adding to draw_calls_ (draw() and the
+    // observer's inset).
+    void drawFrame(const Scene& scene, const FrameInput& frame);
+    // What the overlays and picking read of the objects: the programs and each object's mesh.
+    PassContext passContext();
     std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
     // The probe's two passes at pixel (x, y), and what they wrote there (render/renderer_probe.cpp).
     struct ProbeOutputs;
@@ -224,10 +206,6 @@ private:
     template <class ProgramFor>
     void prepareObject(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,
                        ProgramFor&& program);
-    // The programs of the debug views the scene turns on, and the light markers' mesh.
-    template <class ProgramFor>
-    void prepareOverlays(const Scene& scene, ProgramFor&& program);
-    ProgramVariant unlitVariant(const Scene& scene) const;
 
     ResourcePaths paths_;
     ModelImportLimits model_limits_;
@@ -236,9 +214,8 @@ private:
     Skybox skybox_;
     MeshCache mesh_cache_;                     // meshes by their [mesh] keys, and the background loads
     std::vector<ObjectGpu> objects_;           // one per scene object, in order
-    std::unique_ptr<GpuMesh> marker_mesh_;     // the light markers' sphere
-    GizmoRenderer gizmos_;
-    bool in_observer_ = false;                 // drawing the observer's inset (which has no inset of its own)
+    DebugOverlays overlays_;                   // [debug] views drawn over the frame
+    Picker picker_;
     float max_anisotropy_ = 1.0f;
     int draw_calls_ = 0;
     ProgramTrial trial_;

@@ -1,6 +1,6 @@
 // The uniforms the renderer sets, one row each: name, GLSL type, meaning, which pass sets it, and
 // how its value comes from the scene. The table drives everything that names a uniform:
-//  - Renderer::setUniforms sets every row of the draw (UniformPass::Draw) from its `set` function;
+//  - setObjectUniforms (render/object_uniforms.h) sets every row of the draw (UniformPass::Draw) from its `set` function;
 //  - each program resolves the rows' locations once, when it is linked (CachedProgram), into an
 //    array indexed by UniformId: no lookup by name per draw;
 //  - the check that keeps a custom shader's own uniforms apart from the renderer's (isRendererUniform);

@@ -1,22 +1,48 @@
-// The renderer's debug overlays, drawn after the scene: gizmos (axes, light lines), the observer's inset,
-// the light markers, the selection outline, normal lines ([debug], render/gizmos.h).
-#include "render/renderer.h"
+// The debug overlays (render/debug_overlays.h): what each draws and how.
+#include "render/debug_overlays.h"
 
 #include <algorithm>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "geometry/builtin_meshes.h"
 #include "geometry/transforms.h"
 #include "gl/scoped_state.h"
+#include "render/object_uniforms.h"
 #include "render/pass_variants.h"
 #include "render/raster_state.h"
 
 namespace sp {
 
-void Renderer::drawGizmos(const Scene& scene, const FrameInput& frame) {
+void DebugOverlays::prepare(const Scene& scene, const ProgramFor& program) {
+    if (scene.debug.axes || scene.debug.light_lines || scene.debug.observer) program(gizmoVariant());
+    if (scene.debug.normal_lines > 0.0f)
+        for (const SceneObject& o : scene.objects) program(normalLinesVariant(o.instances.total() > 1));
+    // The light markers' program (the selection outline's is built at its first draw: the window's alone).
+    if (scene.debug.show_lights) {
+        program(unlitVariant(scene));
+        if (!marker_mesh_)
+            if (auto sphere = makeBuiltinMesh("sphere", 12)) marker_mesh_ = std::make_unique<GpuMesh>(*sphere);
+    }
+}
+
+int DebugOverlays::draw(const Scene& scene, const FrameInput& frame, const PassContext& context,
+                        const DrawScene& draw_scene) {
+    int calls = 0;
+    if (scene.debug.normal_lines > 0.0f) calls += drawNormalLines(scene, frame, context);
+    if (scene.debug.show_lights) drawLightMarkers(scene, frame, context.programs, nullptr);
+    drawGizmos(scene, frame, context.programs);
+    if (frame.selected_object >= 0 && size_t(frame.selected_object) < scene.objects.size())
+        drawOutline(scene, size_t(frame.selected_object), frame, context);
+    restoreRasterState();
+    if (scene.debug.observer && !in_observer_) drawObserver(scene, frame, context.programs, draw_scene);
+    return calls;
+}
+
+void DebugOverlays::drawGizmos(const Scene& scene, const FrameInput& frame, ProgramCache& programs) {
     if (!scene.debug.axes && !scene.debug.light_lines) return;
-    const CachedProgram* p = programs_.get(gizmoVariant());
+    const CachedProgram* p = programs.get(gizmoVariant());
     if (!p) return;
     std::vector<GizmoLine> lines;
     if (scene.debug.axes) lines = axisLines();
@@ -29,8 +55,9 @@ void Renderer::drawGizmos(const Scene& scene, const FrameInput& frame) {
     restoreRasterState();
 }
 
-void Renderer::drawObserver(const Scene& scene, const FrameInput& frame) {
-    const CachedProgram* p = programs_.get(gizmoVariant());
+void DebugOverlays::drawObserver(const Scene& scene, const FrameInput& frame, ProgramCache& programs,
+                                 const DrawScene& draw_scene) {
+    const CachedProgram* p = programs.get(gizmoVariant());
     if (!p) return;
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
     const InsetRect r = observerInset(frame.origin_x, frame.origin_y, frame.width, frame.height);
@@ -63,9 +90,7 @@ void Renderer::drawObserver(const Scene& scene, const FrameInput& frame) {
     inset.height = r.height;
     inset.selected_object = -1;
     in_observer_ = true;
-    const auto calls = draw_calls_;
-    draw(observed, inset);
-    draw_calls_ += calls;
+    draw_scene(observed, inset);
     in_observer_ = false;
     const float inset_aspect = float(r.width) / float(std::max(r.height, 1));
     glViewport(r.x, r.y, r.width, r.height);
@@ -77,8 +102,9 @@ void Renderer::drawObserver(const Scene& scene, const FrameInput& frame) {
     else glDisable(GL_SCISSOR_TEST);
 }
 
-void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, const CachedProgram* id_program) {
-    const CachedProgram* unlit = id_program ? id_program : programs_.get(unlitVariant(scene));
+void DebugOverlays::drawLightMarkers(const Scene& scene, const FrameInput& frame, ProgramCache& programs,
+                                     const CachedProgram* id_program) const {
+    const CachedProgram* unlit = id_program ? id_program : programs.get(unlitVariant(scene));
     if (!marker_mesh_ || !unlit) return;
     applyRasterState(ShadingSettings{}, DepthSettings{});
     glUseProgram(unlit->id());
@@ -94,7 +120,7 @@ void Renderer::drawLightMarkers(const Scene& scene, const FrameInput& frame, con
         const float peak = std::max({light.color[0], light.color[1], light.color[2], 1.0f});
         marker.material.color = light.enabled ? Vec3{light.color[0] / peak, light.color[1] / peak, light.color[2] / peak}
                                               : Vec3{0.25f, 0.25f, 0.25f};
-        setUniforms(*unlit, scene, marker, frame);
+        setObjectUniforms(*unlit, scene, marker, frame);
         if (id_program) glUniform1ui(unlit->location(UniformId::PickId), GLuint(0x10000 + l + 1));
         marker_mesh_->drawTriangles();
     }
@@ -114,10 +140,11 @@ int stencilBits() {
 }
 }  // namespace
 
-void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame) {
-    const ObjectGpu& og = objects_[i];
-    const CachedProgram* unlit = programs_.get(unlitVariant(scene));
-    if (!og.mesh || !unlit || !scene.objects[i].visible) return;
+void DebugOverlays::drawOutline(const Scene& scene, size_t i, const FrameInput& frame,
+                                const PassContext& context) const {
+    const GpuMesh* mesh = context.mesh(i);
+    const CachedProgram* unlit = context.programs.get(unlitVariant(scene));
+    if (!mesh || !unlit || !scene.objects[i].visible) return;
     // The selection's silhouette in orange, 2 pixels wide, over what hides it: the object marks the
     // stencil buffer, then is drawn shifted by 2 pixels in 8 directions where it left no mark.
     SceneObject shown = scene.objects[i];
@@ -127,11 +154,11 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glUseProgram(unlit->id());
-    setUniforms(*unlit, scene, shown, frame);
+    setObjectUniforms(*unlit, scene, shown, frame);
     if (stencilBits() == 0) {
         // No stencil buffer to mask with: the object's edges instead.
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        og.mesh->drawTriangles(copies);
+        mesh->drawTriangles(copies);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         return;
     }
@@ -143,7 +170,7 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDepthMask(GL_FALSE);
-    og.mesh->drawTriangles(copies);
+    mesh->drawTriangles(copies);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -156,26 +183,28 @@ void Renderer::drawOutline(const Scene& scene, size_t i, const FrameInput& frame
             const glm::vec3 t(4.0f * float(dx) / float(frame.width), 4.0f * float(dy) / float(frame.height), 0.0f);
             const glm::mat4 shifted = glm::translate(glm::mat4(1.0f), t) * projection;
             glUniformMatrix4fv(unlit->location(UniformId::Projection), 1, GL_FALSE, glm::value_ptr(shifted));
-            og.mesh->drawTriangles(copies);
+            mesh->drawTriangles(copies);
         }
     glDisable(GL_STENCIL_TEST);
     glDepthMask(GL_TRUE);
 }
 
-void Renderer::drawNormalLines(const Scene& scene, const FrameInput& frame) {
+int DebugOverlays::drawNormalLines(const Scene& scene, const FrameInput& frame, const PassContext& context) const {
     applyRasterState(ShadingSettings{}, DepthSettings{});
-    for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
+    int calls = 0;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& obj = scene.objects[i];
-        const ObjectGpu& og = objects_[i];
-        if (!obj.visible || !og.mesh) continue;
-        const CachedProgram* p = programs_.get(normalLinesVariant(obj.instances.total() > 1));
+        const GpuMesh* mesh = context.mesh(i);
+        if (!obj.visible || !mesh) continue;
+        const CachedProgram* p = context.programs.get(normalLinesVariant(obj.instances.total() > 1));
         if (!p) continue;
         glUseProgram(p->id());
-        setUniforms(*p, scene, obj, frame);
+        setObjectUniforms(*p, scene, obj, frame);
         glUniform1f(p->location(UniformId::NormalLineLength), scene.debug.normal_lines);
-        og.mesh->drawVertices(obj.instances.total());
-        ++draw_calls_;
+        mesh->drawVertices(obj.instances.total());
+        ++calls;
     }
+    return calls;
 }
 
 }  // namespace sp
