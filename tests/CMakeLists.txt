@@ -17,7 +17,8 @@ add_executable(unit_tests
   unit/file_watcher_test.cpp unit/texture_preset_test.cpp unit/tangent_space_test.cpp unit/procedural_textures_test.cpp
   unit/hardening_test.cpp unit/scene_schema_test.cpp unit/obj_reader_test.cpp unit/lesson_list_test.cpp
   unit/formula_text_test.cpp unit/gizmos_test.cpp unit/batch_tools_test.cpp unit/layering_test.cpp unit/subprocess_test.cpp
-  unit/uniform_table_test.cpp unit/panel_keys_test.cpp unit/run_mode_test.cpp unit/function_length_test.cpp)
+  unit/uniform_table_test.cpp unit/panel_keys_test.cpp unit/run_mode_test.cpp unit/function_length_test.cpp
+  unit/sandbox_files_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui sp_batch sp_headless sp_cli
   GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${STB_INCLUDE_DIR})
@@ -50,7 +51,7 @@ add_executable(headless_tests
   headless/shading_test.cpp headless/cli_test.cpp headless/models_test.cpp headless/presets_test.cpp headless/custom_shader_test.cpp headless/texture_test.cpp
   headless/hostile_input_test.cpp headless/objects_test.cpp headless/lesson_presets_test.cpp headless/model_materials_test.cpp headless/mesh_info_test.cpp
   headless/import_breadth_test.cpp headless/inspector_test.cpp headless/split_test.cpp headless/gizmo_test.cpp
-  headless/test_tool_test.cpp)
+  headless/test_tool_test.cpp headless/grade_test.cpp)
 target_link_libraries(headless_tests PRIVATE sp_test_support sp_render sp_texture sp_batch GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

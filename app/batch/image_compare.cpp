@@ -74,6 +74,31 @@ RgbImage differenceImage(const RgbImage& render, const RgbImage& reference, doub
     return out;
 }
 
+namespace {
+int channelDifference(const RgbImage& a, const RgbImage& b, size_t at) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.rgb[at + c]) - int(b.rgb[at + c])));
+    return d;
+}
+}  // namespace
+
+CoveredShare coveredShare(const RgbImage& render, const RgbImage& reference, const RgbImage& background, double threshold) {
+    CoveredShare s;
+    const size_t n = size_t(render.width) * size_t(render.height);
+    if (reference.rgb.size() != render.rgb.size() || background.rgb.size() != render.rgb.size() || render.rgb.size() != n * 3)
+        return s;
+    for (size_t p = 0; p < n; ++p) {
+        const size_t at = p * 3;
+        const bool reference_covers = double(channelDifference(reference, background, at)) > threshold;
+        const bool render_covers = double(channelDifference(render, background, at)) > threshold;
+        if (!reference_covers && !render_covers) continue;
+        ++s.counted;
+        s.reference_covered += reference_covers ? 1 : 0;
+        if (double(channelDifference(render, reference, at)) <= threshold) ++s.right;
+    }
+    return s;
+}
+
 double shareWithin(const CompareResult& r) {
     if (r.verdict == CompareVerdict::SizeMismatch || r.pixels == 0) return 0.0;
     return double(r.pixels - r.failing) / double(r.pixels);

@@ -57,7 +57,21 @@ std::string describeComparison(const CompareResult& r, const CompareThresholds& 
 // the threshold are the bright ones. Same size as `render`; needs equal sizes.
 RgbImage differenceImage(const RgbImage& render, const RgbImage& reference, double threshold);
 
-// The share of pixels within the threshold (every channel <= T/255): the grade's score, 0..1.
+// The share of pixels within the threshold (every channel <= T/255), 0..1.
 double shareWithin(const CompareResult& r);
+
+// The grade's share, over the pixels that matter: a pixel counts when the reference or the render
+// covers it, that is differs from `background` (the preset drawn without its objects: the clear colour,
+// the sky) by more than T/255 in a channel; it is right when the render is within T/255 of the
+// reference there. share = right / counted, and 1 when neither image covers a pixel. So an empty
+// render (everything discarded) or an all-black one scores 0 against a reference that draws anything,
+// however much background the frame has. The three images must have one size.
+struct CoveredShare {
+    long long counted = 0;  // pixels the reference or the render covers
+    long long right = 0;    // of those, the ones within T/255 of the reference
+    long long reference_covered = 0;
+    double share() const { return counted ? double(right) / double(counted) : 1.0; }
+};
+CoveredShare coveredShare(const RgbImage& render, const RgbImage& reference, const RgbImage& background, double threshold);
 
 }  // namespace sp

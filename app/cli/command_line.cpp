@@ -200,6 +200,12 @@ void addAnimationOptions(CLI::App& app, CommandLine& cl) {
         ->type_name("KEY=VALUE")->default_str("");
     app.add_option("--shader-dir", cl.shader_dir, "read shaders from this folder instead of shaders/")
         ->type_name("DIR");
+    app.add_flag("--no-preset-includes", cl.headless.no_preset_includes,
+                 "headless: #include looks beside the shader and in the shader folder only, not in the preset's "
+                 "folder (how --grade renders a student's files)");
+    app.add_flag("--background-only", cl.headless.background_only,
+                 "headless: draw the preset with every object hidden: the background alone (what --grade tells a "
+                 "render's covered pixels from)");
 }
 
 void addWindowOptions(CLI::App& app, CommandLine& cl) {

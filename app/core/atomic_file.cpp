@@ -42,6 +42,29 @@ void killHere() {
 }
 }  // namespace
 
+mode_t processUmask() {
+    // /proc/self/status says it without changing it (Linux 4.7 and later): the umask(2) dance of
+    // setting and restoring it races with any other thread creating a file meanwhile.
+    if (FILE* f = std::fopen("/proc/self/status", "re")) {
+        char line[256];
+        while (std::fgets(line, sizeof line, f))
+            if (std::strncmp(line, "Umask:", 6) == 0) {
+                std::fclose(f);
+                return mode_t(std::strtoul(line + 6, nullptr, 8)) & 0777;
+            }
+        std::fclose(f);
+    }
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+}
+
+mode_t modeForReplacement(const std::string& target) {
+    struct stat st {};
+    if (::stat(target.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return st.st_mode & 07777;
+    return 0666 & ~processUmask();
+}
+
 bool isTemporaryName(const std::string& n) {
     // ".NAME.tmp-XXXXXX": mkstemp fills the six X.
     const size_t at = n.rfind(".tmp-");
@@ -101,8 +124,9 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
         left -= static_cast<size_t>(n);
     }
     if (fault >= 0 && size_t(fault) == bytes.size()) killHere();
-    // mkstemp creates 0600; a written preset or image should be as readable as any file.
-    ::fchmod(fd, 0644);
+    // mkstemp creates 0600: the file gets the mode it had (grades.csv kept 0600 stays 0600), or for a
+    // new file what open(2) would give it, 0666 less the process's umask.
+    ::fchmod(fd, modeForReplacement(target));
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
         auto err = osError("cannot flush", tmpl);
         ::unlink(tmpl.c_str());

@@ -10,6 +10,8 @@
 // leaves `.NAME.tmp-XXXXXX`; removeStaleTemporaries() clears those later.
 #pragma once
 
+#include <sys/types.h>
+
 #include <chrono>
 #include <string>
 #include <string_view>
@@ -33,6 +35,11 @@ std::string checkWritableTarget(const std::string& path);
 // bytes of the temporary (K <= size), after the flush (K = size + 1) or after
 // the rename (K = size + 2).
 void writeFileAtomically(const std::string& path, std::string_view bytes);
+
+// The mode a file written at `target` gets: the mode of the regular file there now, else 0666 less the
+// process's umask (as open(2) with O_CREAT gives).
+mode_t modeForReplacement(const std::string& target);
+mode_t processUmask();
 
 // Removes our temporary files (`.NAME.tmp-XXXXXX`) in `folder` older than
 // `age`, left by a run that was killed while saving. Returns how many.

@@ -3,7 +3,8 @@
 // with the student's files in place of the shader files it uses (the custom
 // shaders it names, looked up in the student's folder by path, then by file
 // name; and any file named as one of shaders/, such as phong.frag). Each
-// render is compared with the reference: score = weight x the share of pixels
+// render is compared with the reference: score = weight x the share of the
+// covered pixels (those the reference or the render draws over the background)
 // within the threshold (every channel within --fail T/255). A rubric TOML
 // grades several presets with weights:
 //     [[tests]]
@@ -17,6 +18,8 @@
 // format of Gradescope's autograder ({"score", "tests": [{"name", "score",
 // "max_score", "output"}]}), each render and its difference image beside it,
 // OUT/grades.csv, and --report (JSON or JUnit XML) of every student's tests.
+// Submissions are graded from a sandboxed copy; docs/testing.md, "Grading",
+// gives the sandbox, the score and the layout of OUT (grader.cpp too).
 #pragma once
 
 #include <string>

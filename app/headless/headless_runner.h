@@ -64,6 +64,10 @@ struct HeadlessOptions {
     // --split-mode side-by-side: two whole images next to each other instead (twice the width).
     std::vector<Override> split;
     bool side_by_side = false;
+    // --no-preset-includes: an #include resolves beside the shader and in the shader folder only.
+    bool no_preset_includes = false;
+    // --background-only: every object hidden, the background (clear colour, sky) alone.
+    bool background_only = false;
 };
 
 // Whether the options make a batch: --all, --list, several --preset, or one preset with a batch's

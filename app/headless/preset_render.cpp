@@ -56,6 +56,8 @@ Scene loadScene(const HeadlessOptions& opt, const std::string& preset_path, Pres
     Scene scene = loadPresetFile(preset_path, overrides, where);
     if (opt.width > 0) scene.output.width = opt.width;
     if (opt.height > 0) scene.output.height = opt.height;
+    if (opt.background_only)
+        for (SceneObject& o : scene.objects) o.visible = false;
     return scene;
 }
 
@@ -113,8 +115,8 @@ Scene loadHeadlessScene(const HeadlessOptions& options, const std::string& prese
 }
 
 PresetRenderer::PresetRenderer(const HeadlessOptions& options, const ResourceDirs& dirs)
-    : opt_(options), renderer_(std::make_unique<Renderer>(ResourcePaths{dirs.shaders, dirs.assets},
-                                                                       options.model_limits)) {
+    : opt_(options), renderer_(std::make_unique<Renderer>(
+                         ResourcePaths{dirs.shaders, dirs.assets, !options.no_preset_includes}, options.model_limits)) {
     renderer_->setAnalyzeMeshes(opt_.mesh_info);
     renderer_->setLoadObserver(LoadProgressLine(isatty(STDERR_FILENO) == 1));
 }

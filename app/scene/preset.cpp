@@ -934,4 +934,6 @@ void savePresetFile(const Scene& scene, const std::string& path) {
     writeFileAtomically(path, savePresetToString(scene));
 }
 
+std::string tomlStringValue(const std::string& text) { return stringText(text); }
+
 }  // namespace sp

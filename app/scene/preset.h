@@ -37,6 +37,8 @@ struct Override {
 
 // Splits "KEY=VALUE"; throws PresetError (from_override) when there is no '='.
 Override parseOverride(const std::string& text);
+// `text` as a TOML string value, quoted and escaped (for an override's VALUE): "a \"b\"" for a "b".
+std::string tomlStringValue(const std::string& text);
 
 // Where a key's value was written: for messages about the value found later
 // (a mesh file that does not load is reported at its `mesh.source` line).

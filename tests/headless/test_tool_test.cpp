@@ -1,5 +1,5 @@
 // Headless rendering as a test tool (issue #13): comparison with references,
-// reports, batches and shards, frame sequences, the command line, grading.
+// reports, batches and shards, frame sequences, the command line (grading: grade_test.cpp).
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +10,7 @@
 
 #include "batch/json.h"
 #include "test_support.h"
+#include "tool_dir.h"
 
 namespace sp::test {
 namespace {
@@ -20,16 +21,7 @@ namespace fs = std::filesystem;
 const char* kFlat = "objects = []\n[background]\ncolor = [0.5, 0.5, 0.5]\n[output]\nwidth = 20\nheight = 10\n";
 const char* kBall = "[mesh]\nsource = \"sphere\"\nresolution = 32\n[output]\nwidth = 64\nheight = 48\n";
 
-struct Tool {
-    std::string dir;
-    explicit Tool(const std::string& name) : dir(scratchDir("test_tool/" + name)) {
-        for (auto& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
-    }
-    std::string preset(const std::string& name, const std::string& text) { return writeFile(dir, name, text); }
-    std::string path(const std::string& name) const { return dir + "/" + name; }
-};
-
-json::Json readJson(const std::string& path) { return json::parse(readText(path)); }
+using Tool = ToolDir;
 
 TEST(Compare, IdenticalShiftedNoisyAndResizedReferences) {
     Tool t("compare");
@@ -345,117 +337,6 @@ TEST(CommandLine, AShippedPresetIsFoundByNameFromAnyFolder) {
                                           60, "/");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(t.path("toon.png")));
-}
-
-// A student's copy of the shipped custom shader, changed by `edit`.
-void student(const std::string& dir, const std::string& name, const std::string& from, const std::string& to) {
-    fs::create_directories(dir + "/" + name);
-    fs::copy_file(sourceDir() + "/presets/custom/wave.vert", dir + "/" + name + "/wave.vert",
-                  fs::copy_options::overwrite_existing);
-    std::string frag = readText(sourceDir() + "/presets/custom/wave.frag");
-    if (!from.empty()) {
-        const size_t at = frag.find(from);
-        ASSERT_NE(at, std::string::npos) << from;
-        frag.replace(at, from.size(), to);
-    }
-    writeFile(dir + "/" + name, "wave.frag", frag);
-}
-
-TEST(Grade, GoodWrongBrokenLoopingAndEmptySubmissions) {
-    Tool t("grade");
-    const std::string subs = t.path("subs");
-    student(subs, "good", "", "");
-    student(subs, "wrong", "mix(vec3(0.9), tint, band)", "mix(vec3(0.1), tint, band)");
-    student(subs, "broken", "float band =", "float band = undeclared_name +");
-    std::string loop = "float x = gl_FragCoord.x;\nwhile (true) {\n";
-    for (int i = 0; i < 64; ++i) loop += "  x = fract(x * 1." + std::to_string(10 + i) + " + 0.1);\n";
-    loop += "  if (x > 2.0) break;\n}\n";
-    student(subs, "looping", "    FragColor = vec4(phongIllumination(v_world_position, n, c_o), 1.0);",
-            loop + "    FragColor = vec4(phongIllumination(v_world_position, n, c_o) + x, 1.0);");
-    fs::create_directories(subs + "/empty");
-    writeFile(subs + "/empty", "notes.txt", "nothing here");
-    MeasuredRun r = runPlaygroundMeasured({"--grade", subs, "--reference", sourceDir() + "/presets/custom_shader.toml",
-                                           "--out-dir", t.path("grades"), "--width", "96", "--height", "54", "--timeout",
-                                           "3", "--report", t.path("grades.xml")},
-                                          240);
-    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-    auto score = [&](const std::string& who) {
-        const json::Json v = readJson(t.path("grades/" + who + "/results.json"));
-        EXPECT_EQ(v.at("tests").size(), 1u);
-        EXPECT_EQ(v.at("tests")[0].at("max_score").get<double>(), 100);
-        return v.at("score").get<double>();
-    };
-    EXPECT_EQ(score("good"), 100);
-    const double wrong = score("wrong");
-    EXPECT_GT(wrong, 5);
-    EXPECT_LT(wrong, 99);
-    EXPECT_EQ(score("broken"), 0);
-    EXPECT_EQ(score("looping"), 0);
-    EXPECT_EQ(score("empty"), 0);
-    const json::Json broken = readJson(t.path("grades/broken/results.json"));
-    EXPECT_NE(broken.at("tests")[0].at("output").get<std::string>().find("undeclared_name"), std::string::npos);
-    const json::Json looping = readJson(t.path("grades/looping/results.json"));
-    EXPECT_NE(looping.at("tests")[0].at("output").get<std::string>().find("did not finish in 3 s"), std::string::npos);
-    EXPECT_TRUE(fs::exists(t.path("grades/wrong/custom_shader.diff.png")));
-    const std::string csv = readText(t.path("grades/grades.csv"));
-    EXPECT_NE(csv.find("good,100,100"), std::string::npos) << csv;
-    EXPECT_EQ(countOccurrences(readText(t.path("grades.xml")), "<testcase "), 5);
-}
-
-// A student's file named as one of the playground's shaders replaces it: here lighting.glsl, the
-// Phong model itself, with a weaker highlight, a correct copy, and one that does not compile.
-TEST(Grade, AStudentsBuiltinShaderReplacesTheShippedOne) {
-    Tool t("grade_builtin");
-    const std::string lighting = readText(sourceDir() + "/shaders/lighting.glsl");
-    auto submit = [&](const std::string& who, const std::string& from, const std::string& to) {
-        std::string text = lighting;
-        if (!from.empty()) {
-            const size_t at = text.find(from);
-            ASSERT_NE(at, std::string::npos) << from;
-            text.replace(at, from.size(), to);
-        }
-        fs::create_directories(t.path("subs/" + who));
-        writeFile(t.path("subs/" + who), "lighting.glsl", text);
-    };
-    submit("same", "", "");
-    submit("weak", "t.specular += alpha_s * pow", "t.specular += 0.2 * alpha_s * pow");
-    submit("typo", "vec3 u_v = normalize(", "vec3 u_v = normalise(");
-    MeasuredRun r = runPlaygroundMeasured({"--grade", t.path("subs"), "--reference", sourceDir() + "/presets/default.toml",
-                                           "--out-dir", t.path("grades"), "--width", "160", "--height", "90"},
-                                          120);
-    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-    auto score = [&](const std::string& who) { return readJson(t.path("grades/" + who + "/results.json")).at("score").get<double>(); };
-    EXPECT_EQ(score("same"), 100);
-    EXPECT_LT(score("weak"), 100);
-    EXPECT_GT(score("weak"), 50);
-    EXPECT_EQ(score("typo"), 0);
-    EXPECT_NE(r.out.find("3 graded, mean "), std::string::npos) << r.out;
-}
-
-TEST(Grade, ARubricWeighsSeveralPresets) {
-    Tool t("rubric");
-    const std::string subs = t.path("subs");
-    student(subs, "alice", "", "");
-    writeFile(t.dir, "rubric.toml",
-              "[[tests]]\nname = \"stripes\"\npreset = \"" + sourceDir() + "/presets/custom_shader.toml\"\nweight = 30\n"
-              "[[tests]]\nname = \"few stripes\"\npreset = \"" + t.preset("few.toml",
-                  "[shading]\nmodel = \"custom\"\nvertex = \"" + sourceDir() + "/presets/custom/wave.vert\"\nfragment = \"" +
-                  sourceDir() + "/presets/custom/wave.frag\"\n[uniforms]\nstripes = 3\n") + "\"\nweight = 70\n");
-    MeasuredRun r = runPlaygroundMeasured({"--grade", subs, "--reference", t.path("rubric.toml"), "--out-dir",
-                                           t.path("grades"), "--width", "64", "--height", "36", "--gradescope",
-                                           t.path("results.json")},
-                                          120);
-    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-    const json::Json v = readJson(t.path("results.json"));
-    EXPECT_EQ(v.at("score").get<double>(), 100);
-    ASSERT_EQ(v.at("tests").size(), 2u);
-    EXPECT_EQ(v.at("tests")[1].at("name").get<std::string>(), "few stripes");
-    EXPECT_EQ(v.at("tests")[1].at("max_score").get<double>(), 70);
-    // A rubric with a mistake names its line.
-    writeFile(t.dir, "bad.toml", "[[tests]]\npreset = \"x.toml\"\nweight = -2\n");
-    MeasuredRun bad = runPlaygroundMeasured({"--grade", subs, "--reference", t.path("bad.toml"), "--out-dir", t.path("g2")}, 60);
-    EXPECT_EQ(bad.exit_code, 2);
-    EXPECT_NE(bad.err.find("bad.toml:3: tests.0.weight"), std::string::npos) << bad.err;
 }
 
 }  // namespace

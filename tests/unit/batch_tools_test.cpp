@@ -57,6 +57,33 @@ TEST(ImageCompare, APixelFailsWhenAChannelDiffersByMoreThanT) {
     EXPECT_TRUE(r.passed());
 }
 
+// The grade's share: covered = differs from the background by more than T; right = within T of the reference.
+TEST(ImageCompare, TheCoveredShareCountsWhatTheReferenceOrTheRenderDraws) {
+    const RgbImage background = flat(10, 1, 20);
+    RgbImage reference = background;
+    for (int x = 0; x < 4; ++x) reference.rgb[size_t(x) * 3] = 200;  // 4 pixels drawn
+    // Nothing drawn (discard): the 4 covered pixels are all wrong.
+    CoveredShare empty = coveredShare(background, reference, background, 3.0);
+    EXPECT_EQ(empty.counted, 4);
+    EXPECT_EQ(empty.right, 0);
+    EXPECT_DOUBLE_EQ(empty.share(), 0.0);
+    // Black everywhere over a grey background: all 10 covered by the render, none right.
+    EXPECT_DOUBLE_EQ(coveredShare(flat(10, 1, 0), reference, background, 3.0).share(), 0.0);
+    // The reference itself; then the same with 2 more pixels drawn outside it: 4 of 6.
+    EXPECT_DOUBLE_EQ(coveredShare(reference, reference, background, 3.0).share(), 1.0);
+    RgbImage over = reference;
+    over.rgb[5 * 3] = over.rgb[6 * 3] = 90;
+    const CoveredShare o = coveredShare(over, reference, background, 3.0);
+    EXPECT_EQ(o.counted, 6);
+    EXPECT_EQ(o.right, 4);
+    EXPECT_EQ(o.reference_covered, 4);
+    // Within T of the background is not covered: 3 is not over 3.
+    RgbImage faint = background;
+    faint.rgb[9 * 3] = 23;
+    EXPECT_EQ(coveredShare(faint, background, background, 3.0).counted, 0);
+    EXPECT_DOUBLE_EQ(coveredShare(faint, background, background, 3.0).share(), 1.0) << "nothing to grade: equal";
+}
+
 TEST(ImageCompare, ASizeMismatchIsItsOwnVerdict) {
     const CompareResult r = compareImages(flat(8, 4, 1), flat(4, 8, 1), CompareThresholds{});
     EXPECT_EQ(r.verdict, CompareVerdict::SizeMismatch);
