@@ -1,5 +1,8 @@
 #include "cli/command_line.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -323,7 +326,8 @@ std::variant<CommandLine, int> parseCommandLine(int argc, char** argv) {
     return cl;
 }
 
-int runCommandLine(int argc, char** argv) {
+namespace {
+int runParsed(int argc, char** argv) {
     std::variant<CommandLine, int> parsed = parseCommandLine(argc, argv);
     if (const int* code = std::get_if<int>(&parsed)) return *code;
     std::variant<RunMode, UsageError> resolved = resolve(std::get<CommandLine>(parsed));
@@ -348,6 +352,21 @@ int runCommandLine(int argc, char** argv) {
         case RunKind::GlInfo: return printGlInfo();
         default: return runWithResources(mode);
     }
+}
+}  // namespace
+
+int runCommandLine(int argc, char** argv) {
+    const int code = runParsed(argc, argv);
+    // Whatever went to stdout (JSON, a PNG, the summary) must have arrived: a full disk or a closed pipe
+    // is an environment fault, never a silent success.
+    std::cout.flush();
+    errno = 0;
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || std::cout.fail()) {
+        std::cerr << "playground: cannot write to standard output" << (errno ? std::string(": ") + std::strerror(errno) : "")
+                  << "\n";
+        return kExitEnvironment;
+    }
+    return code;
 }
 
 }  // namespace sp

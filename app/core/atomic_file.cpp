@@ -17,8 +17,8 @@ namespace sp {
 namespace fs = std::filesystem;
 
 namespace {
-std::runtime_error osError(const std::string& what, const std::string& path) {
-    return std::runtime_error(what + " " + path + ": " + std::strerror(errno));
+WriteFailed osError(const std::string& what, const std::string& path) {
+    return WriteFailed(what + " " + path + ": " + std::strerror(errno));
 }
 
 std::string kindOf(const struct stat& st) {

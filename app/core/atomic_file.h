@@ -27,8 +27,14 @@ struct WriteRefused : std::runtime_error {
 // symlink at `path` points to. Throws WriteRefused for what may not be written.
 std::string checkWritableTarget(const std::string& path);
 
-// Throws WriteRefused for a target that may not be written, std::runtime_error
-// naming the path and the OS error when the write fails.
+// Writing failed for the machine's sake (a full disk, an I/O error, /dev/full as stdout): an
+// environment fault (exit 1), not bad input. what() names the path and the OS error.
+struct WriteFailed : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Throws WriteRefused for a target that may not be written, WriteFailed naming
+// the path and the OS error when the write fails.
 //
 // Fault injection for tests: with SP_FAULT_KILL_DURING_SAVE=K in the
 // environment the process sends itself SIGKILL during the write: after K

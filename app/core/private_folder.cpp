@@ -30,6 +30,7 @@ PrivateFolder::PrivateFolder(const std::string& purpose) {
 }
 
 PrivateFolder::~PrivateFolder() {
+    if (keep_) return;
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
 }

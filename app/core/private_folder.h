@@ -16,9 +16,15 @@ public:
     PrivateFolder& operator=(const PrivateFolder&) = delete;
 
     const std::string& path() const { return path_; }
+    // Keeps the folder when this goes (a state handed to the next process, which removes it).
+    std::string release() {
+        keep_ = true;
+        return path_;
+    }
 
 private:
     std::string path_;
+    bool keep_ = false;
 };
 
 }  // namespace sp

@@ -19,9 +19,11 @@
 #include "batch/json.h"
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
+#include "core/private_folder.h"
 #include "core/watchdog.h"
 #include "headless/output_files.h"
 #include "headless/preset_render.h"
+#include "headless/run_inputs.h"
 #include "headless/video_pipe.h"
 #include "io/png_writer.h"
 #include "platform/egl_context.h"
@@ -287,8 +289,51 @@ bool isBatch(const HeadlessOptions& opt) {
 
 namespace {
 
+// The files every job reads that the options and presets name (headless/run_inputs.h): the presets, the
+// references, and the shaders, models and textures the presets name. A preset that does not load adds
+// only itself: its render reports why.
+RunInputs knownInputs(const HeadlessOptions& opt, const std::vector<Job>& jobs, const ResourceDirs& dirs) {
+    RunInputs inputs;
+    const bool replacing = opt.update_references;  // the references are outputs then
+    if (!replacing) inputs.addFolder(opt.compare_dir, "the reference folder (--compare-dir)");
+    inputs.addFile(opt.mesh_info_source, "the model of --mesh-info");
+    for (const Job& job : jobs) {
+        inputs.addFile(job.preset.preset, "a preset");
+        if (!replacing) inputs.addFile(job.outputs.reference, "the reference (--compare)");
+        if (job.preset.preset.empty()) continue;
+        try {
+            inputs.addSceneFiles(loadHeadlessScene(opt, job.preset.preset), presetFolder(job.preset.preset), dirs.assets);
+        } catch (const std::exception&) {
+        }
+    }
+    return inputs;
+}
+
+// Every file the run writes (a sequence's frames: the first 100,000), known before it starts.
+std::vector<PlannedOutput> plannedOutputs(const HeadlessOptions& opt, const std::vector<Job>& jobs, bool sequence) {
+    std::vector<PlannedOutput> out;
+    auto add = [&](const char* option, const std::string& path, const std::string& except = "") {
+        if (!path.empty() && path != "-") out.push_back(plannedOutput(option, path, except));
+    };
+    for (const Job& job : jobs) {
+        if (sequence && !opt.out.empty()) {
+            const FrameRange frames = frameRange(opt, true);
+            const int last = frames.last < 0 ? std::max(opt.frames, 1) - 1 : frames.last;
+            for (int k = std::max(frames.first, 0); k <= std::min(last, 100000); ++k) add("--out", framePath(opt.out, k));
+        } else {
+            add("--out", job.outputs.out);
+        }
+        add("--diff", job.outputs.diff);
+    }
+    add("--video", opt.video);
+    add("--report", opt.report);
+    add("--save-preset", opt.save_preset, opt.preset);
+    return out;
+}
+
 // The checks of the output options that need no GL, and the jobs they make: throws BadInput.
-std::vector<Job> checkedJobs(const HeadlessOptions& opt, bool batch, bool sequence) {
+std::vector<Job> checkedJobs(const HeadlessOptions& opt, bool batch, bool sequence, const ResourceDirs& dirs,
+                             RunInputs& inputs, std::vector<PlannedOutput>& outputs) {
     if (!opt.out.empty()) checkPngPath("--out", opt.out, batch ? PngPathUse::Written : PngPathUse::WrittenOrStdout);
     if (sequence && opt.out == "-") throw BadInput("--out -: a frame sequence needs a pattern such as frame_%04d.png");
     if (!opt.video.empty() && !isVideoPath(opt.video))
@@ -300,17 +345,22 @@ std::vector<Job> checkedJobs(const HeadlessOptions& opt, bool batch, bool sequen
     if (sequence && (!opt.compare.empty() || opt.update_references))
         throw BadInput("--compare compares one image: with a frame sequence, pick one with --frame K");
     std::vector<Job> jobs = planJobs(opt, batch);
+    inputs = knownInputs(opt, jobs, dirs);
+    outputs = plannedOutputs(opt, jobs, sequence);
+    inputs.check(outputs);
     if (batch && !opt.out_dir.empty()) {
         std::error_code ec;
         fs::create_directories(opt.out_dir, ec);
         if (ec) throw BadInput("--out-dir " + opt.out_dir + ": " + ec.message());
     }
-    // Refuse a FIFO, device or folder as --out before spending a render on it.
-    if (!batch && !opt.out.empty() && opt.out != "-" && !sequence) {
+    // Refuse a FIFO, device, folder or dangling link as --out or --video before spending a render on it.
+    for (const auto& [option, path] : {std::pair<const char*, std::string>{"--out", !batch && !sequence ? opt.out : ""},
+                                       {"--video", opt.video}}) {
+        if (path.empty() || path == "-") continue;
         try {
-            checkWritableTarget(opt.out);
+            checkWritableTarget(path);
         } catch (const WriteRefused& e) {
-            throw BadInput(std::string("--out ") + e.what());
+            throw BadInput(std::string(option) + " " + e.what());
         }
     }
     return jobs;
@@ -345,9 +395,12 @@ std::string secondsText(double s) {
 // worker thread while the next renders, a watchdog over each.
 class HeadlessRun {
 public:
-    HeadlessRun(const HeadlessOptions& opt, const ResourceDirs& dirs, std::vector<Job> jobs, bool batch, bool sequence)
+    HeadlessRun(const HeadlessOptions& opt, const ResourceDirs& dirs, std::vector<Job> jobs, RunInputs inputs,
+                std::vector<PlannedOutput> outputs, bool batch, bool sequence)
         : opt_(opt),
           jobs_(std::move(jobs)),
+          inputs_(std::move(inputs)),
+          outputs_(std::move(outputs)),
           batch_(batch),
           sequence_(sequence),
           job_name_(opt.preset.empty() ? opt.mesh_info_source : opt.preset),
@@ -361,6 +414,9 @@ public:
         const size_t first = run_.restoreState(opt_.resume_state);
         std::error_code ec;
         fs::remove(opt_.resume_state, ec);
+        // The private folder the state was saved in (PrivateFolder "batch"), when it is one and empty now.
+        const fs::path folder = fs::path(opt_.resume_state).parent_path();
+        if (folder.filename().string().rfind("shader-playground-batch-", 0) == 0) fs::remove(folder, ec);
         return first;
     }
 
@@ -382,12 +438,19 @@ private:
             jobs_[i].preset.preset + ": render timed out after " + secondsText(opt_.timeout_seconds) + " s (a shader may loop forever)";
         const bool from_stdin = std::find(opt_.lists.begin(), opt_.lists.end(), "-") != opt_.lists.end();
         if (batch_ && !from_stdin && !opt_.argv.empty() && i + 1 < jobs_.size()) {
-            const std::string state =
-                (fs::temp_directory_path() / (".shader-playground-batch-" + std::to_string(::getpid()) + ".json")).string();
-            if (run_.saveState(i, jobs_[i], message, state)) {
-                restartWithState(opt_.argv, state);
-                std::error_code ec;
-                fs::remove(state, ec);  // execv failed: end here with the whole report
+            // In a folder of our own (0700, a name nobody can plant a link at beforehand); the restarted
+            // process removes it once read.
+            try {
+                PrivateFolder folder("batch");
+                const std::string state = folder.path() + "/state.json";
+                if (run_.saveState(i, jobs_[i], message, state)) {
+                    folder.release();
+                    restartWithState(opt_.argv, state);
+                    std::error_code ec;
+                    fs::remove(state, ec);  // execv failed: end here with the whole report
+                    fs::remove(folder.path(), ec);
+                }
+            } catch (const std::exception&) {
             }
         }
         run_.finishAtTimeout(jobs_, i, message);
@@ -436,6 +499,10 @@ private:
         watchdog_.arm(opt_.timeout_seconds, (job.preset.preset.empty() ? job_name_ : job.preset.preset) +
                                                 ": render timed out after " + secondsText(opt_.timeout_seconds) +
                                                 " s (a shader may loop forever)");
+        // What the job read, once prepared: none of it may be an output of this job or of a later one.
+        renderer_.setInputCheck([&](const std::set<std::string>& read) {
+            for (const std::string& f : read) RunInputs::checkRead(f, "read by " + job.preset.preset, outputs_);
+        });
         renderer_.render(job.preset.preset, frameRange(opt_, sequence_), [&](int frame, double fps, RgbImage&& image) {
             ++seq.frames;
             if (sequence_) sequenceFrame(job, frame, fps, std::move(image), seq);
@@ -510,6 +577,8 @@ private:
 
     const HeadlessOptions& opt_;
     const std::vector<Job> jobs_;
+    RunInputs inputs_;  // what the options and presets name
+    const std::vector<PlannedOutput> outputs_;  // every file the run writes
     const bool batch_, sequence_;
     const std::string job_name_;
     RunReport run_;
@@ -524,17 +593,19 @@ private:
 }  // namespace
 
 int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
-    if (!opt.save_preset.empty()) {
-        if (int code = savePresetOnly(opt); code != kExitOk || (opt.out.empty() && opt.compare.empty())) return code;
-    }
     const bool batch = isBatch(opt);
     const bool sequence = !batch && (isFramePattern(opt.out) || !opt.video.empty());
     std::vector<Job> jobs;
+    RunInputs inputs;
+    std::vector<PlannedOutput> outputs;
     try {
-        jobs = checkedJobs(opt, batch, sequence);
+        jobs = checkedJobs(opt, batch, sequence, dirs, inputs, outputs);
     } catch (const std::exception& e) {
         std::cerr << "playground: " << e.what() << "\n";
         return kExitBadInput;
+    }
+    if (!opt.save_preset.empty()) {
+        if (int code = savePresetOnly(opt); code != kExitOk || (opt.out.empty() && opt.compare.empty())) return code;
     }
     std::unique_ptr<EglContext> context;
     try {
@@ -548,7 +619,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
         removeStaleTemporaries(fs::path(sequence ? framePath(opt.out, 0) : opt.out).parent_path().string());
     if (batch && !opt.out_dir.empty()) removeStaleTemporaries(opt.out_dir);
 
-    HeadlessRun run(opt, dirs, std::move(jobs), batch, sequence);
+    HeadlessRun run(opt, dirs, std::move(jobs), std::move(inputs), std::move(outputs), batch, sequence);
     size_t first_job = 0;
     try {
         first_job = run.resume();
@@ -576,6 +647,14 @@ int mergeReports(const std::vector<std::string>& inputs, const std::string& repo
     }
     if (!report_path.empty() && !isReportPath(report_path)) {
         std::cerr << "--report " << report_path << ": the name must end in .json (JSON) or .xml (JUnit XML)\n";
+        return kExitBadInput;
+    }
+    RunInputs merged_inputs;
+    for (const std::string& in : inputs) merged_inputs.addFile(in, "a report being merged");
+    try {
+        merged_inputs.check({plannedOutput("--report", report_path)});
+    } catch (const BadInput& e) {
+        std::cerr << "playground: " << e.what() << "\n";
         return kExitBadInput;
     }
     if (report_path.empty()) {

@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "core/atomic_file.h"
@@ -107,7 +109,9 @@ void writeStdout(const std::string& bytes) {
     size_t left = bytes.size();
     while (left > 0) {
         const ssize_t n = ::write(1, p, left);
-        if (n <= 0) throw std::runtime_error("--out -: cannot write to stdout");
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw WriteFailed(std::string("--out -: cannot write to standard output: ") +
+                                      (n < 0 ? std::strerror(errno) : "nothing written"));
         p += n;
         left -= size_t(n);
     }
@@ -181,6 +185,10 @@ int writeOutputs(const OutputRequest& req, const RgbImage& image, JobResult& res
         result.status = JobStatus::Error;
         result.message = std::string("cannot write ") + e.what();
         return 2;
+    } catch (const WriteFailed& e) {
+        result.status = JobStatus::Error;
+        result.message = e.what();
+        return 1;
     } catch (const std::exception& e) {
         result.status = JobStatus::Error;
         result.message = e.what();

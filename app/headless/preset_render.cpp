@@ -230,6 +230,13 @@ OffscreenTarget& PresetRenderer::targetFor(int width, int height, int msaa, cons
     return *target_;
 }
 
+void PresetRenderer::checkInputs(const std::string& preset_path) const {
+    if (!input_check_) return;
+    std::set<std::string> read = renderer_->watchedFiles();
+    if (!preset_path.empty()) read.insert(preset_path);
+    input_check_(read);
+}
+
 void PresetRenderer::render(const std::string& preset_path, const FrameRange& wanted,
                             const std::function<void(int frame, double fps, RgbImage&& image)>& emit) {
     const HeadlessOptions& opt = opt_;
@@ -256,6 +263,7 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& wa
     const int width = scene.output.width, height = scene.output.height;
     const int out_width = split.on() && split.side_by_side ? 2 * width : width;
     if (split.on()) checkReport(renderer.prepare(split.right, preset_dir), split.right_where, preset_path);
+    checkInputs(preset_path);
     OffscreenTarget& target = targetFor(out_width, height, scene.output.msaa, preset_path);
     FrameInput frame{width, height, 0.0, 0};
     // Side by side, the two images share an area twice as wide.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <set>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -47,7 +48,14 @@ public:
     void render(const std::string& preset_path, const FrameRange& frames,
                 const std::function<void(int frame, double fps, RgbImage&& image)>& emit);
 
+    // Called after a preset is prepared and before it is drawn, with every file it read (presets, shaders
+    // and their includes, models and the files they name, textures): throws BadInput to refuse the render
+    // (an output that is one of them).
+    using InputCheck = std::function<void(const std::set<std::string>& files_read)>;
+    void setInputCheck(InputCheck check) { input_check_ = std::move(check); }
+
 private:
+    void checkInputs(const std::string& preset_path) const;
     // The target of the preset's size and samples: the last one while those stay the same.
     OffscreenTarget& targetFor(int width, int height, int msaa, const std::string& preset_path);
 
@@ -55,6 +63,7 @@ private:
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<OffscreenTarget> target_;  // kept while the size and samples stay the same
     int target_w_ = 0, target_h_ = 0, target_samples_ = -1;
+    InputCheck input_check_;
 };
 
 }  // namespace sp

@@ -184,7 +184,7 @@ int WindowApp::openWindow() {
     } catch (const NoDisplayError& e) {
         std::cerr << "playground: " << e.what() << "; to render without a window use --headless --preset FILE "
                   << "--out IMAGE.png\n";
-        return kExitBadInput;
+        return kExitEnvironment;  // the machine lacks a display: nothing the user wrote is wrong
     } catch (const EnvironmentError& e) {
         std::cerr << "playground: " << e.what() << "\n";
         return kExitEnvironment;

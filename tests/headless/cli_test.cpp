@@ -152,5 +152,14 @@ TEST(Cli, AllRendersEveryPresetWithProgress) {
     EXPECT_NE(r.err.find("c.toml:2:9: output.width"), std::string::npos) << r.err;
 }
 
+// The window without a display is an environment fault (exit 1, as --help and docs/testing.md say),
+// and the message says how to render without one.
+TEST(CommandLine, TheWindowWithoutADisplayExitsOne) {
+    RunResult r = runPlayground({"--preset", sourceDir() + "/presets/default.toml"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--headless"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace sp::test

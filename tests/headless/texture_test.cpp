@@ -613,7 +613,7 @@ TEST(Texture, HdrImagesLoadAsFloatTexels) {
 RunResult renderWithTexture(const std::string& name, const std::string& texture_path) {
     std::string dir = scratchDir("textures");
     std::string preset = writeFile(dir, name + ".toml", flatQuadPreset(32, "diffuse = \"" + texture_path + "\"\n"));
-    return runPlayground({"--headless", "--preset", preset, "--out", dir + "/" + name + ".png"});
+    return runPlayground({"--headless", "--preset", preset, "--out", dir + "/" + name + ".render.png"});
 }
 
 TEST(TextureErrors, MissingFileExitsTwoNamingIt) {
