@@ -1,4 +1,5 @@
 #include "ui/inspector_panel.h"
+#include "ui/shown_text.h"
 
 #include <cmath>
 
@@ -29,14 +30,14 @@ void term(const char* name, const TermValue& t) {
     ImGui::TextDisabled("%s", name);
     ImGui::SameLine(80.0f);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 440.0f);
-    ImGui::TextWrapped("%s", t.formula.c_str());
+    ImGui::TextWrapped("%s", shownText(t.formula).c_str());
     ImGui::PopTextWrapPos();
 }
 
 void matrix(const char* name, const glm::mat4& m, const std::string& formula) {
     ImGui::TextUnformatted(name);
     ImGui::SameLine();
-    ImGui::TextDisabled("%s", formula.c_str());
+    ImGui::TextDisabled("%s", shownText(formula).c_str());
     if (ImGui::BeginTable(name, 4, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
         for (int r = 0; r < 4; ++r) {
             ImGui::TableNextRow();
@@ -64,7 +65,7 @@ void geometrySection(const Inspection& r) {
     if (r.mip.sampled) {
         ImGui::TextDisabled("mip");
         ImGui::SameLine(110.0f);
-        ImGui::TextWrapped("%s", r.mip.how.c_str());
+        ImGui::TextWrapped("%s", shownText(r.mip.how).c_str());
     }
     row("C_o", formatVector(r.c_o));
 }
@@ -134,7 +135,7 @@ void finalColour(const Inspection& r) {
         ImGui::SameLine();
         ImGui::Text("framebuffer %s", rgbText(*r.framebuffer).c_str());
     }
-    for (const std::string& n : r.notes) ImGui::TextWrapped("%s", n.c_str());
+    for (const std::string& n : r.notes) ImGui::TextWrapped("%s", shownText(n).c_str());
 }
 
 }  // namespace
@@ -183,7 +184,7 @@ bool drawVertexPanel(bool armed, const VertexTrace* t, const std::string& object
         ImGui::SameLine(70.0f);
         ImGui::TextUnformatted(value.c_str());
         ImGui::SameLine();
-        ImGui::TextDisabled("%s", formula.c_str());
+        ImGui::TextDisabled("%s", shownText(formula).c_str());
     };
     auto v4 = [](const glm::vec4& v) {
         return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ", " + formatNumber(v.w) + ")";

@@ -8,6 +8,7 @@
 #include "ui/panels.h"
 #include "ui/schema_widgets.h"
 #include "ui/widgets.h"
+#include "ui/shown_text.h"
 
 namespace sp {
 
@@ -132,7 +133,7 @@ bool drawObjectPanel(Scene& scene, SceneObject& o, size_t index) {
     }
     ui::tip(("Enter renames. " + ui::keyTooltip(*S.object.find("name"))).c_str());
     if (std::string why = nameProblem(scene.objects, index, name); !why.empty())
-        ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f), "%s", why.c_str());
+        ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f), "%s", shownText(why).c_str());
     ImGui::TextDisabled("instances: one instanced draw call");
     c |= ui::keyWidget(S.instances, "count", &o.instances, "count nx ny nz");
     c |= ui::keyWidget(S.instances, "spacing", &o.instances, "spacing");

@@ -8,6 +8,7 @@
 #include "ui/panels.h"
 #include "ui/schema_widgets.h"
 #include "ui/widgets.h"
+#include "ui/shown_text.h"
 
 namespace sp {
 
@@ -70,7 +71,7 @@ bool drawCameraPanel(CameraSettings& cam, float selected_distance) {
     if (!warning.empty()) {
         // Wrapped: the warning is a sentence, longer than the panel is wide.
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.7f, 0.2f, 1.0f));
-        ImGui::TextWrapped("%s", warning.c_str());
+        ImGui::TextWrapped("%s", shownText(warning).c_str());
         ImGui::PopStyleColor();
     }
 
@@ -165,16 +166,16 @@ static std::string reflow(const std::string& text) {
 
 void drawInfoPanel(const Scene& scene, const std::string& lesson) {
     if (!lesson.empty()) ImGui::TextDisabled("%s  (PgDn next, PgUp previous)", lesson.c_str());
-    ImGui::TextWrapped("%s", scene.title.empty() ? "(untitled preset)" : scene.title.c_str());
+    ImGui::TextWrapped("%s", shownText(scene.title.empty() ? "(untitled preset)" : scene.title, kMaxTitleGlyphs).c_str());
     if (!scene.description.empty()) {
         ImGui::Separator();
-        ImGui::TextWrapped("%s", reflow(scene.description).c_str());
+        ImGui::TextWrapped("%s", shownText(reflow(scene.description)).c_str());
     }
     if (!scene.look_at.empty()) {
         ImGui::Separator();
         ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.4f, 1.0f), "Look at:");
         ImGui::SameLine();
-        ImGui::TextWrapped("%s", scene.look_at.c_str());
+        ImGui::TextWrapped("%s", shownText(scene.look_at, kMaxLookAtGlyphs).c_str());
     }
 }
 

@@ -4,13 +4,19 @@
 
 #include <imgui.h>
 
+#include "ui/shown_text.h"
+
 namespace sp {
 
 namespace {
 
+constexpr size_t kMaxLabelGlyphs = 160;
+
 // A label on a dark rounded box, its top-left corner at `at`, kept inside [left, right].
-void label(ImDrawList* list, ImFont* font, float size, ImVec2 at, float left, float right, const std::string& text,
+void label(ImDrawList* list, ImFont* font, float size, ImVec2 at, float left, float right, const std::string& given,
            bool align_right) {
+    // A caption, not a page: a long value (a title of thousands of characters) is cut to a few lines.
+    const std::string text = shownText(given, kMaxLabelGlyphs);
     const ImVec2 extent = font->CalcTextSizeA(size, right - left - 12.0f, 0.0f, text.c_str());
     const float pad = 0.35f * size;
     float x = align_right ? at.x - extent.x - 2.0f * pad : at.x;

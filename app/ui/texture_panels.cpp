@@ -10,6 +10,7 @@
 #include "ui/panels.h"
 #include "ui/schema_widgets.h"
 #include "ui/widgets.h"
+#include "ui/shown_text.h"
 
 namespace sp {
 
@@ -52,7 +53,7 @@ bool drawSlot(int i, std::string& source, const TextureSlotView& slot, const std
         ImGui::TextDisabled("%dx%d", slot.width, slot.height);
         ui::tip((std::to_string(slot.levels) + (slot.levels == 1 ? " level" : " mip levels")).c_str());
     }
-    if (!slot.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", slot.error.c_str());
+    if (!slot.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", shownText(slot.error).c_str());
     ImGui::PopID();
     return c;
 }

@@ -9,6 +9,7 @@
 
 #include "ui/panels.h"
 #include "ui/widgets.h"
+#include "ui/shown_text.h"
 
 namespace sp {
 
@@ -38,7 +39,7 @@ PresetAction drawPresetsPanel(PresetsView& v) {
     if (!v.message.empty()) {
         const ImVec4 colour = v.message_is_error ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f) : ImVec4(0.6f, 1.0f, 0.6f, 1.0f);
         ImGui::PushStyleColor(ImGuiCol_Text, colour);
-        ImGui::TextWrapped("%s", v.message.c_str());
+        ImGui::TextWrapped("%s", shownText(v.message).c_str());
         ImGui::PopStyleColor();
     }
     if (ImGui::Button("Reload all (F5)")) action = {PresetAction::ReloadAll, {}};
@@ -65,7 +66,7 @@ void drawStatsPanel(const StatsView& s) {
             for (const auto& [label, value] : s.mesh_rows) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
-                ImGui::TextDisabled("%s", label.c_str());
+                ImGui::TextDisabled("%s", shownText(label).c_str());
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(value.c_str());
             }
@@ -73,7 +74,7 @@ void drawStatsPanel(const StatsView& s) {
         }
         ImGui::TreePop();
     }
-    ImGui::TextWrapped("%s", s.renderer.c_str());
+    ImGui::TextWrapped("%s", shownText(s.renderer).c_str());
 }
 
 bool drawLoadingOverlay(const LoadingView& v) {
@@ -102,7 +103,7 @@ bool drawLoadingOverlay(const LoadingView& v) {
 bool drawProblemsPanel(const std::vector<Problem>& problems) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.45f, 1.0f));
     for (const Problem& p : problems) {
-        ImGui::TextWrapped("%s", p.text.c_str());
+        ImGui::TextWrapped("%s", shownText(p.text).c_str());
         if (!p.source_line.empty()) {
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.85f, 0.85f, 0.85f, 1.0f));
             ImGui::TextWrapped("    %s", p.source_line.c_str());

@@ -1,4 +1,5 @@
 #include "window/close_prompt.h"
+#include "ui/shown_text.h"
 
 #include <set>
 #include <sstream>
@@ -92,7 +93,7 @@ ClosePrompt::Answer ClosePrompt::draw(const std::vector<KeyPress>& keys) {
     ImGui::SetNextWindowPos(vp->GetCenter(), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::Text("The scene has changes not saved to %s:", file_.c_str());
-        ImGui::TextWrapped("%s", keys_.c_str());
+        ImGui::TextWrapped("%s", shownText(keys_).c_str());
         ImGui::Spacing();
         if (ImGui::Button("Save (S)"))
             answer = Answer::Save;

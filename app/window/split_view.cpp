@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "ui/split_overlay.h"
+#include "ui/shown_text.h"
 
 namespace sp {
 
@@ -68,7 +69,7 @@ bool drawComparePanel(WindowState& s) {
     c.mode = CompareMode(mode);
     if (!s.compare_error.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
-        ImGui::TextWrapped("%s", s.compare_error.c_str());
+        ImGui::TextWrapped("%s", shownText(s.compare_error).c_str());
         ImGui::PopStyleColor();
     }
     return changed;

@@ -46,6 +46,26 @@ struct Scratch {
     }
 };
 
+// ImGui indexes a draw list with 16 bits: a label of ~17,000 glyphs used to abort (SIGABRT on
+// `_VtxCurrentIdx < (1<<16)`). A --split or [compare] value of tens of thousands of characters is cut
+// (ui/shown_text.h), drawn, and says how much was left out.
+TEST(HostileInput, LabelsOfTensOfThousandsOfGlyphsAreCutNotAnAbort) {
+    const std::string dir = scratchDir("hostile/long_text");
+    const std::string preset = writeFile(dir, "p.toml", "[mesh]\nsource = \"cube\"\n[output]\nwidth = 160\nheight = 90\n");
+    const std::string long_title = std::string(30000, 'x');
+    MeasuredRun split = runPlaygroundMeasured({"--headless", "--preset", preset, "--split", "title=\"" + long_title + "\"",
+                                               "--out", dir + "/split.png"},
+                                              60);
+    EXPECT_EQ(split.exit_code, 0) << split.err;
+    EXPECT_FALSE(split.signalled) << split.err;
+    const std::string compare = writeFile(dir, "c.toml", "title = \"" + std::string(20000, 'T') + "\"\n[mesh]\nsource = \"cube\"\n"
+                                                         "[output]\nwidth = 160\nheight = 90\n[compare]\nright = { title = \"" +
+                                                         std::string(20000, 'y') + "\" }\n");
+    MeasuredRun cmp = runPlaygroundMeasured({"--headless", "--preset", compare, "--out", dir + "/compare.png"}, 60);
+    EXPECT_EQ(cmp.exit_code, 0) << cmp.err;
+    EXPECT_FALSE(cmp.signalled) << cmp.err;
+}
+
 TEST(HostileInput, BrokenRawModelsWithNullChildrenDoNotCrash) {
     Scratch s("raw");
     for (const char* f : {"RAW/WithColor.raw", "RAW/WithTexture.raw"}) {

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include "ui/formula_text.h"
+#include "ui/shown_text.h"
 #include "ui/ui_fonts.h"
 
 namespace sp {
@@ -60,6 +61,16 @@ TEST(FormulaText, TheFontsHoldTheGlyphsAtEveryScale) {
         else EXPECT_EQ(font->FontSize, 28.0f);
     }
     ImGui::DestroyContext();
+}
+
+// User text is cut before ImGui draws it: at a code point, never inside one, with what was left out.
+TEST(ShownText, CutsAtACodePointAndSaysHowMuchIsLeft) {
+    EXPECT_EQ(shownText("short"), "short");
+    EXPECT_EQ(shownText(std::string(4000, 'a')), std::string(4000, 'a'));
+    EXPECT_EQ(shownText(std::string(4001, 'a')), std::string(4000, 'a') + "... (1 more characters not shown)");
+    // Three 2-byte letters, cut after two: the bytes of the third are not split.
+    EXPECT_EQ(shownText("\xc3\xa9\xc3\xa9\xc3\xa9", 2), "\xc3\xa9\xc3\xa9... (1 more characters not shown)");
+    EXPECT_EQ(shownText(std::string(100000, 'x')).size(), 4000u + std::string("... (96000 more characters not shown)").size());
 }
 
 }  // namespace
