@@ -294,10 +294,17 @@ std::optional<std::string> utf16ToUtf8(const std::string& bytes) {
 namespace {
 
 // Files assimp opens itself (an OBJ's .mtl, a glTF's .bin) are held to the
-// same rule as the model: regular files only, within the model cap.
+// same rule as the model: regular files only, within the model cap, and inside
+// the model's folder (after links: a buffer "../../../../etc/passwd" or a link
+// out of the folder is not opened, as an #include outside its folders is not).
 class CheckedIOSystem : public Assimp::DefaultIOSystem {
 public:
+    explicit CheckedIOSystem(const std::string& model) : folder_(identify(modelFolder(model))) {}
     bool Exists(const char* file) const override {
+        if (!insideModelFolder(file, folder_)) {
+            if (outside.size() < 16) outside.push_back(file);
+            return false;
+        }
         try {
             checkRegularFile(file, kMaxModelFileBytes);
             return true;
@@ -312,6 +319,10 @@ public:
         return Assimp::DefaultIOSystem::Open(file, mode);
     }
     std::vector<std::string> opened;  // every file the importer read
+    mutable std::vector<std::string> outside;  // what it asked for outside the model's folder
+
+private:
+    FileIdentity folder_;
 };
 
 // Triangulate polygons; keep lines and points (they are drawn unlit when a file
@@ -333,6 +344,15 @@ bool isObj(const std::string& path) { return lowerExtension(path) == ".obj"; }
 
 }  // namespace
 
+std::string modelFolder(const std::string& model) {
+    const std::filesystem::path parent = std::filesystem::path(model).parent_path();
+    return parent.empty() ? std::string(".") : parent.string();
+}
+
+bool insideModelFolder(const std::string& file, const FileIdentity& folder) {
+    return within(identify(file), folder);
+}
+
 std::string resolveModelTexture(const std::string& written, const std::filesystem::path& dir) {
     namespace fs = std::filesystem;
     if (written.empty()) return {};
@@ -347,12 +367,16 @@ std::string resolveModelTexture(const std::string& written, const std::filesyste
             decoded += w[i];
         }
     }
+    // As written, then by its file name beside the model (an exporter's absolute path from another
+    // machine): only inside the model's folder, after links, as an #include is confined to its folders.
+    const FileIdentity folder = identify(dir.string());
     std::vector<fs::path> candidates;
     for (const std::string& name : {w, decoded}) {
         const fs::path p(name);
-        candidates.push_back(p.is_absolute() ? p : dir / p);
-        candidates.push_back(dir / p.filename());
+        for (const fs::path& c : {p.is_absolute() ? p : dir / p, dir / p.filename()})
+            if (insideModelFolder(c.string(), folder)) candidates.push_back(c);
     }
+    if (candidates.empty()) return (dir / fs::path(w).filename()).lexically_normal().string();
     std::error_code ec;
     for (const fs::path& c : candidates)
         if (fs::is_regular_file(c, ec)) return c.lexically_normal().string();
@@ -428,11 +452,17 @@ LoadedModel importModelInProcess(const std::string& path, const ImportProgress& 
     // OBJ: the playground's own reader, the fastest (io/obj_reader.h); every other format through assimp.
     if (isObj(path)) return readObjFile(path, progress);
     Assimp::Importer importer;
-    auto* io = new CheckedIOSystem;
+    auto* io = new CheckedIOSystem(path);
     importer.SetIOHandler(io);  // the importer owns and deletes it
     if (progress) importer.SetProgressHandler(new ProgressHandler(progress));  // owned by the importer too
     const aiScene* scene = importer.ReadFile(path, kImportFlags);
-    if (!scene) throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString());
+    if (!scene) {
+        const std::string why = io->outside.empty() ? std::string()
+                                                    : " (it names " + io->outside.front() +
+                                                          ", outside the model's folder: files a model refers to must "
+                                                          "be in its folder or below)";
+        throw AssetError(path, std::string("cannot be loaded: ") + importer.GetErrorString() + why);
+    }
     LoadedModel model = collect(scene, path);
     const std::string self = std::filesystem::path(path).lexically_normal().string();
     for (const std::string& f : io->opened)

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_identity.h"
 #include "geometry/mesh_data.h"
 #include "io/asset_error.h"
 #include "io/load_progress.h"
@@ -97,9 +98,13 @@ LoadedModel importModelFromMemory(const std::string& bytes, const std::string& h
 // Shared by the importers (assimp's, io/obj_reader.h):
 // A texture a material names, as the file wrote it, to a path: '\' read as '/' (MTL files from Windows
 // write `map_Kd .\tex.jpg`), %XX decoded (glTF URIs), relative to the model's folder `dir`; then its bare
-// name in that folder. A file found nowhere keeps the path it would have beside the model: the texture set
-// shows the checker there and says so.
+// name in that folder; never a file outside the folder (after `..` and links). A file found nowhere keeps the
+// path it would have beside the model: the texture set shows the checker there and says so.
 std::string resolveModelTexture(const std::string& written, const std::filesystem::path& dir);
+// The folder of a model file ("." for a bare name), and whether `file` lies in it or below once `..`
+// and links are resolved: every file a model names (buffers, images, material libraries) must.
+std::string modelFolder(const std::string& model);
+bool insideModelFolder(const std::string& file, const FileIdentity& folder);
 // The warnings every import ends with (faces skipped, zero-area triangles, only lines and points), and
 // the refusal of a file with nothing to draw (throws AssetError).
 void summarizeModel(LoadedModel& model, size_t skipped_faces, size_t degenerate_faces, const std::string& path);

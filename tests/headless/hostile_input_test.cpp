@@ -66,6 +66,36 @@ TEST(HostileInput, LabelsOfTensOfThousandsOfGlyphsAreCutNotAnAbort) {
     EXPECT_FALSE(cmp.signalled) << cmp.err;
 }
 
+// Files a model names stay in its folder (after `..` and links), as includes do: a glTF buffer at
+// "../../../../etc/passwd" is not read (its bytes used to reach --mesh-info's fit.centre), and an MTL's
+// map_Kd outside the folder is not loaded.
+TEST(HostileInput, AModelsFilesStayInItsFolder) {
+    const std::string dir = scratchDir("hostile/model_folder");
+    const std::string deep = dir + "/models/deep";
+    fs::create_directories(deep);
+    writeFile(dir, "secret.png", "not even an image, and not the model's");
+    writeFile(deep, "evil.gltf",
+              "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"../../../../../../../../../etc/passwd\",\"byteLength\":36}],"
+              "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":36}],\"accessors\":[{\"bufferView\":0,"
+              "\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[-1e9,-1e9,-1e9],\"max\":[1e9,1e9,1e9]}],"
+              "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],\"nodes\":[{\"mesh\":0}],"
+              "\"scenes\":[{\"nodes\":[0]}],\"scene\":0}");
+    const std::string gltf = writeFile(deep, "g.toml", "[mesh]\nsource = \"evil.gltf\"\n");
+    MeasuredRun r = runPlaygroundMeasured({"--headless", "--preset", gltf, "--mesh-info"}, 60);
+    EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+    EXPECT_NE(r.err.find("outside the model's folder"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("fit"), std::string::npos) << r.out;
+    writeFile(deep, "b.obj", "mtllib b.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl mat\nf 1/1 2/2 3/3\n");
+    for (const std::string& map : {std::string("../../secret.png"), dir + "/secret.png"}) {
+        writeFile(deep, "b.mtl", "newmtl mat\nKd 1 1 1\nmap_Kd " + map + "\n");
+        const std::string obj = writeFile(deep, "b.toml", "[mesh]\nsource = \"b.obj\"\n");
+        MeasuredRun m = runPlaygroundMeasured({"--headless", "--preset", obj, "--out", dir + "/b.png"}, 60);
+        EXPECT_EQ(m.exit_code, 0) << m.err;
+        EXPECT_NE(m.err.find("drawing the checker pattern"), std::string::npos) << map << ": " << m.err;
+        EXPECT_EQ(m.err.find(dir + "/secret.png"), std::string::npos) << map << ": the file outside is not read: " << m.err;
+    }
+}
+
 TEST(HostileInput, BrokenRawModelsWithNullChildrenDoNotCrash) {
     Scratch s("raw");
     for (const char* f : {"RAW/WithColor.raw", "RAW/WithTexture.raw"}) {
