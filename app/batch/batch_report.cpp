@@ -78,7 +78,7 @@ int BatchReport::count(JobStatus s) const {
 
 std::string summaryLine(const BatchReport& r) {
     char secs[32];
-    std::snprintf(secs, sizeof secs, "%.1f", r.seconds);
+    std::snprintf(secs, sizeof secs, r.seconds < 1e7 ? "%.1f" : "%.3g", r.seconds);
     return std::to_string(r.results.size()) + " rendered, " + std::to_string(r.count(JobStatus::Ok)) + " ok, " +
            plural(r.count(JobStatus::Failed), "failed comparison", "failed comparisons") + ", " +
            plural(r.count(JobStatus::Error), "error", "errors") + " in " + secs + " s";
@@ -109,6 +109,7 @@ Json resultJson(const JobResult& j) {
                         {"warning", j.warning}};
     }
     if (!j.diff.empty()) o["diff"] = j.diff;
+    if (j.index >= 0) o["index"] = j.index;
     if (j.reference_updated) o["reference_updated"] = true;
     if (j.score >= 0.0) {
         o["score"] = json::rounded(j.score, "%.6g");
@@ -210,6 +211,15 @@ double numberOf(const Json& o, const char* key, double fallback) {
     return it != o.end() && it->is_number() ? it->get<double>() : fallback;
 }
 
+// A duration a report states: finite, 0 to 10^7 s (115 days); anything else is not one this program wrote.
+double secondsOf(const Json& o, const std::string& where) {
+    const double s = numberOf(o, "seconds", 0.0);
+    if (!(s >= 0.0 && s <= 1e7))
+        throw std::runtime_error(where + ": \"seconds\": " + json::write(json::number(s)) +
+                                 " is not a duration of a render (0 to 10000000 s)");
+    return s;
+}
+
 bool flagOf(const Json& o, const char* key) {
     const auto it = o.find(key);
     return it != o.end() && it->is_boolean() && it->get<bool>();
@@ -250,7 +260,9 @@ JobResult resultFromJson(const Json& e) {
     else throw std::runtime_error("entry \"" + j.name + "\": status \"" + status + "\" is not ok, failed or error");
     j.message = textOf(e, "message");
     j.output = textOf(e, "output");
-    j.seconds = numberOf(e, "seconds", 0.0);
+    j.seconds = secondsOf(e, "entry \"" + j.name + "\"");
+    const double index = numberOf(e, "index", -1.0);
+    if (index >= 0.0 && index < 1e12 && index == std::floor(index)) j.index = (long long)index;
     j.reference = textOf(e, "reference");
     j.diff = textOf(e, "diff");
     j.score = numberOf(e, "score", -1.0);
@@ -270,7 +282,15 @@ BatchReport reportFromJson(const json::Json& root) {
     if (results == root.end() || !results->is_array())
         throw std::runtime_error("not a playground report: no \"results\" array");
     BatchReport r;
-    if (const auto s = root.find("summary"); s != root.end() && s->is_object()) r.seconds = numberOf(*s, "seconds", 0.0);
+    if (const auto s = root.find("summary"); s != root.end() && s->is_object()) r.seconds = secondsOf(*s, "summary");
+    if (const auto t = root.find("thresholds"); t != root.end() && t->is_object()) {
+        CompareThresholds th;
+        th.fail = numberOf(*t, "fail", th.fail);
+        th.fail_percent = numberOf(*t, "fail_percent", th.fail_percent);
+        th.warn = numberOf(*t, "warn", th.fail);
+        th.warn_percent = numberOf(*t, "warn_percent", th.warn_percent);
+        r.thresholds = th;
+    }
     for (const Json& e : *results) r.results.push_back(resultFromJson(e));
     return r;
 }

@@ -31,6 +31,7 @@ struct JobResult {
     bool reference_updated = false;  // --update-references wrote the render as the reference
     // Grading: the score out of max_score; negative when not graded.
     double score = -1.0, max_score = 0.0;
+    long long index = -1;  // the preset's place in the whole (unsharded) batch; -1 when not a batch's
 };
 
 struct BatchReport {

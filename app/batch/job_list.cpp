@@ -116,7 +116,10 @@ std::vector<PresetJob> shardJobs(const std::vector<PresetJob>& jobs, const Shard
     std::vector<PresetJob> out;
     const size_t slice = size_t((shard.index + shard.count - 1) % shard.count);
     for (size_t k = 0; k < jobs.size(); ++k)
-        if (k % size_t(shard.count) == slice) out.push_back(jobs[k]);
+        if (k % size_t(shard.count) == slice) {
+            out.push_back(jobs[k]);
+            out.back().index = (long long)k;
+        }
     return out;
 }
 

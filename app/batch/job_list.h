@@ -18,6 +18,7 @@ struct PresetJob {
     std::string preset;  // the file to load
     std::string name;    // its path relative to --all's folder ("sub/x.toml"); the given path otherwise
     std::string rel;     // where its outputs go below an output folder, without extension ("sub/x")
+    long long index = -1;  // its place in the whole batch, before --shard took a slice (reports merge by it)
 };
 
 struct Shard {

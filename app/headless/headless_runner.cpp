@@ -120,6 +120,7 @@ std::vector<Job> planJobs(const HeadlessOptions& opt, bool batch) {
     }
     std::vector<PresetJob> presets = collectPresetJobs(opt.all_dir, opt.presets, opt.lists);
     if (presets.empty()) throw BatchInputError("no presets to render: --list named none");
+    for (size_t k = 0; k < presets.size(); ++k) presets[k].index = (long long)k;
     if (opt.shard) presets = shardJobs(presets, *opt.shard);
     std::set<std::string> outputs;
     for (const PresetJob& p : presets) {
@@ -190,6 +191,7 @@ public:
         JobResult r;
         r.preset = job.preset.preset;
         r.name = job.preset.name;
+        r.index = job.preset.index;
         r.status = JobStatus::Error;
         r.message = message;
         BatchReport state = report_;
@@ -233,6 +235,7 @@ public:
             JobResult r;
             r.preset = jobs[i].preset.preset;
             r.name = jobs[i].preset.name;
+            r.index = jobs[i].preset.index;
             r.status = JobStatus::Error;
             r.message = i == current ? message
                                      : "not rendered: the batch ended when " + jobs[current].preset.preset + " timed out";
@@ -544,6 +547,7 @@ private:
         auto seconds_since = [start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
         JobResult result;
         result.name = job.preset.name;
+        result.index = job.preset.index;
         result.preset = job.preset.preset;
         int code = kExitOk;
         RgbImage last;
@@ -637,6 +641,7 @@ int mergeReports(const std::vector<std::string>& inputs, const std::string& repo
             const BatchReport r = parseReportJson(readRegularFile(in, size_t(256) << 20));
             merged.results.insert(merged.results.end(), r.results.begin(), r.results.end());
             merged.seconds += r.seconds;  // machine time: the shards' own times added
+            if (!merged.thresholds) merged.thresholds = r.thresholds;
         } catch (const json::ParseError& e) {
             std::cerr << "--merge-reports " << in << ":" << e.line << ":" << e.column << ": " << e.reason << "\n";
             return kExitBadInput;
@@ -649,6 +654,10 @@ int mergeReports(const std::vector<std::string>& inputs, const std::string& repo
         std::cerr << "--report " << report_path << ": the name must end in .json (JSON) or .xml (JUnit XML)\n";
         return kExitBadInput;
     }
+    // The shards' entries back in the order of the whole batch (each says its place), as one run writes them.
+    if (std::all_of(merged.results.begin(), merged.results.end(), [](const JobResult& j) { return j.index >= 0; }))
+        std::stable_sort(merged.results.begin(), merged.results.end(),
+                         [](const JobResult& a, const JobResult& b) { return a.index < b.index; });
     RunInputs merged_inputs;
     for (const std::string& in : inputs) merged_inputs.addFile(in, "a report being merged");
     try {

@@ -185,6 +185,35 @@ TEST(Batch, SeveralPresetsAListAndShardsCoverTheSetOnce) {
     EXPECT_EQ(m.exit_code, 0) << m.err;
     EXPECT_NE(m.out.find("7 rendered, 7 ok, 0 failed comparisons, 0 errors"), std::string::npos) << m.out;
     EXPECT_EQ(countOccurrences(readText(t.path("merged.xml")), "<testcase "), 7);
+    // Merged in any order, the shards are the unsharded run: the same entries in the same order, the
+    // thresholds kept (the seconds aside).
+    RunResult whole = runPlayground({"--headless", "--list", t.path("list.txt"), "--out-dir", t.path("renders"), "--report",
+                                     t.path("whole.json"), "--compare-dir", t.path("out"), "--fail", "7"});
+    EXPECT_EQ(whole.exit_code, 0) << whole.err;
+    std::vector<std::string> compared;
+    for (int i = 3; i >= 1; --i) {
+        compared.push_back(t.path("c" + std::to_string(i) + ".json"));
+        EXPECT_EQ(runPlayground({"--headless", "--list", t.path("list.txt"), "--shard", std::to_string(i) + "/3", "--out-dir",
+                                 t.path("renders"), "--report", compared.back(), "--compare-dir", t.path("out"), "--fail", "7"})
+                      .exit_code,
+                  0);
+    }
+    std::vector<std::string> merge = {"--merge-reports"};
+    merge.insert(merge.end(), compared.begin(), compared.end());
+    merge.insert(merge.end(), {"--report", t.path("merged.json")});
+    EXPECT_EQ(runPlayground(merge).exit_code, 0);
+    auto entries = [&](const std::string& path) {
+        json::Json r = readJson(path);
+        for (auto& e : r.at("results")) e.erase("seconds");
+        return std::make_pair(r.at("results"), r.at("thresholds"));
+    };
+    EXPECT_EQ(entries(t.path("merged.json")), entries(t.path("whole.json")));
+    EXPECT_EQ(readJson(t.path("merged.json")).at("thresholds").at("fail").get<double>(), 7);
+    // A report that says a render took 3e29 s is not one this program wrote: refused naming the value.
+    writeFile(t.dir, "absurd.json", "{\"results\": [{\"name\": \"a\", \"status\": \"ok\", \"seconds\": 3e29}]}");
+    RunResult absurd = runPlayground({"--merge-reports", t.path("absurd.json")});
+    EXPECT_EQ(absurd.exit_code, 2);
+    EXPECT_NE(absurd.err.find("3e+29 is not a duration"), std::string::npos) << absurd.err;
     // Several --preset, and a list on stdin.
     RunResult two = runPlayground({"--headless", "--preset", all[0], "--preset", all[1], "--out-dir", t.path("two")});
     EXPECT_EQ(two.exit_code, 0) << two.err;

@@ -194,6 +194,9 @@ TEST(BatchReport, NamesOfAnyBytesGiveValidReports) {
     const json::Json back = json::parse(reportJson(r));
     EXPECT_EQ(back.at("results")[0].at("name").get<std::string>(), "caf\xef\xbf\xbd/\x01z\xef\xbf\xbf.toml");
     EXPECT_DOUBLE_EQ(back.at("summary").at("seconds").get<double>(), 3e29);
+    // Written as valid JSON, but read back it is no duration this program measured: refused, naming it.
+    EXPECT_THROW(parseReportJson(reportJson(r)), std::runtime_error);
+    r.seconds = 12.5;
     const BatchReport again = parseReportJson(reportJson(r));
     EXPECT_EQ(again.results.at(0).status, JobStatus::Error);
     const std::string xml = reportJunitXml(r);
