@@ -75,6 +75,17 @@ endif()")
 install(DIRECTORY shaders presets assets DESTINATION ${CMAKE_INSTALL_DATADIR}/shader-playground)
 install(FILES packaging/shader-playground.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES packaging/shader-playground.png DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps)
+# The documentation the man page and --help point to, the copyright and the changelog (compressed, as
+# Debian's policy has it: gzip -9n, no name or time in the header, so the package is reproducible).
+set(SP_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/shader-playground)
+install(FILES README.md packaging/copyright DESTINATION ${SP_DOC_DIR})
+install(DIRECTORY docs/ DESTINATION ${SP_DOC_DIR}/docs)
+find_program(GZIP gzip REQUIRED)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/changelog.gz
+  COMMAND ${GZIP} -9n -c ${PROJECT_SOURCE_DIR}/packaging/changelog > ${CMAKE_BINARY_DIR}/changelog.gz
+  DEPENDS packaging/changelog VERBATIM)
+add_custom_target(sp_changelog ALL DEPENDS ${CMAKE_BINARY_DIR}/changelog.gz)
+install(FILES ${CMAKE_BINARY_DIR}/changelog.gz DESTINATION ${SP_DOC_DIR})
 # The man page, made from --help and --version by Debian's help2man when it is there.
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
@@ -84,10 +95,14 @@ if(HELP2MAN)
     COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:playground> ${CMAKE_BINARY_DIR}/man/shader-playground
     COMMAND ${HELP2MAN} --no-info --no-discard-stderr --version-string ${PROJECT_VERSION}
             --name "a real-time rendering playground for learning the classic pipeline"
+            --include ${PROJECT_SOURCE_DIR}/packaging/man_see_also.h2m
             --output ${CMAKE_BINARY_DIR}/shader-playground.1 ${CMAKE_BINARY_DIR}/man/shader-playground
-    DEPENDS playground VERBATIM)
-  add_custom_target(sp_man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/shader-playground.1)
-  install(FILES ${CMAKE_BINARY_DIR}/shader-playground.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+    DEPENDS playground packaging/man_see_also.h2m VERBATIM)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/shader-playground.1.gz
+    COMMAND ${GZIP} -9n -c ${CMAKE_BINARY_DIR}/shader-playground.1 > ${CMAKE_BINARY_DIR}/shader-playground.1.gz
+    DEPENDS ${CMAKE_BINARY_DIR}/shader-playground.1 VERBATIM)
+  add_custom_target(sp_man_page ALL DEPENDS ${CMAKE_BINARY_DIR}/shader-playground.1 ${CMAKE_BINARY_DIR}/shader-playground.1.gz)
+  install(FILES ${CMAKE_BINARY_DIR}/shader-playground.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 else()
   message(STATUS "help2man not found: no man page (scripts/setup.sh installs it)")
 endif()
@@ -95,8 +110,19 @@ endif()
 # cpack -G DEB: a Debian package of the above, its dependencies found by dpkg-shlibdeps.
 set(CPACK_PACKAGE_NAME shader-playground)
 set(CPACK_PACKAGE_VENDOR "Shader Playground")
-set(CPACK_PACKAGE_CONTACT "Shader Playground developers <shader-playground@localhost>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "A real-time rendering playground for learning the classic pipeline")
+set(CPACK_PACKAGE_CONTACT "Shader Playground maintainers <maintainers@shader-playground.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "real-time rendering playground for learning the classic pipeline")
+# The extended description: cpack puts the summary above it and indents each line; an empty line
+# separates paragraphs.
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Shader Playground shows a lit 3D scene in a window with panels that
+switch flat, Gouraud and Phong shading and tweak lights, fog, toon shading,
+texture filters, mipmaps, wrap modes, normal and parallax mapping, while the
+GLSL files are edited in any editor and every save shows at once. A pixel
+inspector gives each quantity of the lighting formula at a pixel.
+
+The same renderer runs headless (EGL, no display) to render presets to PNG,
+compare them with references, write JSON and JUnit reports, split batches
+over machines and grade a class's shaders.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

@@ -25,8 +25,9 @@ PACKAGES=(
   libpng-dev
   # --video (optional at run time: a clear message without it), and the man page built from --help
   ffmpeg help2man
-  # the .deb that cpack builds (dpkg-shlibdeps finds its dependencies)
-  dpkg-dev file
+  # the .deb that cpack builds (dpkg-shlibdeps finds its dependencies), checked by Debian's lintian and
+  # the .desktop file by desktop-file-validate (tests/install/check_install.sh)
+  dpkg-dev file lintian desktop-file-utils
 )
 # libFuzzer: clang with its runtime (scripts/fuzz.sh). The sanitizer build of
 # the test suite uses gcc's own ASan/UBSan and needs nothing more.

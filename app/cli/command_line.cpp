@@ -11,6 +11,7 @@
 #include "cli/option_suggestion.h"
 #include "cli/run_mode.h"
 #include "cli/version_info.h"
+#include "core/program_name.h"
 #include "headless/grader.h"
 #include "headless/headless_runner.h"
 #include "scene/schema.h"
@@ -64,7 +65,7 @@ bool suggestOptions(const CLI::App& app, int argc, char** argv) {
         if (eq != std::string::npos) a = a.substr(0, eq);
         if (std::find(known.begin(), known.end(), a) != known.end()) continue;
         const std::string near = nearestOption(a, known);
-        std::cerr << "playground: " << a << ": unknown option"
+        std::cerr << programPrefix() << a << ": unknown option"
                   << (near.empty() ? "; --help lists them" : "; did you mean " + near + "?") << "\n";
         any = true;
     }
@@ -290,7 +291,7 @@ int runWithResources(RunMode& mode) {
     try {
         dirs = findResourceDirs(mode.shader_dir);
     } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitEnvironment;
     }
     findPresets(mode, dirs);
@@ -315,10 +316,10 @@ std::variant<CommandLine, int> parseCommandLine(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
     } catch (const CLI::ExtrasError& e) {
-        if (!suggestOptions(app, argc, argv)) std::cerr << "playground: " << e.what() << "\n";
+        if (!suggestOptions(app, argc, argv)) std::cerr << programPrefix() << e.what() << "\n";
         return int(kExitBadInput);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return int(kExitBadInput);
     }
     cl.mesh_info_given = app.count("--mesh-info") > 0;
@@ -356,13 +357,14 @@ int runParsed(int argc, char** argv) {
 }  // namespace
 
 int runCommandLine(int argc, char** argv) {
+    if (argc > 0) setProgramName(argv[0]);
     const int code = runParsed(argc, argv);
     // Whatever went to stdout (JSON, a PNG, the summary) must have arrived: a full disk or a closed pipe
     // is an environment fault, never a silent success.
     std::cout.flush();
     errno = 0;
     if (std::fflush(stdout) != 0 || std::ferror(stdout) || std::cout.fail()) {
-        std::cerr << "playground: cannot write to standard output" << (errno ? std::string(": ") + std::strerror(errno) : "")
+        std::cerr << programPrefix() << "cannot write to standard output" << (errno ? std::string(": ") + std::strerror(errno) : "")
                   << "\n";
         return kExitEnvironment;
     }

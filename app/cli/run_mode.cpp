@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/program_name.h"
 #include "io/model_loader.h"
 
 namespace sp {
@@ -11,7 +12,7 @@ namespace {
 
 using Result = std::variant<RunMode, UsageError>;
 
-UsageError usage(const std::string& message) { return {"playground: " + message}; }
+UsageError usage(const std::string& message) { return {programPrefix() + message}; }
 
 // The values of the options that take text to parse (--set, --shard, --probe, --split,
 // --model-memory-limit), into the headless options; the first that is wrong, as a usage error.

@@ -20,6 +20,7 @@
 #include "core/bounded_read.h"
 #include "core/file_names.h"
 #include "core/private_folder.h"
+#include "core/program_name.h"
 #include "core/subprocess.h"
 #include "core/utf8.h"
 #include "headless/grade_rubric.h"
@@ -146,7 +147,7 @@ public:
             writeFileAtomically((out_ / "grades.csv").string(), csv_);
             if (!opt_.report.empty()) writeFileAtomically(opt_.report, reportFor(opt_.report, report_));
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
             return 2;
         }
         std::cout << students_.size() << " graded, mean "
@@ -168,19 +169,19 @@ private:
                 throw GradeError("--gradescope writes one submission's results.json; " + opt_.students + " holds " +
                                  std::to_string(students_.size()) + " (each gets OUT/<student>/results.json)");
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
             return 2;
         }
         std::error_code ec;
         fs::create_directories(out_ / "_reference", ec);
         if (ec) {
-            std::cerr << "playground: --out-dir " << opt_.out_dir << ": " << ec.message() << "\n";
+            std::cerr << programPrefix() << "--out-dir " << opt_.out_dir << ": " << ec.message() << "\n";
             return 2;
         }
         try {
             work_ = std::make_unique<PrivateFolder>("grade");
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
             return 1;
         }
         return 0;
@@ -205,7 +206,7 @@ private:
         args.insert(args.end(), {"--out", png});
         const ChildRun r = runChild(args, opt_.timeout_seconds, log("reference.log"));
         if (r.exit_code == 0) return 0;
-        std::cerr << "playground: the reference " << t.preset << " does not render:\n" << firstLines(r.err) << "\n";
+        std::cerr << programPrefix() << "the reference " << t.preset << " does not render:\n" << firstLines(r.err) << "\n";
         return r.exit_code == 1 ? 1 : 2;
     }
 
@@ -353,7 +354,7 @@ private:
                 report_.results.push_back(grades.back().job);
             }
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
             return 1;
         }
         fs::remove_all(work, ec);
@@ -369,7 +370,7 @@ private:
             writeFileAtomically((dir / "results.json").string(), results);
             if (!opt_.gradescope.empty()) writeFileAtomically(opt_.gradescope, results);
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
             return 2;
         }
         std::string line = who + ": " + number(score) + " / " + number(total_max_);

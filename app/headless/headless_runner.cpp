@@ -20,6 +20,7 @@
 #include "core/atomic_file.h"
 #include "core/bounded_read.h"
 #include "core/private_folder.h"
+#include "core/program_name.h"
 #include "core/watchdog.h"
 #include "headless/output_files.h"
 #include "headless/preset_render.h"
@@ -54,7 +55,7 @@ int printGlInfo() {
         std::cout << context.description() << std::endl;
         return kExitOk;
     } catch (const EnvironmentError& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitEnvironment;
     }
 }
@@ -605,7 +606,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     try {
         jobs = checkedJobs(opt, batch, sequence, dirs, inputs, outputs);
     } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitBadInput;
     }
     if (!opt.save_preset.empty()) {
@@ -615,7 +616,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     try {
         context = std::make_unique<EglContext>();
     } catch (const EnvironmentError& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitEnvironment;
     }
     // Saves killed half-way by an earlier run leave temporaries beside their targets.
@@ -628,7 +629,7 @@ int runHeadless(const HeadlessOptions& opt, const ResourceDirs& dirs) {
     try {
         first_job = run.resume();
     } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitEnvironment;
     }
     return run.run(first_job);
@@ -663,7 +664,7 @@ int mergeReports(const std::vector<std::string>& inputs, const std::string& repo
     try {
         merged_inputs.check({plannedOutput("--report", report_path)});
     } catch (const BadInput& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitBadInput;
     }
     if (report_path.empty()) {

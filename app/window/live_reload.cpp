@@ -7,6 +7,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "core/program_name.h"
 #include "window/preset_session.h"
 
 namespace sp {
@@ -17,7 +18,7 @@ LiveReload::LiveReload(bool log_timing) : log_timing_(log_timing) {
         // The watcher's reader thread wakes the sleeping frame loop.
         watcher_->setWakeup([] { glfwPostEmptyEvent(); });
     } catch (const std::exception& e) {
-        std::cerr << "playground: live reload is off: " << e.what() << "\n";
+        std::cerr << programPrefix() << "live reload is off: " << e.what() << "\n";
     }
 }
 

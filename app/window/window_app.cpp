@@ -2,6 +2,7 @@
 // own state and code in its own file (window_state.h lists them), and this file only orders them.
 #include "window/window_app.h"
 
+#include "core/program_name.h"
 #include "scene/animation.h"
 
 #include <algorithm>
@@ -145,13 +146,13 @@ int WindowApp::openFirstPreset() {
         settings_path_ = (fs::path(config) / "window.toml").string();
         std::string error;
         remembered_ = readRememberedWindow(settings_path_, &error);
-        if (!error.empty()) std::cerr << "playground: " << error << "; the window starts with its defaults\n";
+        if (!error.empty()) std::cerr << programPrefix() << error << "; the window starts with its defaults\n";
     }
     first_ = opt_.preset;
     std::error_code exists_ec;
     if (first_.empty() && !remembered_.last_preset.empty() && fs::is_regular_file(remembered_.last_preset, exists_ec)) {
         first_ = remembered_.last_preset;
-        std::cerr << "playground: opening the last preset, " << first_ << " (" << settings_path_ << ")\n";
+        std::cerr << programPrefix() << "opening the last preset, " << first_ << " (" << settings_path_ << ")\n";
     }
     if (first_.empty()) first_ = (fs::path(dirs_.presets) / "default.toml").string();
     if (!loadInto(s_, first_, opt_.overrides)) {
@@ -165,7 +166,7 @@ int WindowApp::openFirstPreset() {
         try {
             checkWritableTarget(opt_.screenshot);
         } catch (const WriteRefused& e) {
-            std::cerr << "playground: --screenshot " << e.what() << "\n";
+            std::cerr << programPrefix() << "--screenshot " << e.what() << "\n";
             return kExitBadInput;
         }
     }
@@ -182,11 +183,11 @@ int WindowApp::openWindow() {
         }
         window_ = std::make_unique<GlfwWindow>(wo);
     } catch (const NoDisplayError& e) {
-        std::cerr << "playground: " << e.what() << "; to render without a window use --headless --preset FILE "
+        std::cerr << programPrefix() << e.what() << "; to render without a window use --headless --preset FILE "
                   << "--out IMAGE.png\n";
         return kExitEnvironment;  // the machine lacks a display: nothing the user wrote is wrong
     } catch (const EnvironmentError& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitEnvironment;
     }
     return -1;
@@ -223,14 +224,14 @@ int WindowApp::initRenderer() {
     renderer_->setAnalyzeMeshes(true);  // the Stats panel's mesh inspector
     renderer_->setAsyncLoads(true);     // model files load off the frame loop
     if (upload_context_) renderer_->setUploadContext(upload_context_.get());
-    else std::cerr << "playground: no shared GL context; large models upload in slices between frames\n";
+    else std::cerr << programPrefix() << "no shared GL context; large models upload in slices between frames\n";
     // A saved shader that loops forever must not replace the program drawing now.
     renderer_->enableProgramTrials(2.0);
     s_.live.renderer = window_->description();
     try {
         ui_layer_ = std::make_unique<UiLayer>(dirs_.shaders);
     } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
         return kExitBadInput;
     }
     return -1;
@@ -245,7 +246,7 @@ void WindowApp::listPanelFiles() {
         try {
             s_.lessons = readLessonList(list);
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
         }
     }
     s_.mesh_files = listFiles({dirs_.assets}, {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".fbx", ".dae", ".3ds"}, true);
@@ -375,7 +376,7 @@ void WindowApp::captureScreenshots(int fb_h) {
         try {
             writePng(opt_.screenshot, s_.view_w, fb_h, pixels());
         } catch (const std::exception& e) {
-            std::cerr << "playground: " << e.what() << "\n";
+            std::cerr << programPrefix() << e.what() << "\n";
             exit_code_ = kExitBadInput;
         }
     }
@@ -421,7 +422,7 @@ void WindowApp::remember() {
     try {
         writeRememberedWindow(settings_path_, w);
     } catch (const std::exception& e) {
-        std::cerr << "playground: " << e.what() << "\n";
+        std::cerr << programPrefix() << e.what() << "\n";
     }
 }
 

@@ -23,10 +23,14 @@ for f in share/shader-playground/presets/default.toml share/shader-playground/sh
   [ -f "$prefix/$f" ] || fail "missing $f"
 done
 if command -v help2man > /dev/null; then
-  man=$prefix/share/man/man1/shader-playground.1
-  [ -f "$man" ] || fail "no man page"
-  grep -q 'compare\\-dir' "$man" || fail "the man page lacks --compare"
+  man=$prefix/share/man/man1/shader-playground.1.gz
+  [ -f "$man" ] || fail "no compressed man page"
+  zcat "$man" | grep -q 'compare\\-dir' || fail "the man page lacks --compare"
+  zcat "$man" | grep -q '/usr/share/doc/shader' || fail "the man page does not say where the docs are"
 fi
+for f in copyright changelog.gz README.md docs/testing.md docs/presets.md; do
+  [ -f "$prefix/share/doc/shader-playground/$f" ] || fail "missing share/doc/shader-playground/$f"
+done
 if command -v desktop-file-validate > /dev/null; then
   desktop-file-validate "$prefix/share/applications/shader-playground.desktop"
 fi
@@ -44,6 +48,9 @@ run_from_elsewhere() {
 }
 run_from_elsewhere "$bin" "$work/installed.png"
 "$bin" --version | grep -q '^shader-playground ' || fail "--version"
+# Messages name the program as it was started.
+"$bin" --headless --preset no_such_preset.toml --out "$work/x.png" 2>&1 | grep -q '^shader-playground: ' ||
+  [ "$("$bin" --bogus-option 2>&1 | head -c 19)" = "shader-playground: " ] || fail "messages do not start with shader-playground:"
 # The same with the build tree moved away: the installed copy must not need it.
 mv "$build/shader-playground-source" "$work/marker"
 trap 'mv "$work/marker" "$build/shader-playground-source"; rm -rf "$work"' EXIT
@@ -56,6 +63,12 @@ if command -v dpkg-deb > /dev/null && command -v cpack > /dev/null; then
   (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" > "$work/cpack.log") || { cat "$work/cpack.log"; fail "cpack"; }
   deb=$(ls "$work"/shader-playground_*.deb)
   dpkg-deb -f "$deb" Depends | grep -q libglfw3 || fail "the package does not depend on libglfw3"
+  # Debian's own checks of a package: no error and no warning.
+  if command -v lintian > /dev/null; then
+    lintian --fail-on error,warning --tag-display-limit 0 "$deb" > "$work/lintian.log" 2>&1 ||
+      { grep -v 'root privileges' "$work/lintian.log" >&2; fail "lintian"; }
+    echo "check_install: lintian: $(grep -c -e '^E:' -e '^W:' "$work/lintian.log" || true) errors and warnings"
+  fi
   dpkg-deb -x "$deb" "$work/root"
   run_from_elsewhere "$work/root/usr/bin/shader-playground" "$work/deb.png"
   if [ "${SP_TEST_DPKG_INSTALL:-0}" = 1 ] && [ "$(id -u)" = 0 ] && ! dpkg -s shader-playground > /dev/null 2>&1; then
