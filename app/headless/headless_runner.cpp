@@ -28,6 +28,7 @@
 #include "headless/video_pipe.h"
 #include "io/png_writer.h"
 #include "platform/egl_context.h"
+#include "scene/preset_merge.h"
 
 namespace sp {
 
@@ -74,7 +75,9 @@ int savePresetOnly(const HeadlessOptions& opt) {
     try {
         const Scene scene = loadHeadlessScene(opt, opt.preset);
         removeStaleTemporaries(fs::path(opt.save_preset).parent_path().string());
-        savePresetFile(scene, opt.save_preset);
+        // Over an existing preset only what changed is rewritten; its comments stay (scene/preset_merge.h).
+        const PresetSave saved = savePresetKeepingLayout(scene, opt.save_preset);
+        if (!saved.note.empty()) std::cerr << programPrefix() << saved.note << "\n";
         return kExitOk;
     } catch (const PresetError& e) {
         std::cerr << e.what() << "\n";

@@ -802,28 +802,118 @@ struct PresetKeys {
 };
 
 // The keys of a section as `key = value` lines; `only` limits them to an override's.
-void writeKeys(std::ostringstream& out, const schema::SectionSpec& spec, const void* section,
-               const std::vector<std::string>* only = nullptr, const PresetKeys* preset_keys = nullptr) {
+// The keys of one section that the writer writes, in order: those given, a non-empty string of an
+// omit_empty key, and for a model's materials only what the preset sets.
+template <class Sink>
+void sectionKeys(const schema::SectionSpec& spec, const void* section, const std::vector<std::string>* only,
+                 const PresetKeys* preset_keys, Sink&& sink) {
     for (const schema::KeySpec& k : spec.keys) {
         if (only && std::find(only->begin(), only->end(), k.name) == only->end()) continue;
         if (preset_keys && !preset_keys->written(k, spec, section)) continue;
         if (!k.given(section)) continue;
         if (k.omit_empty && k.type == schema::KeyType::String && k.at<std::string>(section).empty()) continue;
-        out << keyText(k.name) << " = " << valueText(k, section) << "\n";
+        sink(k.name, valueText(k, section));
     }
 }
 
-void writeTable(std::ostringstream& out, const std::string& header, const schema::SectionSpec& spec, const void* section,
-                const std::vector<std::string>* only = nullptr, const PresetKeys* preset_keys = nullptr) {
-    out << "\n[" << header << "]\n";
-    writeKeys(out, spec, section, only, preset_keys);
+std::string uniformText(const UniformValue& u) {
+    if (u.is_bool) return !u.values.empty() && u.values[0] != 0.0 ? "true" : "false";
+    if (u.values.size() == 1) return floatText(float(u.values[0]));
+    std::string t = "[";
+    for (size_t i = 0; i < u.values.size(); ++i) t += (i ? ", " : "") + floatText(float(u.values[i]));
+    return t + "]";
 }
 
-void writeObjectTable(std::ostringstream& out, const std::string& header, const schema::ObjectTable& ot,
-                      const SceneObject& o) {
-    const PresetKeys keys{&o, ot.spec->name};
-    writeTable(out, header, *ot.spec, ot.in_const(o), nullptr, ot.from_file_materials ? &keys : nullptr);
+}  // namespace
+
+// Walks what a preset of `s` holds, as the writer lays it out: each table (with its path) and each key
+// and value. The writer prints the walk; preset_merge compares two walks.
+void walkPreset(const Scene& s, PresetVisitor& v) {
+    const schema::Schema& S = schema::presetSchema();
+    auto keys = [&](const schema::SectionSpec& spec, const void* section, const std::vector<std::string>* only = nullptr,
+                    const PresetKeys* pk = nullptr) {
+        sectionKeys(spec, section, only, pk, [&](const std::string& k, const std::string& t) { v.value(k, t); });
+    };
+    auto objectTable = [&](TablePath path, const schema::ObjectTable& ot, const SceneObject& o) {
+        v.table(std::move(path), false);
+        const PresetKeys pk{&o, ot.spec->name};
+        keys(*ot.spec, ot.in_const(o), nullptr, ot.from_file_materials ? &pk : nullptr);
+    };
+    v.table({}, false);
+    keys(S.top, &s);
+    // Top-level keys come before the first table header.
+    if (s.lights.empty()) v.value("lights", "[]");
+    if (s.objects.empty()) v.value("objects", "[]");
+    for (const schema::SceneTable& st : S.scene_tables) {
+        v.table({{st.spec->name}}, false);
+        keys(*st.spec, st.in_const(s));
+    }
+    // [compare] is the last scene table: its `right` follows its keys.
+    if (!s.compare.right.empty()) {
+        std::string t = "{";
+        for (size_t i = 0; i < s.compare.right.size(); ++i)
+            t += (i ? ", " : " ") + stringText(s.compare.right[i].first) + " = " + s.compare.right[i].second;
+        v.value("right", t + " }");
+    }
+    // [animation]'s tracks, after its keys: sub-tables may follow other tables in TOML.
+    if (s.animation.light != LightTrack{}) {
+        v.table({{"animation"}, {"light"}}, false);
+        keys(S.animation_light, &s.animation.light);
+    }
+    for (const auto& [index, track] : s.animation.objects) {
+        v.table({{"animation"}, {"objects"}, {std::to_string(index)}}, false);
+        keys(S.animation_object, &track);
+    }
+    for (size_t l = 0; l < s.lights.size(); ++l) {
+        v.table({{"lights", long(l)}}, true);
+        keys(S.light, &s.lights[l]);
+    }
+    if (savesAsTopLevelObject(s)) {
+        // One object: the form without [[objects]], its tables at the top level.
+        for (const schema::ObjectTable& ot : S.object_tables) objectTable({{ot.spec->name}}, ot, s.objects.front());
+    } else {
+        for (size_t i = 0; i < s.objects.size(); ++i) {
+            const SceneObject& o = s.objects[i];
+            const PathPart element{"objects", long(i)};
+            v.table({element}, true);
+            if (!o.name.empty()) v.value("name", stringText(o.name));
+            v.value("visible", o.visible ? "true" : "false");
+            for (const schema::ObjectTable& ot : S.object_tables) objectTable({element, {ot.spec->name}}, ot, o);
+            if (o.instances != InstanceSettings{}) {
+                v.table({element, {"instances"}}, false);
+                keys(S.instances, &o.instances);
+            }
+            if (!o.shading.keys.empty()) {
+                v.table({element, {"shading"}}, false);
+                keys(S.shading, &o.shading.values, &o.shading.keys);
+            }
+            if (!o.depth.keys.empty()) {
+                v.table({element, {"depth"}}, false);
+                keys(S.depth, &o.depth.values, &o.depth.keys);
+            }
+        }
+    }
+    if (!s.uniforms.empty()) {
+        v.table({{"uniforms"}}, false);
+        for (const auto& [name, u] : s.uniforms) v.value(name, uniformText(u));
+    }
 }
+
+namespace {
+
+// The writer: the walk printed as TOML, a header per table ([[lights]] for an array's element, a
+// sub-table of the last element as [objects.material]).
+class PresetPrinter : public PresetVisitor {
+public:
+    void table(TablePath path, bool array_element) override {
+        if (path.empty()) return;
+        std::string header;
+        for (const PathPart& p : path) header += (header.empty() ? "" : ".") + keyText(p.key);
+        out << (array_element ? "\n[[" : "\n[") << header << (array_element ? "]]\n" : "]\n");
+    }
+    void value(const std::string& key, const std::string& text) override { out << keyText(key) << " = " << text << "\n"; }
+    std::ostringstream out;
+};
 
 }  // namespace
 
@@ -873,61 +963,9 @@ std::string presetValueLabel(const Scene& scene, const std::string& key, const s
 }
 
 std::string savePresetToString(const Scene& s) {
-    const schema::Schema& S = schema::presetSchema();
-    std::ostringstream out;
-    writeKeys(out, S.top, &s);
-    // Top-level keys come before the first table header.
-    if (s.lights.empty()) out << "lights = []\n";
-    if (s.objects.empty()) out << "objects = []\n";
-    for (const schema::SceneTable& st : S.scene_tables) writeTable(out, st.spec->name, *st.spec, st.in_const(s));
-    // [compare] is the last scene table: its `right` follows its keys.
-    if (!s.compare.right.empty()) {
-        out << "right = {";
-        for (size_t i = 0; i < s.compare.right.size(); ++i)
-            out << (i ? ", " : " ") << stringText(s.compare.right[i].first) << " = " << s.compare.right[i].second;
-        out << " }\n";
-    }
-    // [animation]'s tracks, after its keys: sub-tables may follow other tables in TOML.
-    if (s.animation.light != LightTrack{}) writeTable(out, "animation.light", S.animation_light, &s.animation.light);
-    for (const auto& [index, track] : s.animation.objects)
-        writeTable(out, "animation.objects." + std::to_string(index), S.animation_object, &track);
-    for (const Light& l : s.lights) {
-        out << "\n[[lights]]\n";
-        writeKeys(out, S.light, &l);
-    }
-    if (savesAsTopLevelObject(s)) {
-        // One object: the form without [[objects]], its tables at the top level.
-        for (const schema::ObjectTable& ot : S.object_tables)
-            writeObjectTable(out, ot.spec->name, ot, s.objects.front());
-    } else {
-        for (const SceneObject& o : s.objects) {
-            out << "\n[[objects]]\n";
-            if (!o.name.empty()) out << "name = " << stringText(o.name) << "\n";
-            out << "visible = " << (o.visible ? "true" : "false") << "\n";
-            for (const schema::ObjectTable& ot : S.object_tables)
-                writeObjectTable(out, "objects." + ot.spec->name, ot, o);
-            if (o.instances != InstanceSettings{}) writeTable(out, "objects.instances", S.instances, &o.instances);
-            if (!o.shading.keys.empty()) writeTable(out, "objects.shading", S.shading, &o.shading.values, &o.shading.keys);
-            if (!o.depth.keys.empty()) writeTable(out, "objects.depth", S.depth, &o.depth.values, &o.depth.keys);
-        }
-    }
-    if (!s.uniforms.empty()) {
-        out << "\n[uniforms]\n";
-        for (const auto& [name, u] : s.uniforms) {
-            out << keyText(name) << " = ";
-            if (u.is_bool) {
-                out << (!u.values.empty() && u.values[0] != 0.0 ? "true" : "false");
-            } else if (u.values.size() == 1) {
-                out << floatText(float(u.values[0]));
-            } else {
-                out << "[";
-                for (size_t i = 0; i < u.values.size(); ++i) out << (i ? ", " : "") << floatText(float(u.values[i]));
-                out << "]";
-            }
-            out << "\n";
-        }
-    }
-    return out.str();
+    PresetPrinter printer;
+    walkPreset(s, printer);
+    return printer.out.str();
 }
 
 void savePresetFile(const Scene& scene, const std::string& path) {
@@ -935,5 +973,6 @@ void savePresetFile(const Scene& scene, const std::string& path) {
 }
 
 std::string tomlStringValue(const std::string& text) { return stringText(text); }
+std::string tomlKeyText(const std::string& key) { return keyText(key); }
 
 }  // namespace sp

@@ -39,6 +39,8 @@ struct Override {
 Override parseOverride(const std::string& text);
 // `text` as a TOML string value, quoted and escaped (for an override's VALUE): "a \"b\"" for a "b".
 std::string tomlStringValue(const std::string& text);
+// A key as TOML writes it: bare when it can be (A-Z a-z 0-9 _ -), else quoted.
+std::string tomlKeyText(const std::string& key);
 
 // Where a key's value was written: for messages about the value found later
 // (a mesh file that does not load is reported at its `mesh.source` line).
@@ -76,6 +78,23 @@ std::string presetValueLabel(const Scene& scene, const std::string& key, const s
 
 // Writes every key of the scene as a preset that loads back to the same scene.
 std::string savePresetToString(const Scene& scene);
+
+// What the writer writes, as a walk: each table by its path (an array's element by its index) and then
+// its keys with their values as TOML text. The writer prints it; scene/preset_merge compares two.
+struct PathPart {
+    std::string key;
+    long index = -1;  // the element of an array of tables ([[lights]]); -1 for a table
+    bool operator==(const PathPart&) const = default;
+    auto operator<=>(const PathPart&) const = default;
+};
+using TablePath = std::vector<PathPart>;
+class PresetVisitor {
+public:
+    virtual ~PresetVisitor() = default;
+    virtual void table(TablePath path, bool array_element) = 0;  // {} is the top level
+    virtual void value(const std::string& key, const std::string& text) = 0;
+};
+void walkPreset(const Scene& scene, PresetVisitor& visitor);
 
 // Writes the preset atomically: a temporary file beside `path`, then rename.
 void savePresetFile(const Scene& scene, const std::string& path);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "scene/preset_merge.h"
+
 namespace sp {
 
 namespace fs = std::filesystem;
@@ -42,13 +44,17 @@ bool loadInto(WindowState& s, const std::string& given, const std::vector<Overri
     }
 }
 
-// Writes the scene as a preset: temporary file + rename, so a failed save leaves the old file whole.
-void saveTo(WindowState& s, const std::string& path) {
+// Writes the scene as a preset: temporary file + rename, so a failed save leaves the old file whole. Over
+// an existing preset only what changed is rewritten and its comments stay; when its layout cannot hold
+// the scene (an object added), it is saved beside, and the window goes on with that file.
+void saveTo(WindowState& s, const std::string& asked) {
     try {
-        savePresetFile(s.scene, path);
+        const PresetSave saved = savePresetKeepingLayout(s.scene, asked);
+        const std::string& path = saved.path;
         s.preset_path = s.presets.current = path;
         s.loaded = s.scene;
-        s.presets.message = "saved " + path;
+        s.presets.message = saved.note.empty() ? "saved " + path + (saved.layout_kept ? " (its comments kept)" : "")
+                                               : saved.note;
         s.presets.message_is_error = false;
         if (std::find(s.presets.files.begin(), s.presets.files.end(), path) == s.presets.files.end())
             s.presets.files.push_back(path);

@@ -118,9 +118,11 @@ TEST(Cli, BrokenShaderExitsTwoWithFileAndLine) {
     EXPECT_NE(r.err.find("undefined_name"), std::string::npos) << r.err;
 }
 
-TEST(Cli, WindowWithoutADisplayExitsTwoSuggestingHeadless) {
+// No display is the machine's fault, not the user's: exit 1, as --help and docs/testing.md say.
+TEST(Cli, WindowWithoutADisplayExitsOneSuggestingHeadless) {
     RunResult r = runPlayground({"--preset", sourceDir() + "/presets/default.toml"});
-    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("--headless"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
 }
@@ -150,15 +152,6 @@ TEST(Cli, AllRendersEveryPresetWithProgress) {
     r = runPlayground({"--headless", "--all", in, "--out-dir", out});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("c.toml:2:9: output.width"), std::string::npos) << r.err;
-}
-
-// The window without a display is an environment fault (exit 1, as --help and docs/testing.md say),
-// and the message says how to render without one.
-TEST(CommandLine, TheWindowWithoutADisplayExitsOne) {
-    RunResult r = runPlayground({"--preset", sourceDir() + "/presets/default.toml"});
-    EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("--headless"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "cli/command_line.h"
+#include "core/program_name.h"
 
 namespace sp {
 namespace {
@@ -26,9 +27,12 @@ RunKind kindOf(const std::vector<std::string>& args) {
     return std::holds_alternative<RunMode>(r) ? std::get<RunMode>(r).kind : RunKind::Version;
 }
 
+// The refusal's message as "playground: ...": whatever the name the tests run as, messages start with it.
 std::string refusal(const std::vector<std::string>& args) {
     const std::variant<RunMode, UsageError> r = resolve(parsed(args));
-    return std::holds_alternative<UsageError>(r) ? std::get<UsageError>(r).message : "accepted";
+    if (!std::holds_alternative<UsageError>(r)) return "accepted";
+    const std::string& m = std::get<UsageError>(r).message;
+    return m.rfind(programPrefix(), 0) == 0 ? "playground: " + m.substr(programPrefix().size()) : "no program name: " + m;
 }
 
 TEST(RunMode, EachCombinationIsOneKindOfRun) {
