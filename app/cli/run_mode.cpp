@@ -24,7 +24,8 @@ std::optional<UsageError> parseValues(const CommandLine& cl, HeadlessOptions& op
     }
     if (!cl.shard.empty()) {
         opt.shard = parseShard(cl.shard);
-        if (!opt.shard) return usage("--shard " + cl.shard + ": expected I/N with 0 <= I <= N, such as --shard 2/8");
+        if (!opt.shard)
+            return usage("--shard " + cl.shard + ": expected I/N with 0 <= I <= N <= 100000 (at most 100,000 shards), such as --shard 2/8");
     }
     for (const auto& p : cl.probes) {
         const std::optional<std::pair<int, int>> xy = parsePixel(p);

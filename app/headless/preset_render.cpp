@@ -132,7 +132,21 @@ struct SplitScenes {
     bool side_by_side = false;
     Scene right;
     PresetLocations right_where;
+    // Where the right side's keys come from, for its messages: "--split " or "PRESET: [compare] right: ".
+    std::string label = "--split ";
     bool on() const { return !keys.empty(); }
+    // A message about the right side's keys, which are read as --set's: named as the user wrote them.
+    std::string relabel(const std::string& message) const {
+        std::string out;
+        size_t start = 0;
+        while (start <= message.size()) {
+            const size_t end = std::min(message.find('\n', start), message.size());
+            const std::string line = message.substr(start, end - start);
+            out += (start ? "\n" : "") + (line.rfind("--set ", 0) == 0 ? label + line.substr(6) : line);
+            start = end + 1;
+        }
+        return out;
+    }
 };
 
 SplitScenes loadSplit(const HeadlessOptions& opt, const Scene& scene, const std::string& preset_path) {
@@ -142,17 +156,27 @@ SplitScenes loadSplit(const HeadlessOptions& opt, const Scene& scene, const std:
     if (s.keys.empty() && opt.probes.empty() && !scene.compare.right.empty()) {
         for (const auto& [k, v] : scene.compare.right) s.keys.push_back(Override{k, v});
         s.side_by_side = scene.compare.mode == CompareMode::SideBySide;
+        s.label = preset_path + ": [compare] right: ";
     }
     if (!s.on()) return s;
     try {
         s.right = loadScene(opt, preset_path, &s.right_where, s.keys);
     } catch (const PresetError& e) {
-        // The split's overrides are read as --set's: name the option the user wrote.
         const std::string what = e.what();
-        if (what.rfind("--set ", 0) == 0) throw BadInput("--split " + what.substr(6));
+        if (what.rfind("--set ", 0) == 0) throw BadInput(s.relabel(what));
         throw;
     }
     return s;
+}
+
+// The right side of a split: its assets' errors named by where its keys come from.
+void prepareRight(Renderer& renderer, const SplitScenes& split, const std::string& preset_dir,
+                  const std::string& preset_path) {
+    try {
+        checkReport(renderer.prepare(split.right, preset_dir), split.right_where, preset_path);
+    } catch (const BadInput& e) {
+        throw BadInput(split.relabel(e.what()));
+    }
 }
 
 void printMeshInfo(const Scene& scene, const Renderer& renderer) {
@@ -262,7 +286,7 @@ void PresetRenderer::render(const std::string& preset_path, const FrameRange& wa
     checkProbes(opt, scene);
     const int width = scene.output.width, height = scene.output.height;
     const int out_width = split.on() && split.side_by_side ? 2 * width : width;
-    if (split.on()) checkReport(renderer.prepare(split.right, preset_dir), split.right_where, preset_path);
+    if (split.on()) prepareRight(renderer, split, preset_dir, preset_path);
     checkInputs(preset_path);
     OffscreenTarget& target = targetFor(out_width, height, scene.output.msaa, preset_path);
     FrameInput frame{width, height, 0.0, 0};

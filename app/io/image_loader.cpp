@@ -20,6 +20,11 @@ const std::set<std::string>& imageFileExtensions() {
 }
 
 namespace {
+// stb's reason for a decode that failed ("bad huffman code", "outofmem"); never an empty message.
+std::string corruptReason() {
+    const char* why = stbi_failure_reason();
+    return std::string("corrupt image: ") + (why && *why ? why : "the decoder gave up without saying why");
+}
 
 uint32_t be32(const std::string& s, size_t i) {
     return uint32_t(uint8_t(s[i])) << 24 | uint32_t(uint8_t(s[i + 1])) << 16 | uint32_t(uint8_t(s[i + 2])) << 8 |
@@ -167,13 +172,13 @@ Image decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows 
         std::unique_ptr<float, void (*)(void*)> data(stbi_loadf_from_file(file.get(), &got_w, &got_h, &got_c, 4),
                                                      &stbi_image_free);
         stbi_set_flip_vertically_on_load(0);
-        if (!data) throw AssetError(path, std::string("corrupt image: ") + stbi_failure_reason());
+        if (!data) throw AssetError(path, corruptReason());
         img.hdr.assign(data.get(), data.get() + size_t(got_w) * size_t(got_h) * 4);
     } else {
         std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_file(file.get(), &got_w, &got_h, &got_c, 4),
                                                        &stbi_image_free);
         stbi_set_flip_vertically_on_load(0);
-        if (!data) throw AssetError(path, std::string("corrupt image: ") + stbi_failure_reason());
+        if (!data) throw AssetError(path, corruptReason());
         img.rgba.assign(data.get(), data.get() + size_t(got_w) * size_t(got_h) * 4);
     }
     if (got_w != w || got_h != h) throw AssetError(path, "corrupt image: its size changed while decoding");

@@ -67,6 +67,18 @@ TEST(Split, BadOverridesNameTheOption) {
                                        "--split", "shading.modle=gouraud"});
     EXPECT_EQ(unknown.exit_code, 2);
     EXPECT_NE(unknown.err.find("--split shading.modle: unknown key"), std::string::npos) << unknown.err;
+    // A missing asset of the right side: named by --split, or by the preset's [compare] right, never --set.
+    RunResult asset = runPlayground({"--headless", "--preset", preset, "--out", scratchDir("split") + "/x.png", "--split",
+                                     "mesh.source=\"no_such_model.obj\""});
+    EXPECT_EQ(asset.exit_code, 2);
+    EXPECT_NE(asset.err.find("--split mesh.source"), std::string::npos) << asset.err;
+    EXPECT_EQ(asset.err.find("--set"), std::string::npos) << asset.err;
+    const std::string compare = writeFile(scratchDir("split"), "compare_asset.toml",
+                                          "[mesh]\nsource = \"cube\"\n[compare]\nright = { \"mesh.source\" = \"no_such_model.obj\" }\n");
+    RunResult in_preset = runPlayground({"--headless", "--preset", compare, "--out", scratchDir("split") + "/y.png"});
+    EXPECT_EQ(in_preset.exit_code, 2);
+    EXPECT_NE(in_preset.err.find("compare_asset.toml: [compare] right: mesh.source"), std::string::npos) << in_preset.err;
+    EXPECT_EQ(in_preset.err.find("--set"), std::string::npos) << in_preset.err;
     RunResult all = runPlayground({"--headless", "--all", sourceDir() + "/presets", "--out-dir", scratchDir("split_all"),
                                    "--split", "shading.model=flat"});
     EXPECT_EQ(all.exit_code, 2);

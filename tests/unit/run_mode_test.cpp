@@ -90,7 +90,8 @@ TEST(RunMode, RefusedCombinationsSayWhatIsMissing) {
     EXPECT_EQ(refusal({"--grade", "students"}),
               "playground: --grade STUDENTS_DIR needs --reference PRESET.toml (or a rubric), and the other way round");
     EXPECT_EQ(refusal({"--headless", "--all", "p", "--shard", "3/2", "--report", "r.json"}),
-              "playground: --shard 3/2: expected I/N with 0 <= I <= N, such as --shard 2/8");
+              "playground: --shard 3/2: expected I/N with 0 <= I <= N <= 100000 (at most 100,000 shards), such as --shard 2/8");
+    EXPECT_NE(refusal({"--headless", "--all", "p", "--shard", "1/100001"}).find("at most 100,000 shards"), std::string::npos);
     EXPECT_EQ(refusal({"--preset", "a.toml", "--probe", "3;4"}),
               "playground: --probe 3;4: expected X,Y in pixels, such as --probe 320,240");
     EXPECT_EQ(refusal({"--model-memory-limit", "1M"}), "playground: --model-memory-limit 1M: at least 16M");
