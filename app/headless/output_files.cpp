@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
@@ -141,6 +142,21 @@ int writeOutputs(const OutputRequest& req, const RgbImage& image, JobResult& res
             result.reference = req.reference;
             std::error_code ec;
             const bool exists = fs::exists(req.reference, ec);
+            // A reference of another size is told from its header: an 8192x8192 16-bit PNG is not decoded
+            // (1.1 GB and 15 s) only to find the size differs.
+            const auto header = exists && !req.update_reference ? imageFileSize(req.reference) : std::nullopt;
+            if (header && (header->first != image.width || header->second != image.height)) {
+                CompareResult c;
+                c.verdict = CompareVerdict::SizeMismatch;
+                c.width = image.width;
+                c.height = image.height;
+                c.ref_width = int(std::min(header->first, (long long)1 << 30));
+                c.ref_height = int(std::min(header->second, (long long)1 << 30));
+                result.compare = c;
+                result.message = describeComparison(c, req.thresholds);
+                result.status = JobStatus::Failed;
+                return 2;
+            }
             if (exists) {
                 const RgbImage ref = readReferencePng(req.reference);
                 const CompareResult c = compareImages(image, ref, req.thresholds);

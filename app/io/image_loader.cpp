@@ -126,6 +126,24 @@ Image loadImageFile(const std::string& path, ImageRows rows) {
     return decodeImage(file.get(), file_size, path, rows);
 }
 
+std::optional<std::pair<long long, long long>> imageFileSize(const std::string& path) {
+    try {
+        checkRegularFile(path, kMaxImageFileBytes);
+    } catch (const FileRefused&) {
+        return std::nullopt;
+    }
+    std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!file) return std::nullopt;
+    std::string header(64 * 1024, '\0');
+    header.resize(std::fread(header.data(), 1, header.size(), file.get()));
+    long long w = 0, h = 0;
+    if (headerImageSize(header, w, h)) return std::make_pair(w, h);
+    std::fseek(file.get(), 0, SEEK_SET);
+    int iw = 0, ih = 0, channels = 0;
+    if (stbi_info_from_file(file.get(), &iw, &ih, &channels)) return std::make_pair((long long)iw, (long long)ih);
+    return std::nullopt;
+}
+
 Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows) {
     if (bytes.empty()) throw AssetError(name, "image has no bytes");
     if (bytes.size() > kMaxImageFileBytes) throw AssetError(name, "image is larger than the 256 MiB limit");

@@ -5,8 +5,10 @@
 // whose header claims an absurd size is refused without allocating for it.
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "io/asset_error.h"
 #include "texture/image.h"
@@ -36,6 +38,11 @@ enum class ImageRows {
 // File name extensions of the formats the issue names (PNG, JPEG, TGA, BMP, HDR), lower case with the
 // dot: what the Textures panel lists from assets/.
 const std::set<std::string>& imageFileExtensions();
+
+// The width and height an image file's header claims, read from its first 64 KiB without decoding
+// it; nullopt when it is no image file this program reads. A comparison with a reference of another
+// size costs the header only.
+std::optional<std::pair<long long, long long>> imageFileSize(const std::string& path);
 
 // Throws AssetError naming the file: missing, unreadable, corrupt, too large.
 Image loadImageFile(const std::string& path, ImageRows rows = ImageRows::BottomUp);

@@ -71,8 +71,15 @@ TEST(ReloadSoak, ThousandRebuildsLeakNothing) {
     const long after = residentKiB();
     RecordProperty("rss_warm_kib", int(warm));
     RecordProperty("rss_after_kib", int(after));
-    // 900 rebuilds: flat within 4 MiB (about 4.5 KiB per rebuild would be a leak of every program).
-    EXPECT_LT(after - warm, 4096) << "RSS grew from " << warm << " to " << after << " KiB";
+    // 900 rebuilds: flat within 4 MiB (about 4.5 KiB per rebuild would be a leak of every program). Under
+    // AddressSanitizer its quarantine of freed blocks and its shadow memory grow RSS by themselves (4.2 MiB
+    // seen in CI at -O1): 16 MiB there; the normal build's run of this test holds the 4 MiB line.
+#ifdef SP_SANITIZER_BUILD
+    constexpr long kFlatKiB = 16384;
+#else
+    constexpr long kFlatKiB = 4096;
+#endif
+    EXPECT_LT(after - warm, kFlatKiB) << "RSS grew from " << warm << " to " << after << " KiB";
 
     int programs = 0, shaders = 0;
     for (GLuint id = 1; id < 20000; ++id) {

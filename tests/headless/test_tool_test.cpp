@@ -23,6 +23,22 @@ const char* kBall = "[mesh]\nsource = \"sphere\"\nresolution = 32\n[output]\nwid
 
 using Tool = ToolDir;
 
+// A reference of another size is told from its header, never decoded: a PNG that claims 8192 x 8192
+// (only its first 33 bytes here) is a size mismatch at once, both sizes named.
+TEST(Compare, AReferenceOfAnotherSizeCostsItsHeaderOnly) {
+    Tool t("compare_header");
+    const std::string p = t.preset("ball.toml", kBall);
+    std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + std::string("\0\0\0\x0dIHDR", 8);
+    for (uint32_t side : {8192u, 8192u})
+        for (int k = 3; k >= 0; --k) png += char((side >> (8 * k)) & 0xff);
+    png += std::string("\x10\x06\0\0\0\0\0\0\0", 9);  // 16-bit RGBA; no CRC check, no pixels
+    writeFile(t.dir, "huge.png", png);
+    MeasuredRun r = runPlaygroundMeasured({"--headless", "--preset", p, "--compare", t.path("huge.png")}, 60);
+    EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+    EXPECT_NE((r.out + r.err).find("the reference is 8192x8192"), std::string::npos) << r.out << r.err;
+    EXPECT_LT(r.peak_rss_kb, 600 * 1024) << "the reference was not decoded";
+}
+
 TEST(Compare, IdenticalShiftedNoisyAndResizedReferences) {
     Tool t("compare");
     const std::string p = t.preset("ball.toml", kBall);
