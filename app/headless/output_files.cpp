@@ -126,6 +126,25 @@ void createParent(const std::string& path) {
 }
 }  // namespace
 
+namespace {
+// A reference of another size is told from its header: an 8192x8192 16-bit PNG is not decoded (1.1 GB
+// and 15 s) only to find the size differs. True (and `result` says so) when the sizes differ.
+bool sizeMismatchFromHeader(const OutputRequest& req, const RgbImage& image, JobResult& result) {
+    const auto header = imageFileSize(req.reference);
+    if (!header || (header->first == image.width && header->second == image.height)) return false;
+    CompareResult c;
+    c.verdict = CompareVerdict::SizeMismatch;
+    c.width = image.width;
+    c.height = image.height;
+    c.ref_width = int(std::min(header->first, (long long)1 << 30));
+    c.ref_height = int(std::min(header->second, (long long)1 << 30));
+    result.compare = c;
+    result.message = describeComparison(c, req.thresholds);
+    result.status = JobStatus::Failed;
+    return true;
+}
+}  // namespace
+
 int writeOutputs(const OutputRequest& req, const RgbImage& image, JobResult& result) {
     int code = 0;
     try {
@@ -142,21 +161,7 @@ int writeOutputs(const OutputRequest& req, const RgbImage& image, JobResult& res
             result.reference = req.reference;
             std::error_code ec;
             const bool exists = fs::exists(req.reference, ec);
-            // A reference of another size is told from its header: an 8192x8192 16-bit PNG is not decoded
-            // (1.1 GB and 15 s) only to find the size differs.
-            const auto header = exists && !req.update_reference ? imageFileSize(req.reference) : std::nullopt;
-            if (header && (header->first != image.width || header->second != image.height)) {
-                CompareResult c;
-                c.verdict = CompareVerdict::SizeMismatch;
-                c.width = image.width;
-                c.height = image.height;
-                c.ref_width = int(std::min(header->first, (long long)1 << 30));
-                c.ref_height = int(std::min(header->second, (long long)1 << 30));
-                result.compare = c;
-                result.message = describeComparison(c, req.thresholds);
-                result.status = JobStatus::Failed;
-                return 2;
-            }
+            if (exists && !req.update_reference && sizeMismatchFromHeader(req, image, result)) return 2;
             if (exists) {
                 const RgbImage ref = readReferencePng(req.reference);
                 const CompareResult c = compareImages(image, ref, req.thresholds);
