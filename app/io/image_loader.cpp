@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/bounded_read.h"
+#include "io/png_reader.h"
 
 #include <stb/stb_image.h>
 
@@ -73,7 +74,40 @@ std::string pngChunkProblem(FILE* f, long long file_size) {
     return {};
 }
 
-Image decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows rows);
+void decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows rows, ImageSink& sink);
+
+// Collects the decoded rows into an Image: the texels are held once, at their 8-bit (or float) size.
+class ImageBuilder : public ImageSink {
+public:
+    explicit ImageBuilder(Image& out) : out_(out) {}
+    void begin(int width, int height, bool hdr) override {
+        out_ = Image{};
+        out_.width = width;
+        out_.height = height;
+        (hdr ? out_.hdr.resize(size_t(width) * size_t(height) * 4) : out_.rgba.resize(size_t(width) * size_t(height) * 4));
+    }
+    void rows(int first, int count, const void* texels) override {
+        const size_t row = size_t(out_.width) * 4, at = size_t(first) * row, n = size_t(count) * row;
+        if (out_.isHdr())
+            std::memcpy(out_.hdr.data() + at, texels, n * sizeof(float));
+        else
+            std::memcpy(out_.rgba.data() + at, texels, n);
+    }
+
+private:
+    Image& out_;
+};
+
+FILE* openChecked(const std::string& path, size_t& size) {
+    try {
+        size = checkRegularFile(path, kMaxImageFileBytes);
+    } catch (const FileRefused& e) {
+        throw AssetError(path, e.reason == "no such file" ? "no such image file" : e.reason);
+    }
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw AssetError(path, "cannot be opened for reading");
+    return f;
+}
 
 }  // namespace
 
@@ -114,16 +148,17 @@ bool headerImageSize(const std::string& s, long long& w, long long& h) {
     return false;
 }
 
+void decodeImageFile(const std::string& path, ImageSink& sink, ImageRows rows) {
+    size_t size = 0;
+    std::unique_ptr<FILE, int (*)(FILE*)> file(openChecked(path, size), &std::fclose);
+    decodeImage(file.get(), size, path, rows, sink);
+}
+
 Image loadImageFile(const std::string& path, ImageRows rows) {
-    size_t file_size = 0;
-    try {
-        file_size = checkRegularFile(path, kMaxImageFileBytes);
-    } catch (const FileRefused& e) {
-        throw AssetError(path, e.reason == "no such file" ? "no such image file" : e.reason);
-    }
-    std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!file) throw AssetError(path, "cannot be opened for reading");
-    return decodeImage(file.get(), file_size, path, rows);
+    Image img;
+    ImageBuilder builder(img);
+    decodeImageFile(path, builder, rows);
+    return img;
 }
 
 std::optional<std::pair<long long, long long>> imageFileSize(const std::string& path) {
@@ -144,63 +179,56 @@ std::optional<std::pair<long long, long long>> imageFileSize(const std::string& 
     return std::nullopt;
 }
 
-Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows) {
+void decodeImageFromMemory(const std::string& bytes, const std::string& name, ImageSink& sink, ImageRows rows) {
     if (bytes.empty()) throw AssetError(name, "image has no bytes");
     if (bytes.size() > kMaxImageFileBytes) throw AssetError(name, "image is larger than the 256 MiB limit");
     // The same checks and decoder as a file's, through a FILE over the bytes.
     std::unique_ptr<FILE, int (*)(FILE*)> file(fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb"), &std::fclose);
     if (!file) throw AssetError(name, "cannot be read");
-    return decodeImage(file.get(), bytes.size(), name, rows);
+    decodeImage(file.get(), bytes.size(), name, rows, sink);
+}
+
+Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows) {
+    Image img;
+    ImageBuilder builder(img);
+    decodeImageFromMemory(bytes, name, builder, rows);
+    return img;
 }
 
 namespace {
-Image decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows rows) {
-    struct Handle {
-        FILE* p;
-        FILE* get() const { return p; }
-    } file{f};
-
+void decodeImage(FILE* f, size_t file_size, const std::string& path, ImageRows rows, ImageSink& sink) {
     // The size the header claims first: stb refuses headers of huge images without saying so
     // ("unknown image type"), and a cut file still says how big it wanted to be.
-    {
-        std::string header(64 * 1024, '\0');
-        header.resize(std::fread(header.data(), 1, header.size(), file.get()));
-        std::fseek(file.get(), 0, SEEK_SET);
-        long long hw = 0, hh = 0;
-        if (headerImageSize(header, hw, hh) && tooLarge(hw, hh)) refuseSize(path, hw, hh);
+    std::string header(64 * 1024, '\0');
+    header.resize(std::fread(header.data(), 1, header.size(), f));
+    std::fseek(f, 0, SEEK_SET);
+    long long hw = 0, hh = 0;
+    if (headerImageSize(header, hw, hh) && tooLarge(hw, hh)) refuseSize(path, hw, hh);
+    if (std::string problem = pngChunkProblem(f, (long long)file_size); !problem.empty()) throw AssetError(path, problem);
+    if (header.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {
+        if (std::string problem = readPngRows(f, rows, sink); !problem.empty()) throw AssetError(path, problem);
+        return;
     }
-    if (std::string problem = pngChunkProblem(file.get(), (long long)file_size); !problem.empty())
-        throw AssetError(path, problem);
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_file(file.get(), &w, &h, &channels)) {
+    if (!stbi_info_from_file(f, &w, &h, &channels)) {
         throw AssetError(path, std::string("not a readable image (") + stbi_failure_reason() +
                                    "); PNG, JPEG, TGA, BMP, GIF, PSD, PNM and HDR are supported");
     }
     if (w <= 0 || h <= 0) throw AssetError(path, "image has no texels");
     if (tooLarge(w, h)) refuseSize(path, w, h);
+    const bool hdr = stbi_is_hdr_from_file(f);
+    sink.begin(w, h, hdr);
 
     // stb's flip flag is global state; set it for this call only (the loader runs on one thread).
     stbi_set_flip_vertically_on_load(rows == ImageRows::BottomUp ? 1 : 0);
-    Image img;
-    img.width = w;
-    img.height = h;
-    const bool hdr = stbi_is_hdr_from_file(file.get());
     int got_w = 0, got_h = 0, got_c = 0;
-    if (hdr) {
-        std::unique_ptr<float, void (*)(void*)> data(stbi_loadf_from_file(file.get(), &got_w, &got_h, &got_c, 4),
-                                                     &stbi_image_free);
-        stbi_set_flip_vertically_on_load(0);
-        if (!data) throw AssetError(path, corruptReason());
-        img.hdr.assign(data.get(), data.get() + size_t(got_w) * size_t(got_h) * 4);
-    } else {
-        std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_file(file.get(), &got_w, &got_h, &got_c, 4),
-                                                       &stbi_image_free);
-        stbi_set_flip_vertically_on_load(0);
-        if (!data) throw AssetError(path, corruptReason());
-        img.rgba.assign(data.get(), data.get() + size_t(got_w) * size_t(got_h) * 4);
-    }
+    std::unique_ptr<void, void (*)(void*)> data(hdr ? static_cast<void*>(stbi_loadf_from_file(f, &got_w, &got_h, &got_c, 4))
+                                                    : static_cast<void*>(stbi_load_from_file(f, &got_w, &got_h, &got_c, 4)),
+                                                &stbi_image_free);
+    stbi_set_flip_vertically_on_load(0);
+    if (!data) throw AssetError(path, corruptReason());
     if (got_w != w || got_h != h) throw AssetError(path, "corrupt image: its size changed while decoding");
-    return img;
+    sink.rows(0, h, data.get());
 }
 }  // namespace
 

@@ -1,4 +1,4 @@
-// Image files through stb_image: PNG, JPEG, TGA, BMP, GIF (first frame), PSD,
+// Image files: PNG through libpng (io/png_reader.h), and through stb_image JPEG, TGA, BMP, GIF (first frame), PSD,
 // PNM and Radiance HDR.
 //
 // Sizes are checked with stbi_info before anything is decoded, so a file
@@ -43,6 +43,24 @@ const std::set<std::string>& imageFileExtensions();
 // it; nullopt when it is no image file this program reads. A comparison with a reference of another
 // size costs the header only.
 std::optional<std::pair<long long, long long>> imageFileSize(const std::string& path);
+
+// Receives an image as it is decoded, so that a texture can go to the GPU strip by strip without the
+// whole image ever being held twice (PNGs arrive in strips of rows, other formats in one).
+class ImageSink {
+public:
+    virtual ~ImageSink() = default;
+    // The size and kind, from the header, before anything is decoded: throwing refuses the image at
+    // the cost of its header (a texture over the scene's memory budget).
+    virtual void begin(int width, int height, bool hdr) = 0;
+    // `count` rows from row `first` (numbered in the order asked for: ImageRows), contiguous in
+    // increasing row order, each `width` RGBA texels: uint8_t, or float for HDR.
+    virtual void rows(int first, int count, const void* texels) = 0;
+};
+
+// Decodes into `sink`; throws AssetError naming the file: missing, unreadable, corrupt, too large.
+void decodeImageFile(const std::string& path, ImageSink& sink, ImageRows rows = ImageRows::BottomUp);
+void decodeImageFromMemory(const std::string& bytes, const std::string& name, ImageSink& sink,
+                           ImageRows rows = ImageRows::BottomUp);
 
 // Throws AssetError naming the file: missing, unreadable, corrupt, too large.
 Image loadImageFile(const std::string& path, ImageRows rows = ImageRows::BottomUp);

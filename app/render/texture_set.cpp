@@ -50,17 +50,18 @@ const std::string& slotSource(const TextureSettings& t, int i) {
     return *sources[i];
 }
 
-// A model's embedded image: a compressed file's bytes (PNG, JPEG), or raw RGBA8 rows top first.
-Image embeddedImage(const EmbeddedTextures& e, const std::string& source) {
-    const std::string name = e.owner + " (embedded image " + source.substr(1) + ")";
+// A model's embedded image "*N": a compressed file's bytes (PNG, JPEG), or raw RGBA8 rows top first.
+const EmbeddedImage& embeddedImage(const EmbeddedTextures& e, const std::string& source, const std::string& name) {
     size_t index = 0;
     for (size_t i = 1; i < source.size(); ++i) {
         if (!std::isdigit(static_cast<unsigned char>(source[i])) || index > 1u << 20) throw AssetError(name, "no such image in the file");
         index = index * 10 + size_t(source[i] - '0');
     }
     if (!e.images || index >= e.images->size()) throw AssetError(name, "no such image in the file");
-    const EmbeddedImage& img = (*e.images)[index];
-    if (img.height == 0) return loadImageFromMemory(img.bytes, name);
+    return (*e.images)[index];
+}
+
+Image rawEmbeddedImage(const EmbeddedImage& img, const std::string& name) {
     if (img.width <= 0 || img.bytes.size() != size_t(img.width) * size_t(img.height) * 4)
         throw AssetError(name, "corrupt embedded image");
     Image out;
@@ -87,16 +88,13 @@ void uploadImage(GLenum target, GLint level, const Image& img) {
         glTexImage2D(target, level, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
 }
 
-GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label) {
-    GpuTexture t;
-    t.texture = gl::makeTexture2D(label);
-    t.width = img.width;
-    t.height = img.height;
+namespace {
+// Level 0 is in place: builds the chain (or limits the texture to level 0) and sets its own state.
+void finishTexture2D(GpuTexture& t, bool mipmaps) {
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
-    uploadImage(GL_TEXTURE_2D, 0, img);
     if (mipmaps) {
         glGenerateMipmap(GL_TEXTURE_2D);
-        t.levels = mipLevelCount(img.width, img.height);
+        t.levels = mipLevelCount(t.width, t.height);
     }
     // Without mipmaps only level 0 exists, and the texture says so: a mipmap min
     // filter then reads level 0 (rather than GL's incomplete-texture black).
@@ -105,6 +103,59 @@ GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& la
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+// Uploads an image file's rows as they are decoded: the texture's storage is made from the header and
+// filled strip by strip, so the whole image is never held on the CPU beside the GPU's copy (an
+// 8192x8192 PNG: 256 MiB less at the peak).
+class TextureUpload : public ImageSink {
+public:
+    TextureUpload(GpuTexture& t, bool mipmaps, const std::string& label) : t_(t), mipmaps_(mipmaps), label_(label) {}
+    void begin(int width, int height, bool hdr) override {
+        t_.texture = gl::makeTexture2D(label_);
+        t_.width = width;
+        t_.height = height;
+        hdr_ = hdr;
+        glBindTexture(GL_TEXTURE_2D, t_.texture.id());
+        // Immutable storage of exactly the levels it will have: with glTexImage2D Mesa allocated
+        // level 0 alone and then the whole chain again at glGenerateMipmap, both at once (592 MB at
+        // the peak for an 8192x8192 texture whose chain is 341 MiB).
+        glTexStorage2D(GL_TEXTURE_2D, mipmaps_ ? mipLevelCount(width, height) : 1, hdr ? GL_RGBA16F : GL_RGBA8, width,
+                       height);
+    }
+    void rows(int first, int count, const void* texels) override {
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glBindTexture(GL_TEXTURE_2D, t_.texture.id());
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first, t_.width, count, GL_RGBA, hdr_ ? GL_FLOAT : GL_UNSIGNED_BYTE, texels);
+    }
+
+private:
+    GpuTexture& t_;
+    bool mipmaps_;
+    std::string label_;
+    bool hdr_ = false;
+};
+}  // namespace
+
+GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label) {
+    GpuTexture t;
+    t.texture = gl::makeTexture2D(label);
+    t.width = img.width;
+    t.height = img.height;
+    glBindTexture(GL_TEXTURE_2D, t.texture.id());
+    uploadImage(GL_TEXTURE_2D, 0, img);
+    finishTexture2D(t, mipmaps);
+    return t;
+}
+
+GpuTexture uploadTextureFile(const std::string& path, const std::string* bytes, bool mipmaps, const std::string& label) {
+    GpuTexture t;
+    TextureUpload upload(t, mipmaps, label);
+    if (bytes)
+        decodeImageFromMemory(*bytes, path, upload);
+    else
+        decodeImageFile(path, upload);
+    finishTexture2D(t, mipmaps);
     return t;
 }
 
@@ -131,24 +182,26 @@ namespace {
 GpuTexture loadSlot(const std::string& source, const std::string& path, int i, bool mipmaps, const std::string& preset_dir,
                     const std::string& assets_dir, const EmbeddedTextures* embedded) {
     const bool inside = embedded && source.size() > 1 && source[0] == '*';
-    Image img;
+    GpuTexture t;
     std::string error;
     try {
         if (inside) {
-            img = embeddedImage(*embedded, source);
+            const std::string name = embedded->owner + " (embedded image " + source.substr(1) + ")";
+            const EmbeddedImage& img = embeddedImage(*embedded, source, name);
+            t = img.height == 0 ? uploadTextureFile(name, &img.bytes, mipmaps, slotKey(i))
+                                : uploadTexture2D(rawEmbeddedImage(img, name), mipmaps, slotKey(i));
         } else if (auto builtin = makeProceduralTexture(source, TextureRole(i))) {
-            img = std::move(*builtin);
+            t = uploadTexture2D(*builtin, mipmaps, slotKey(i));
         } else if (path.empty()) {
             error = source + " is neither a built-in (checker, uv_grid, bricks, noise) nor a file found relative to " +
                     (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir;
         } else {
-            img = loadImageFile(path);
+            t = uploadTextureFile(path, nullptr, mipmaps, slotKey(i));
         }
     } catch (const AssetError& e) {
         error = e.what();
     }
-    if (!error.empty()) img = makeMissingTexture();
-    GpuTexture t = uploadTexture2D(img, mipmaps, slotKey(i));
+    if (!error.empty()) t = uploadTexture2D(makeMissingTexture(), mipmaps, slotKey(i));
     // A missing file is watched where the preset's folder would hold it: creating it loads it.
     if (inside) {
         t.watch = embedded->owner;

@@ -127,5 +127,8 @@ void uploadImage(GLenum target, GLint level, const Image& img);
 // Uploads `img` as a 2D texture; with `mipmaps` builds the chain with
 // glGenerateMipmap, else limits it to level 0 (GL_TEXTURE_MAX_LEVEL = 0).
 GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label);
+// The same for an image file (or, with `bytes`, an image file's bytes that `path` names in errors),
+// uploaded strip by strip as it is decoded. Throws AssetError.
+GpuTexture uploadTextureFile(const std::string& path, const std::string* bytes, bool mipmaps, const std::string& label);
 
 }  // namespace sp
