@@ -51,8 +51,8 @@ add_executable(headless_tests
   headless/shading_test.cpp headless/cli_test.cpp headless/models_test.cpp headless/presets_test.cpp headless/custom_shader_test.cpp headless/texture_test.cpp
   headless/hostile_input_test.cpp headless/objects_test.cpp headless/lesson_presets_test.cpp headless/model_materials_test.cpp headless/mesh_info_test.cpp
   headless/import_breadth_test.cpp headless/inspector_test.cpp headless/split_test.cpp headless/gizmo_test.cpp
-  headless/test_tool_test.cpp headless/grade_test.cpp headless/outputs_test.cpp)
-target_link_libraries(headless_tests PRIVATE sp_test_support sp_render sp_texture sp_batch GTest::gtest_main)
+  headless/test_tool_test.cpp headless/grade_test.cpp headless/outputs_test.cpp headless/memory_budget_test.cpp)
+target_link_libraries(headless_tests PRIVATE sp_test_support sp_render sp_texture sp_batch ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(headless_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(headless_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

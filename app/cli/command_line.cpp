@@ -228,6 +228,10 @@ void addWindowOptions(CLI::App& app, CommandLine& cl) {
     app.add_option("--model-memory-limit", cl.model_memory,
                    "most memory one model import may take: 512M, 4G, or MiB as a plain number; past it the file is refused")
         ->type_name("SIZE");
+    app.add_option("--scene-memory-limit", cl.scene_memory,
+                   "most memory one scene's textures and meshes may take, counted before each is read or built "
+                   "(512M, 4G, or MiB as a plain number); past it that texture or mesh is refused; default 1G")
+        ->type_name("SIZE");
     app.add_option("--model-time-limit", cl.headless.model_limits.seconds,
                    "most seconds one model import may take; past it the file is refused")
         ->check(CLI::Range(0.1, 86400.0))

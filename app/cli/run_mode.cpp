@@ -43,6 +43,12 @@ std::optional<UsageError> parseValues(const CommandLine& cl, HeadlessOptions& op
     } catch (const std::exception& e) {
         return usage("--model-memory-limit " + cl.model_memory + ": " + e.what());
     }
+    try {
+        opt.model_limits.scene_memory_bytes = parseByteSize(cl.scene_memory);
+        if (opt.model_limits.scene_memory_bytes < (size_t(16) << 20)) throw std::invalid_argument("at least 16M");
+    } catch (const std::exception& e) {
+        return usage("--scene-memory-limit " + cl.scene_memory + ": " + e.what());
+    }
     return std::nullopt;
 }
 

@@ -20,7 +20,7 @@ struct CommandLine {
     bool headless_flag = false, version = false, gl_info = false, print_reference = false;
     bool mesh_info_given = false, timeout_given = false;
     std::vector<std::string> sets, merge, probes, splits;
-    std::string shard, split_mode = "split", model_memory = "2G", shader_dir;
+    std::string shard, split_mode = "split", model_memory = "2G", scene_memory = "1G", shader_dir;
     std::string grade_dir, grade_reference, gradescope;
     double warn = -1.0;  // --warn; negative: the fail threshold
     int frames = 0;

@@ -1,5 +1,6 @@
 #include "geometry/builtin_meshes.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/constants.hpp>
@@ -142,6 +143,16 @@ MeshData makeCylinder(int res) {
     appendCap(m, res, 1.0f);
     appendCap(m, res, -1.0f);
     return m;
+}
+
+std::optional<MeshSize> builtinMeshSize(const std::string& name, int res) {
+    const size_t r = size_t(std::max(res, 0)), grid_vertices = (r + 1) * (r + 1), grid_triangles = 2 * r * r;
+    if (name == "sphere" || name == "plane" || name == "torus") return MeshSize{grid_vertices, grid_triangles};
+    if (name == "cylinder") return MeshSize{grid_vertices + 2 * (r + 2), grid_triangles + 2 * r};  // and two caps
+    if (name == "cube") return MeshSize{24, 12};
+    if (name == "quad") return MeshSize{4, 2};
+    if (name == "triangle") return MeshSize{3, 1};
+    return std::nullopt;
 }
 
 std::optional<MeshData> makeBuiltinMesh(const std::string& name, int res) {

@@ -18,6 +18,13 @@ MeshData makeTriangle();                // (-1,-1,0) red, (1,-1,0) green, (0,1,0
 MeshData makeTorus(int resolution);     // in XZ, radii 1 and 0.4
 MeshData makeCylinder(int resolution);  // radius 1 around Y, y in [-1,1], with caps
 
+// The vertices and triangles the built-in of that name will have, counted without building it (the
+// scene memory budget); nothing when the name is not a built-in.
+struct MeshSize {
+    size_t vertices = 0, triangles = 0;
+};
+std::optional<MeshSize> builtinMeshSize(const std::string& name, int resolution);
+
 // The built-in of that name, or nothing when the name is not a built-in.
 std::optional<MeshData> makeBuiltinMesh(const std::string& name, int resolution);
 

@@ -36,6 +36,10 @@ struct MeshData {
     std::vector<MeshPart> parts;
 
     size_t triangleCount() const { return indices.size() / 3; }
+    // What its buffers take on the GPU: the vertices and every index list.
+    size_t bytes() const {
+        return vertices.size() * sizeof(Vertex) + (indices.size() + line_indices.size() + point_indices.size()) * sizeof(uint32_t);
+    }
     bool operator==(const MeshData&) const = default;
 };
 

@@ -65,6 +65,9 @@ struct LoadedModel {
 struct ModelImportLimits {
     size_t memory_bytes = size_t(2) << 30;  // 2 GiB
     double seconds = 30.0;
+    // Not an import's but the whole scene's: its textures and meshes (--scene-memory-limit,
+    // render/scene_memory.h). Here because it travels with these from the command line to the renderer.
+    size_t scene_memory_bytes = size_t(1) << 30;
 };
 
 // Throws AssetError when the file cannot be read, holds nothing drawable, or

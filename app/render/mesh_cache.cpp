@@ -1,5 +1,7 @@
 #include "render/mesh_cache.h"
 
+#include "geometry/builtin_meshes.h"
+
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -50,6 +52,22 @@ void MeshCache::beginPrepare() {
     wanted_loads_.clear();
 }
 
+namespace {
+// What a built-in will take, before it is built: its vertices (three a triangle with flat normals) and
+// its indices. 0 for a model file, counted once its import says.
+size_t expectedBuiltinBytes(const MeshSettings& m) {
+    const std::optional<MeshSize> size = builtinMeshSize(m.source, m.resolution);
+    if (!size) return 0;
+    const size_t vertices = m.normals == MeshNormals::Flat ? 3 * size->triangles : size->vertices;
+    return vertices * sizeof(Vertex) + 3 * size->triangles * sizeof(uint32_t);
+}
+
+std::string builtinName(const MeshSettings& m) {
+    const std::optional<MeshSize> size = builtinMeshSize(m.source, m.resolution);
+    return size && size->triangles > 12 ? m.source + " at resolution " + std::to_string(m.resolution) : m.source;
+}
+}  // namespace
+
 MeshRequest MeshCache::request(const MeshSettings& m, const std::string& preset_dir, bool tangents,
                                std::vector<std::string>& warnings) {
     MeshRequest r;
@@ -59,6 +77,14 @@ MeshRequest MeshCache::request(const MeshSettings& m, const std::string& preset_
     // With tangents when any object of this mesh reads them: one upload serves all.
     auto found = meshes_.find(key);
     const bool with_tangents = tangents || (found != meshes_.end() && found->second.tangents);
+    const bool builtin = isBuiltinMesh(m.source);
+    const size_t expected = found != meshes_.end() ? found->second.bytes : builtin ? expectedBuiltinBytes(m) : 0;
+    if (memory_ && (found != meshes_.end() || builtin)) {
+        if (std::string refused = memory_->charge(key, expected); !refused.empty()) {
+            r.error = (builtin ? builtinName(m) : r.path) + ": its mesh " + refused;
+            return r;
+        }
+    }
     if (found != meshes_.end() && (found->second.tangents || !tangents)) {
         r.entry = &found->second;
     } else if (auto failed = failed_now_.find(key); failed != failed_now_.end()) {
@@ -95,6 +121,9 @@ const MeshEntry* MeshCache::loadNow(const std::string& key, const MeshSettings& 
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         };
     LoadedModel model = loadSceneMesh(m, preset_dir, assets_dir_, warnings, tangents, limits_, observer_ ? &progress : nullptr);
+    if (memory_ && !path.empty())
+        if (std::string refused = memory_->charge(key, model.mesh.bytes()); !refused.empty())
+            throw AssetError(path, "its mesh " + refused);
     if (observer_) progress.set(LoadPhase::Upload);
     const auto upload_start = std::chrono::steady_clock::now();
     auto gpu = std::make_shared<GpuMesh>(model.mesh);
@@ -139,7 +168,7 @@ MeshEntry MeshCache::makeEntry(const MeshSettings& m, const std::string& path, L
     }
     for (const MeshPart& part : model.mesh.parts)
         info->materials.push_back(part.material < model.materials.size() ? model.materials[part.material].name : "");
-    MeshEntry entry{std::move(gpu), model.tangents, path, nullptr, {}, info};
+    MeshEntry entry{std::move(gpu), model.tangents, path, nullptr, {}, info, model.mesh.bytes()};
     entry.dependencies = model.dependencies;
     if (!model.materials.empty())
         entry.materials = std::make_shared<const ModelMaterials>(

@@ -21,6 +21,7 @@
 #include "io/model_loader.h"
 #include "platform/gl_context.h"
 #include "render/gpu_mesh.h"
+#include "render/scene_memory.h"
 #include "scene/file_material.h"
 #include "scene/scene.h"
 
@@ -63,6 +64,7 @@ struct MeshEntry {
     std::shared_ptr<const ModelMaterials> materials;  // null when drawn with the preset's
     std::vector<std::string> dependencies;            // the other files its import read (MTL, .bin)
     std::shared_ptr<const MeshInfo> info;
+    size_t bytes = 0;  // its GPU buffers (render/scene_memory.h)
 };
 
 // What asking for an object's mesh gave.
@@ -84,6 +86,8 @@ public:
     void setAsyncLoads(bool on) { async_ = on; }
     void setUploadContext(SharedUploadContext* context) { upload_context_ = context; }
     void setAnalyzeMeshes(bool on) { analyze_ = on; }
+    // The scene memory budget each request is counted against (the renderer's; none: no budget).
+    void setMemory(SceneMemory* memory) { memory_ = memory; }
     using LoadObserver = std::function<void(const std::string& file, LoadPhase, float fraction, double seconds)>;
     void setLoadObserver(LoadObserver observer) { observer_ = std::move(observer); }
 
@@ -121,6 +125,7 @@ private:
     ModelImportLimits limits_;
     bool async_ = false, analyze_ = false;
     SharedUploadContext* upload_context_ = nullptr;
+    SceneMemory* memory_ = nullptr;
     std::mutex upload_mutex_;  // one worker at a time holds the upload context
     LoadObserver observer_;
     std::map<std::string, MeshEntry> meshes_;               // by source | path | resolution | fit | normals | weld

@@ -28,6 +28,8 @@ Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
       model_limits_(model_limits),
       programs_(paths_.shader_dir),
       mesh_cache_(paths_.assets_dir, model_limits_) {
+    memory_.setLimit(model_limits_.scene_memory_bytes);
+    mesh_cache_.setMemory(&memory_);
     max_anisotropy_ = TextureSet().maxAnisotropy();
     programs_.setPresetIncludes(paths_.preset_includes);
 }
@@ -66,7 +68,8 @@ std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, con
 PrepareReport Renderer::prepare(const Scene& scene, const std::string& preset_dir) {
     PrepareReport report;
     if (trial_.enabled()) trial_.setScene(scene);
-    skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, report.asset_errors);
+    memory_.begin();
+    skybox_.prepare(scene.skybox, preset_dir, paths_.assets_dir, memory_, report.asset_errors);
     objects_.resize(scene.objects.size());
     std::set<std::string> asked;  // variants whose errors are reported already
     auto program = [&](const ProgramVariant& v) {
@@ -90,7 +93,7 @@ void Renderer::prepareObject(const Scene& scene, size_t i, const std::string& pr
     ObjectGpu& og = objects_[i];
     const std::string prefix = objectKeyPrefix(scene, i);
     if (!og.textures) og.textures = std::make_unique<TextureSet>();
-    og.textures->prepare(obj.texture, scene.debug.view, preset_dir, paths_.assets_dir, prefix, texture_cache_,
+    og.textures->prepare(obj.texture, scene.debug.view, preset_dir, paths_.assets_dir, prefix, texture_cache_, memory_,
                          report.asset_errors, report.warnings);
     const TextureSet& ts = *og.textures;
     const BoundTextures bound{ts.slot(TextureRole::Diffuse) != nullptr, ts.slot(TextureRole::Normal) != nullptr,
@@ -155,7 +158,7 @@ void Renderer::prepareParts(const Scene& scene, size_t i, const std::string& pre
         if (!part.textures) part.textures = std::make_unique<TextureSet>();
         std::vector<AssetProblem> errors;
         part.textures->prepare(part.surface.texture, scene.debug.view, preset_dir, paths_.assets_dir, prefix,
-                               texture_cache_, errors, report.warnings, &embedded);
+                               texture_cache_, memory_, errors, report.warnings, &embedded);
         // A texture the file names and cannot be read is the checker and a warning (naming the file and the
         // material); one the preset names stays the preset's error.
         for (AssetProblem& e : errors) {

@@ -210,6 +210,7 @@ private:
     ResourcePaths paths_;
     ModelImportLimits model_limits_;
     ProgramCache programs_;
+    SceneMemory memory_;                       // --scene-memory-limit: counted anew by each prepare()
     TextureCache texture_cache_;
     Skybox skybox_;
     MeshCache mesh_cache_;                     // meshes by their [mesh] keys, and the background loads

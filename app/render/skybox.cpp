@@ -1,6 +1,7 @@
 #include "render/skybox.h"
 
 #include <array>
+#include <cctype>
 #include <filesystem>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -16,22 +17,66 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The six faces of a folder: px.* ... nz.*, whatever the extension.
-std::array<Image, 6> loadFolder(const std::string& folder, std::vector<std::string>& files) {
-    std::array<Image, 6> faces;
+// Decodes one face straight into its place in the cube map, strip by strip.
+class CubeFaceUpload : public ImageSink {
+public:
+    CubeFaceUpload(GLenum face, int size, const std::string& file) : face_(face), size_(size), file_(file) {}
+    void begin(int width, int height, bool hdr) override {
+        if (width != size_ || height != size_) throw AssetError(file_, "its size changed since its header was read");
+        hdr_ = hdr;
+    }
+    void rows(int first, int count, const void* texels) override {
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexSubImage2D(face_, 0, 0, first, size_, count, GL_RGBA, hdr_ ? GL_FLOAT : GL_UNSIGNED_BYTE, texels);
+    }
+
+private:
+    GLenum face_;
+    int size_;
+    std::string file_;
+    bool hdr_ = false;
+};
+
+bool isRadianceFile(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".hdr";
+}
+
+// The six faces of a folder (px.* ... nz.*, whatever the extension): their headers are read and checked
+// (square, of one size) and counted against the scene's budget before any is decoded; then each is
+// decoded into its face of a cube map of immutable storage, one face's strip at a time in memory.
+gl::Texture loadFolder(const std::string& folder, const std::string& source, std::vector<std::string>& files,
+                       SceneMemory& memory, const std::string& key, size_t& bytes) {
+    std::array<std::string, 6> found;
+    long long size = 0;
+    bool hdr = false;
     for (int f = 0; f < 6; ++f) {
-        const std::string found = cubeFaceFile(folder, kCubeFaceNames[f]);
-        if (found.empty())
+        found[size_t(f)] = cubeFaceFile(folder, kCubeFaceNames[f]);
+        if (found[size_t(f)].empty())
             throw AssetError(folder, std::string("no ") + kCubeFaceNames[f] +
                                          ".* image in this folder (it needs px, nx, py, ny, pz, nz)");
-        files.push_back(found);
-        faces[size_t(f)] = loadImageFile(found, ImageRows::TopDown);
-        const Image& img = faces[size_t(f)];
-        if (img.width != img.height) throw AssetError(found, "a cube map face must be square");
-        if (img.width != faces[0].width)
-            throw AssetError(found, "every cube map face must have the size of px (" + std::to_string(faces[0].width) + ")");
+        files.push_back(found[size_t(f)]);
+        const auto wh = imageFileSize(found[size_t(f)]);
+        if (!wh) loadImageFile(found[size_t(f)]);  // throws the reader's own reason
+        if (!wh) throw AssetError(found[size_t(f)], "not a readable image");
+        if (wh->first != wh->second) throw AssetError(found[size_t(f)], "a cube map face must be square");
+        if (f == 0) size = wh->first;
+        if (wh->first != size)
+            throw AssetError(found[size_t(f)], "every cube map face must have the size of px (" + std::to_string(size) + ")");
+        if (size > kMaxImageDimension) throw AssetError(found[size_t(f)], "a face over the texture limit of " + std::to_string(kMaxImageDimension) + " texels a side");
+        hdr = hdr || isRadianceFile(found[size_t(f)]);
     }
-    return faces;
+    bytes = 6 * textureBytes(size, size, hdr ? 8 : 4, true);
+    if (std::string refused = memory.charge(key, bytes); !refused.empty()) throw AssetError(folder, refused);
+    gl::Texture cube = gl::makeTextureCube("skybox " + source);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube.id());
+    glTexStorage2D(GL_TEXTURE_CUBE_MAP, mipLevelCount(int(size), int(size)), hdr ? GL_RGBA16F : GL_RGBA8, GLsizei(size), GLsizei(size));
+    for (int f = 0; f < 6; ++f) {
+        CubeFaceUpload upload(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), int(size), found[size_t(f)]);
+        decodeImageFile(found[size_t(f)], upload, ImageRows::TopDown);
+    }
+    return cube;
 }
 
 }  // namespace
@@ -52,12 +97,13 @@ bool isCubeMapFolder(const std::string& folder) {
 Skybox::Skybox() : vao_(gl::makeVertexArray("skybox")) {}
 
 void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_dir, const std::string& assets_dir,
-                     std::vector<AssetProblem>& errors) {
+                     SceneMemory& memory, std::vector<AssetProblem>& errors) {
     const std::string& source = settings.source;
     std::string folder = source.empty() || source == "gradient" ? "" : resolveAssetPath(source, preset_dir, assets_dir);
     std::string key = source.empty() ? "" : source + "|" + folder;
     if (key == key_) {
         if (!error_.empty()) errors.push_back({"skybox.source", error_});
+        if (cube_) memory.charge(key_, bytes_);  // counted by every prepare, as the textures are
         return;
     }
     key_ = key;
@@ -67,29 +113,36 @@ void Skybox::prepare(const SkyboxSettings& settings, const std::string& preset_d
         files_.clear();
         return;
     }
-    std::array<Image, 6> faces;
     std::vector<std::string> files;
+    gl::Texture cube;
+    size_t bytes = 0;
     try {
         if (source == "gradient") {
-            faces = makeGradientSkybox(128);
+            const std::array<Image, 6> faces = makeGradientSkybox(128);
+            cube = gl::makeTextureCube("skybox " + source);
+            glBindTexture(GL_TEXTURE_CUBE_MAP, cube.id());
+            for (int f = 0; f < 6; ++f) uploadImage(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, faces[size_t(f)]);
+            bytes = 6 * textureBytes(faces[0].width, faces[0].height, 4, true);
+            memory.charge(key, bytes);
         } else if (folder.empty()) {
             throw AssetError(AssetError::Unresolved{}, source, "is neither \"gradient\" nor a folder found relative to " +
                                          (preset_dir.empty() ? std::string(".") : preset_dir) + " or " + assets_dir);
         } else if (!fs::is_directory(folder)) {
             throw AssetError(folder, "skybox.source must be a folder with px/nx/py/ny/pz/nz images");
         } else {
-            faces = loadFolder(folder, files);
+            cube = loadFolder(folder, source, files, memory, key, bytes);
         }
     } catch (const AssetError& e) {
         error_ = e.what();
         errors.push_back({"skybox.source", error_});
         files_ = files;  // watch what was found, so fixing a face reloads
+        glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
         return;
     }
     files_ = files;
-    cube_ = gl::makeTextureCube("skybox " + source);
+    cube_ = std::move(cube);
+    bytes_ = bytes;
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
-    for (int f = 0; f < 6; ++f) uploadImage(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, faces[size_t(f)]);
     glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

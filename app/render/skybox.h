@@ -17,6 +17,7 @@
 #include "gl/gl_objects.h"
 #include "io/asset_error.h"
 #include "render/program_cache.h"
+#include "render/scene_memory.h"
 #include "scene/scene.h"
 
 namespace sp {
@@ -34,8 +35,9 @@ public:
 
     // Loads the cube map when [skybox] source changes; on error the previous
     // one stays and `errors` says why ("file: message").
+    // Its faces count against the scene's `memory` budget, from their headers before they are read.
     void prepare(const SkyboxSettings& settings, const std::string& preset_dir, const std::string& assets_dir,
-                 std::vector<AssetProblem>& errors);
+                 SceneMemory& memory, std::vector<AssetProblem>& errors);
 
     bool ready() const { return bool(cube_); }
     // Binds the cube map to its unit (kUnitEnvironment), or unbinds it.
@@ -56,6 +58,7 @@ private:
     gl::Texture cube_;
     gl::VertexArray vao_;  // empty: the triangle comes from gl_VertexID
     std::vector<std::string> files_;
+    size_t bytes_ = 0;  // the cube map's levels, for the budget
 };
 
 }  // namespace sp

@@ -90,7 +90,8 @@ void uploadImage(GLenum target, GLint level, const Image& img) {
 
 namespace {
 // Level 0 is in place: builds the chain (or limits the texture to level 0) and sets its own state.
-void finishTexture2D(GpuTexture& t, bool mipmaps) {
+void finishTexture2D(GpuTexture& t, bool mipmaps, bool hdr) {
+    t.bytes = textureBytes(t.width, t.height, hdr ? 8 : 4, mipmaps);
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
     if (mipmaps) {
         glGenerateMipmap(GL_TEXTURE_2D);
@@ -123,6 +124,7 @@ public:
         glTexStorage2D(GL_TEXTURE_2D, mipmaps_ ? mipLevelCount(width, height) : 1, hdr ? GL_RGBA16F : GL_RGBA8, width,
                        height);
     }
+    bool hdr() const { return hdr_; }
     void rows(int first, int count, const void* texels) override {
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         glBindTexture(GL_TEXTURE_2D, t_.texture.id());
@@ -144,7 +146,7 @@ GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& la
     t.height = img.height;
     glBindTexture(GL_TEXTURE_2D, t.texture.id());
     uploadImage(GL_TEXTURE_2D, 0, img);
-    finishTexture2D(t, mipmaps);
+    finishTexture2D(t, mipmaps, img.isHdr());
     return t;
 }
 
@@ -155,7 +157,7 @@ GpuTexture uploadTextureFile(const std::string& path, const std::string* bytes, 
         decodeImageFromMemory(*bytes, path, upload);
     else
         decodeImageFile(path, upload);
-    finishTexture2D(t, mipmaps);
+    finishTexture2D(t, mipmaps, upload.hdr());
     return t;
 }
 
@@ -215,6 +217,28 @@ GpuTexture loadSlot(const std::string& source, const std::string& path, int i, b
     return t;
 }
 
+// What slot `source` will take on the GPU, from its file's header before anything is decoded (RGBA16F
+// for a Radiance file, else RGBA8); 0 when only making it tells (a built-in, a raw embedded image).
+size_t expectedBytes(const std::string& source, const std::string& path, bool inside, bool mipmaps,
+                     const EmbeddedTextures* embedded) {
+    long long w = 0, h = 0;
+    if (inside) {
+        size_t index = 0;
+        for (size_t i = 1; i < source.size() && index < (1u << 20); ++i)
+            index = std::isdigit(static_cast<unsigned char>(source[i])) ? index * 10 + size_t(source[i] - '0') : (1u << 20);
+        if (!embedded->images || index >= embedded->images->size()) return 0;
+        const EmbeddedImage& img = (*embedded->images)[index];
+        if (img.height != 0 || !headerImageSize(img.bytes.substr(0, 64 * 1024), w, h)) return 0;
+        return textureBytes(w, h, 4, mipmaps);
+    }
+    if (path.empty()) return 0;
+    const auto size = imageFileSize(path);
+    if (!size) return 0;
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return textureBytes(size->first, size->second, ext == ".hdr" ? 8 : 4, mipmaps);
+}
+
 }  // namespace
 
 // The "mip_levels" view samples a texture of the diffuse texture's size whose every level is one colour.
@@ -238,7 +262,7 @@ void TextureSet::prepareMipLevels(bool mipmaps) {
 
 void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir,
                          const std::string& assets_dir, const std::string& key_prefix, TextureCache& cache,
-                         std::vector<AssetProblem>& errors, std::vector<std::string>& warnings,
+                         SceneMemory& memory, std::vector<AssetProblem>& errors, std::vector<std::string>& warnings,
                          const EmbeddedTextures* embedded) {
     for (int i = 0; i < kSlots; ++i) {
         Slot& slot = slots_[size_t(i)];
@@ -257,7 +281,21 @@ void TextureSet::prepare(const TextureSettings& ts, DebugView view, const std::s
             slot = Slot{};
             continue;
         }
-        auto gpu = cache.get(key, [&] { return loadSlot(source, path, i, ts.mipmaps, preset_dir, assets_dir, embedded); });
+        // Counted against the scene's budget before it is read: from the header when not yet loaded.
+        std::shared_ptr<const GpuTexture> gpu = cache.find(key);
+        const size_t expected = gpu ? gpu->bytes : expectedBytes(source, path, inside, ts.mipmaps, embedded);
+        std::string refused = expected ? memory.charge(key, expected) : "";
+        if (refused.empty()) {
+            gpu = cache.get(key, [&] { return loadSlot(source, path, i, ts.mipmaps, preset_dir, assets_dir, embedded); });
+            if (!expected) refused = memory.charge(key, gpu->bytes);
+        }
+        if (!refused.empty()) {
+            // Not cached: once the budget allows it (another texture dropped, a larger limit) it loads.
+            auto standin = std::make_shared<GpuTexture>(uploadTexture2D(makeMissingTexture(), ts.mipmaps, slotKey(i)));
+            standin->watch = path;
+            standin->error = (path.empty() ? source : path) + ": " + refused;
+            gpu = standin;
+        }
         if (gpu != slot.gpu) ++generation_;
         slot.key = key;
         slot.gpu = gpu;

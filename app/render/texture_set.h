@@ -19,6 +19,7 @@
 #include "gl/gl_objects.h"
 #include "io/asset_error.h"
 #include "io/model_loader.h"
+#include "render/scene_memory.h"
 #include "scene/scene.h"
 #include "texture/procedural_textures.h"
 
@@ -38,6 +39,7 @@ struct GpuTexture {
     gl::Texture texture;
     int width = 0, height = 0;
     int levels = 1;            // mip levels that exist
+    size_t bytes = 0;          // its levels' texels (render/scene_memory.h)
     std::string watch;         // the file to watch: the one read, or where a missing file would be
     std::string error;         // why the stand-in is shown
 };
@@ -47,6 +49,11 @@ struct GpuTexture {
 class TextureCache {
 public:
     // The texture for `key` (source | resolved path | mipmaps), made by `make` when absent.
+    // The texture for `key` when it is loaded; null otherwise.
+    std::shared_ptr<const GpuTexture> find(const std::string& key) const {
+        auto it = entries_.find(key);
+        return it == entries_.end() ? nullptr : it->second;
+    }
     template <class Make>
     std::shared_ptr<const GpuTexture> get(const std::string& key, Make&& make) {
         auto& slot = entries_[key];
@@ -85,8 +92,9 @@ public:
 
     // Loads what changed; appends load errors (by `key_prefix` + texture.* key) and warnings.
     void prepare(const TextureSettings& ts, DebugView view, const std::string& preset_dir, const std::string& assets_dir,
-                 const std::string& key_prefix, TextureCache& cache, std::vector<AssetProblem>& errors,
-                 std::vector<std::string>& warnings, const EmbeddedTextures* embedded = nullptr);
+                 const std::string& key_prefix, TextureCache& cache, SceneMemory& memory,
+                 std::vector<AssetProblem>& errors, std::vector<std::string>& warnings,
+                 const EmbeddedTextures* embedded = nullptr);
 
     // Binds the slots in use and the "mip_levels" texture to their units,
     // with the sampler state of scene.texture; unbind() restores units 0..5.
