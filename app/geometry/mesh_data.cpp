@@ -43,6 +43,16 @@ void computeSmoothNormals(Vertex* vertices, uint32_t first, size_t count, const 
     }
 }
 
+size_t degenerateTriangleCount(const MeshData& mesh) {
+    size_t degenerate = 0;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::vec3 &a = mesh.vertices[mesh.indices[t]].position, &b = mesh.vertices[mesh.indices[t + 1]].position,
+                        &c = mesh.vertices[mesh.indices[t + 2]].position;
+        if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) ++degenerate;
+    }
+    return degenerate;
+}
+
 void computeSmoothNormals(MeshData& mesh) {
     computeSmoothNormals(mesh.vertices.data(), 0, mesh.vertices.size(), mesh.indices.data(), mesh.indices.size());
 }

@@ -43,6 +43,9 @@ struct MeshData {
     bool operator==(const MeshData&) const = default;
 };
 
+// Triangles of zero area, |(b - a) x (c - a)| = 0 (or not a number): they draw nothing.
+size_t degenerateTriangleCount(const MeshData& mesh);
+
 // The course's smooth vertex normals: for each vertex index i,
 // n_i = sum n_t / |sum n_t| over the triangles t that use index i, with n_t the
 // triangle's unit normal. Vertices duplicated in the mesh (a 24-vertex cube)

@@ -2,6 +2,7 @@
 
 #include "core/bounded_read.h"
 #include "io/obj_reader.h"
+#include "io/ply_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -399,6 +400,7 @@ void summarizeModel(LoadedModel& model, size_t skipped_faces, size_t degenerate_
 
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name) {
     if (isObj("x." + hint)) return readObjText(bytes, name);
+    if (isPlyFile("x." + hint)) return readPlyBytes(bytes, name);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
     if (!scene) throw AssetError(name, std::string("cannot be loaded: ") + importer.GetErrorString());
@@ -449,8 +451,14 @@ LoadedModel importModelInProcess(const std::string& path, const ImportProgress& 
         }
         return importModelFromMemory(converted, hint, path);
     }
-    // OBJ: the playground's own reader, the fastest (io/obj_reader.h); every other format through assimp.
+    // OBJ and PLY: the playground's own readers, the fastest (io/obj_reader.h, io/ply_reader.h); every
+    // other format through assimp.
     if (isObj(path)) return readObjFile(path, progress);
+    if (isPlyFile(path)) return readPlyFile(path, progress);
+    return importModelWithAssimp(path, progress);
+}
+
+LoadedModel importModelWithAssimp(const std::string& path, const ImportProgress& progress) {
     Assimp::Importer importer;
     auto* io = new CheckedIOSystem(path);
     importer.SetIOHandler(io);  // the importer owns and deletes it

@@ -95,6 +95,8 @@ using ImportProgress = std::function<void(LoadPhase, float)>;
 // The import itself, in this process, without budgets: for the sandbox's
 // child and for the fuzzer. Throws AssetError.
 LoadedModel importModelInProcess(const std::string& path, const ImportProgress& progress = {});
+// assimp's import of any format it reads, OBJ and PLY included (the tests compare our readers with it).
+LoadedModel importModelWithAssimp(const std::string& path, const ImportProgress& progress = {});
 // The same from bytes in memory (`hint`: the format's file extension, "obj").
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name);
 

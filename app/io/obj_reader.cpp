@@ -581,16 +581,6 @@ struct ObjParser {
             if (!bad[i]) mesh.point_indices.push_back(i);
     }
 
-    static size_t degenerateTriangles(const MeshData& mesh) {
-        size_t degenerate = 0;
-        for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-            const glm::vec3 &a = mesh.vertices[mesh.indices[t]].position, &b = mesh.vertices[mesh.indices[t + 1]].position,
-                            &c = mesh.vertices[mesh.indices[t + 2]].position;
-            if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) ++degenerate;
-        }
-        return degenerate;
-    }
-
     LoadedModel finish() {
         LoadedModel out;
         MeshData& mesh = out.mesh;
@@ -611,7 +601,7 @@ struct ObjParser {
         }
         out.origin = {all_normals, all_uvs, any_color};
         out.warnings = std::move(warnings);
-        summarizeModel(out, skipped_faces, degenerateTriangles(mesh), path);
+        summarizeModel(out, skipped_faces, degenerateTriangleCount(mesh), path);
         return out;
     }
 };
