@@ -76,13 +76,27 @@ int BatchReport::count(JobStatus s) const {
     return n;
 }
 
-std::string summaryLine(const BatchReport& r) {
-    char secs[32];
-    std::snprintf(secs, sizeof secs, r.seconds < 1e7 ? "%.1f" : "%.3g", r.seconds);
-    return std::to_string(r.results.size()) + " rendered, " + std::to_string(r.count(JobStatus::Ok)) + " ok, " +
-           plural(r.count(JobStatus::Failed), "failed comparison", "failed comparisons") + ", " +
-           plural(r.count(JobStatus::Error), "error", "errors") + " in " + secs + " s";
+ReportSummary summarize(const BatchReport& r) {
+    return ReportSummary{r.results.size(), r.count(JobStatus::Ok), r.count(JobStatus::Failed), r.count(JobStatus::Error),
+                         r.seconds};
 }
+
+void ReportSummary::add(const JobResult& j) {
+    ++rendered;
+    ok += j.status == JobStatus::Ok;
+    failed += j.status == JobStatus::Failed;
+    errors += j.status == JobStatus::Error;
+}
+
+std::string summaryLine(const ReportSummary& s) {
+    char secs[32];
+    std::snprintf(secs, sizeof secs, s.seconds < 1e7 ? "%.1f" : "%.3g", s.seconds);
+    return std::to_string(s.rendered) + " rendered, " + std::to_string(s.ok) + " ok, " +
+           plural(s.failed, "failed comparison", "failed comparisons") + ", " + plural(s.errors, "error", "errors") +
+           " in " + secs + " s";
+}
+
+std::string summaryLine(const BatchReport& r) { return summaryLine(summarize(r)); }
 
 namespace {
 
@@ -120,69 +134,126 @@ Json resultJson(const JobResult& j) {
 
 }  // namespace
 
-Json reportValue(const BatchReport& r) {
+namespace {
+
+// The report's members before its results: what the whole batch says.
+Json reportHead(const ReportSummary& s, const std::optional<CompareThresholds>& thresholds) {
     Json o = {{"tool", "shader-playground"},
               {"summary",
-               {{"rendered", r.results.size()},
-                {"ok", r.count(JobStatus::Ok)},
-                {"failed", r.count(JobStatus::Failed)},
-                {"errors", r.count(JobStatus::Error)},
-                {"seconds", json::rounded(r.seconds, "%.6g")},
-                {"line", summaryLine(r)}}}};
-    if (r.thresholds)
-        o["thresholds"] = {{"fail", json::rounded(r.thresholds->fail, "%.6g")},
-                           {"fail_percent", json::rounded(r.thresholds->fail_percent, "%.6g")},
-                           {"warn", json::rounded(r.thresholds->warnThreshold(), "%.6g")},
-                           {"warn_percent", json::rounded(r.thresholds->warn_percent, "%.6g")}};
+               {{"rendered", s.rendered},
+                {"ok", s.ok},
+                {"failed", s.failed},
+                {"errors", s.errors},
+                {"seconds", json::rounded(s.seconds, "%.6g")},
+                {"line", summaryLine(s)}}}};
+    if (thresholds)
+        o["thresholds"] = {{"fail", json::rounded(thresholds->fail, "%.6g")},
+                           {"fail_percent", json::rounded(thresholds->fail_percent, "%.6g")},
+                           {"warn", json::rounded(thresholds->warnThreshold(), "%.6g")},
+                           {"warn_percent", json::rounded(thresholds->warn_percent, "%.6g")}};
+    return o;
+}
+
+std::string junitCounts(const ReportSummary& s) {
+    return "tests=\"" + std::to_string(s.rendered) + "\" failures=\"" + std::to_string(s.failed) + "\" errors=\"" +
+           std::to_string(s.errors) + "\" time=\"" + num(s.seconds, "%.3f") + "\"";
+}
+
+std::string junitTestcase(const JobResult& j) {
+    // classname: the preset's folder, dotted as JUnit's packages are; name: its file name.
+    std::string folder, file = j.name;
+    if (size_t slash = j.name.rfind('/'); slash != std::string::npos) {
+        folder = j.name.substr(0, slash);
+        file = j.name.substr(slash + 1);
+    }
+    // "./sub" and "/abs/sub" (presets named by --list or --preset) as "sub" and "abs.sub".
+    while (!folder.empty() && (folder.front() == '/' || folder.front() == '.')) folder.erase(0, 1);
+    for (char& c : folder)
+        if (c == '/') c = '.';
+    std::string o = "    <testcase classname=\"" + xml(folder.empty() ? "presets" : "presets." + folder) + "\" name=\"" +
+                    xml(file) + "\" file=\"" + xml(j.preset) + "\" time=\"" + num(j.seconds, "%.4f") + "\"";
+    std::string body;
+    if (j.status == JobStatus::Failed)
+        body += "      <failure type=\"comparison\" message=\"" + xml(j.message) + "\">" + xml(j.message) +
+                (j.diff.empty() ? "" : "\ndiff: " + xml(j.diff)) + "</failure>\n";
+    if (j.status == JobStatus::Error)
+        body += "      <error type=\"error\" message=\"" + xml(j.message) + "\">" + xml(j.message) + "</error>\n";
+    std::string out;
+    if (!j.output.empty()) out += "output: " + j.output + "\n";
+    if (j.status == JobStatus::Ok && !j.message.empty()) out += j.message + "\n";
+    if (j.score >= 0.0) out += "score: " + num(j.score) + " / " + num(j.max_score) + "\n";
+    if (!out.empty()) body += "      <system-out>" + xml(out) + "</system-out>\n";
+    o += body.empty() ? "/>\n" : ">\n" + body + "    </testcase>\n";
+    return o;
+}
+
+constexpr size_t kResultsColumn = 13;  // `  "results": ` before the array
+
+}  // namespace
+
+Json reportValue(const BatchReport& r) {
+    Json o = reportHead(summarize(r), r.thresholds);
     Json results = Json::array();
     for (const JobResult& j : r.results) results.push_back(resultJson(j));
     o["results"] = std::move(results);
     return o;
 }
 
-std::string reportJson(const BatchReport& r) { return json::write(reportValue(r)) + "\n"; }
-
-std::string reportJunitXml(const BatchReport& r) {
-    const int failures = r.count(JobStatus::Failed), errors = r.count(JobStatus::Error);
-    const std::string counts = "tests=\"" + std::to_string(r.results.size()) + "\" failures=\"" +
-                               std::to_string(failures) + "\" errors=\"" + std::to_string(errors) + "\" time=\"" +
-                               num(r.seconds, "%.3f") + "\"";
-    char stamp[32] = "";
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    if (gmtime_r(&now, &utc)) std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", &utc);
-    std::string o = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    o += "<testsuites name=\"shader-playground\" " + counts + ">\n";
-    o += "  <testsuite name=\"shader-playground\" " + counts + " skipped=\"0\" timestamp=\"" + stamp + "\">\n";
-    for (const JobResult& j : r.results) {
-        // classname: the preset's folder, dotted as JUnit's packages are; name: its file name.
-        std::string folder, file = j.name;
-        if (size_t slash = j.name.rfind('/'); slash != std::string::npos) {
-            folder = j.name.substr(0, slash);
-            file = j.name.substr(slash + 1);
-        }
-        // "./sub" and "/abs/sub" (presets named by --list or --preset) as "sub" and "abs.sub".
-        while (!folder.empty() && (folder.front() == '/' || folder.front() == '.')) folder.erase(0, 1);
-        for (char& c : folder)
-            if (c == '/') c = '.';
-        o += "    <testcase classname=\"" + xml(folder.empty() ? "presets" : "presets." + folder) + "\" name=\"" +
-             xml(file) + "\" file=\"" + xml(j.preset) + "\" time=\"" + num(j.seconds, "%.4f") + "\"";
-        std::string body;
-        if (j.status == JobStatus::Failed)
-            body += "      <failure type=\"comparison\" message=\"" + xml(j.message) + "\">" + xml(j.message) +
-                    (j.diff.empty() ? "" : "\ndiff: " + xml(j.diff)) + "</failure>\n";
-        if (j.status == JobStatus::Error)
-            body += "      <error type=\"error\" message=\"" + xml(j.message) + "\">" + xml(j.message) + "</error>\n";
-        std::string out;
-        if (!j.output.empty()) out += "output: " + j.output + "\n";
-        if (j.status == JobStatus::Ok && !j.message.empty()) out += j.message + "\n";
-        if (j.score >= 0.0) out += "score: " + num(j.score) + " / " + num(j.max_score) + "\n";
-        if (!out.empty()) body += "      <system-out>" + xml(out) + "</system-out>\n";
-        o += body.empty() ? "/>\n" : ">\n" + body + "    </testcase>\n";
+ReportWriter::ReportWriter(bool junit, const ReportSummary& summary, const std::optional<CompareThresholds>& thresholds,
+                           Sink sink)
+    : junit_(junit), sink_(std::move(sink)) {
+    if (junit_) {
+        char stamp[32] = "";
+        const std::time_t now = std::time(nullptr);
+        std::tm utc{};
+        if (gmtime_r(&now, &utc)) std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", &utc);
+        const std::string counts = junitCounts(summary);
+        sink_("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"shader-playground\" " + counts +
+              ">\n  <testsuite name=\"shader-playground\" " + counts + " skipped=\"0\" timestamp=\"" + stamp + "\">\n");
+        return;
     }
-    o += "  </testsuite>\n</testsuites>\n";
-    return o;
+    // The head is never one line (its summary line alone is too long): it ends in "\n}", where the
+    // results go instead.
+    std::string head = json::write(reportHead(summary, thresholds));
+    head.resize(head.size() - 2);
+    sink_(head + ",\n  \"results\": ");
 }
+
+// JSON: the results array on one line while it fits there, as json::write would put it; from the
+// entry that does not fit on, one entry a line.
+void ReportWriter::add(const JobResult& j) {
+    if (junit_) return sink_(junitTestcase(j));
+    Json entry = resultJson(j);
+    if (inline_) {
+        pending_.push_back(std::move(entry));
+        if (json::fitsOnOneLine(pending_, kResultsColumn)) return;
+        inline_ = false;
+        std::string text = "[\n";
+        for (size_t k = 0; k < pending_.size(); ++k) text += (k ? ",\n    " : "    ") + json::writeAt(pending_[k], 4, 4);
+        pending_ = Json::array();
+        return sink_(text);
+    }
+    sink_(",\n    " + json::writeAt(entry, 4, 4));
+}
+
+void ReportWriter::finish() {
+    if (junit_) return sink_("  </testsuite>\n</testsuites>\n");
+    sink_((inline_ ? json::writeAt(pending_, 2, kResultsColumn) : std::string("\n  ]")) + "\n}\n");
+}
+
+namespace {
+std::string writeWhole(bool junit, const BatchReport& r) {
+    std::string out;
+    ReportWriter w(junit, summarize(r), r.thresholds, [&](std::string_view part) { out += part; });
+    for (const JobResult& j : r.results) w.add(j);
+    w.finish();
+    return out;
+}
+}  // namespace
+
+std::string reportJson(const BatchReport& r) { return writeWhole(false, r); }
+
+std::string reportJunitXml(const BatchReport& r) { return writeWhole(true, r); }
 
 namespace {
 bool endsWith(const std::string& s, const std::string& tail) {
@@ -196,6 +267,8 @@ bool endsWith(const std::string& s, const std::string& tail) {
 std::string reportFor(const std::string& path, const BatchReport& r) {
     return endsWith(path, ".xml") ? reportJunitXml(r) : reportJson(r);
 }
+
+bool isJunitReportPath(const std::string& path) { return endsWith(path, ".xml"); }
 
 bool isReportPath(const std::string& path) { return endsWith(path, ".xml") || endsWith(path, ".json"); }
 
@@ -248,6 +321,8 @@ CompareResult compareFromJson(const Json& c) {
     return cr;
 }
 
+}  // namespace
+
 JobResult resultFromJson(const Json& e) {
     if (!e.is_object()) throw std::runtime_error("a \"results\" entry is not an object");
     JobResult j;
@@ -275,8 +350,6 @@ JobResult resultFromJson(const Json& e) {
     return j;
 }
 
-}  // namespace
-
 BatchReport reportFromJson(const json::Json& root) {
     const auto results = root.is_object() ? root.find("results") : root.end();
     if (results == root.end() || !results->is_array())
@@ -298,12 +371,16 @@ BatchReport reportFromJson(const json::Json& root) {
 BatchReport parseReportJson(const std::string& text) { return reportFromJson(json::parse(text)); }
 
 int batchExitCode(const BatchReport& r) {
-    if (r.count(JobStatus::Error)) return 2;
+    int code = 0;
+    for (const JobResult& j : r.results) code = batchExitCode(code, j);
+    return code;
+}
+
+int batchExitCode(int so_far, const JobResult& j) {
     // A reference of another size is a failed comparison in the report, and bad input to the exit code.
-    for (const JobResult& j : r.results)
-        if (j.compare && j.compare->verdict == CompareVerdict::SizeMismatch) return 2;
-    if (r.count(JobStatus::Failed)) return 3;
-    return 0;
+    if (so_far == 2 || j.status == JobStatus::Error || (j.compare && j.compare->verdict == CompareVerdict::SizeMismatch))
+        return 2;
+    return j.status == JobStatus::Failed ? 3 : so_far;
 }
 
 }  // namespace sp

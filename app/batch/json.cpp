@@ -84,7 +84,7 @@ void writeValue(std::string& out, const Json& v, size_t indent, size_t column) {
 }
 
 // The line and column (from 1, in bytes) of byte `offset` of `text`.
-std::pair<size_t, size_t> lineColumn(std::string_view text, size_t offset) {
+std::pair<size_t, size_t> lineColumnOf(std::string_view text, size_t offset) {
     size_t line = 1, column = 1;
     for (size_t i = 0; i < offset && i < text.size(); ++i) {
         if (text[i] == '\n') {
@@ -142,6 +142,11 @@ struct CountingIterator {
 class StrictSax : public nlohmann::json_sax<Json> {
 public:
     StrictSax(std::string_view text, const size_t* read) : text_(text), read_(read) {}
+    // Hands the elements of root[key] to `each` instead of keeping them (parseStreamingArray).
+    void streamArray(const std::string& key, const ElementHandler* each) {
+        stream_key_ = key;
+        each_ = each;
+    }
 
     Json root;
 
@@ -171,7 +176,7 @@ public:
 
 private:
     bool fail(size_t offset, const std::string& what) {
-        const auto [line, column] = lineColumn(text_, offset);
+        const auto [line, column] = lineColumnOf(text_, offset);
         if (!error_) error_ = ParseError(line, column, what);
         return false;
     }
@@ -182,6 +187,11 @@ private:
         if (stack_.empty()) {
             root = std::move(v);
             return &root;
+        }
+        if (stack_.back() == streamed_) {  // an element of the streamed array: held alone until it closes
+            element_ = std::move(v);
+            element_begin_ = *read_ == 0 ? 0 : *read_ - 1;
+            return &element_;
         }
         Json& top = *stack_.back();
         if (top.is_array()) {
@@ -195,18 +205,30 @@ private:
     }
     bool put(Json v) {
         place(std::move(v));
+        if (streamed_ && stack_.back() == streamed_) {  // a scalar element: the lexer has read past its start
+            element_begin_ = *read_;
+            hand();
+        }
         return true;
+    }
+    void hand() {
+        (*each_)(std::move(element_), element_begin_, *read_);
+        element_ = Json();
     }
     bool open(Json container) {
         if (stack_.size() >= kMaxDepth) return fail(*read_ - 1, "nests deeper than " + std::to_string(kMaxDepth) + " levels");
         const bool object = container.is_object();
+        const bool streamed = each_ && stack_.size() == 1 && root.is_object() && !object && key_ == stream_key_;
         stack_.push_back(place(std::move(container)));
+        if (streamed) streamed_ = stack_.back();
         if (object) keys_.emplace_back();
         return true;
     }
     bool close() {
         if (stack_.back()->is_object()) keys_.pop_back();
+        if (stack_.back() == streamed_) streamed_ = nullptr;  // closed: its address may be reused
         stack_.pop_back();
+        if (streamed_ && stack_.back() == streamed_) hand();
         return true;
     }
 
@@ -216,6 +238,11 @@ private:
     std::vector<std::unordered_set<std::string>> keys_;
     std::string key_;
     std::optional<ParseError> error_;
+    std::string stream_key_;
+    const ElementHandler* each_ = nullptr;
+    Json* streamed_ = nullptr;  // the open array whose elements are handed on
+    Json element_;
+    size_t element_begin_ = 0;
 };
 
 }  // namespace
@@ -247,14 +274,36 @@ ParseError::ParseError(size_t l, size_t c, const std::string& why)
       column(c),
       reason(why) {}
 
-Json parse(std::string_view text) {
+std::pair<size_t, size_t> lineColumn(std::string_view text, size_t offset) { return lineColumnOf(text, offset); }
+
+std::string writeAt(const Json& v, size_t indent, size_t column) {
+    std::string out;
+    writeValue(out, v, indent, column);
+    return out;
+}
+
+bool fitsOnOneLine(const Json& v, size_t column) {
+    long budget = long(kWidth) - long(column);
+    return !v.is_structured() || v.empty() || fitsInline(v, budget);
+}
+
+namespace {
+Json parseWith(std::string_view text, const std::string* key, const ElementHandler* each) {
     size_t read = 0;
     StrictSax sax(text, &read);
+    if (key) sax.streamArray(*key, each);
     const CountingIterator first{text.data(), text.data(), &read}, last{text.data() + text.size(), text.data(), &read};
     const bool ok = Json::sax_parse(first, last, &sax, nlohmann::detail::input_format_t::json, true, false);
     sax.rethrow();
     if (!ok) throw ParseError(1, 1, "not JSON");
     return std::move(sax.root);
+}
+}  // namespace
+
+Json parse(std::string_view text) { return parseWith(text, nullptr, nullptr); }
+
+Json parseStreamingArray(std::string_view text, const std::string& key, const ElementHandler& each) {
+    return parseWith(text, &key, &each);
 }
 
 }  // namespace sp::json

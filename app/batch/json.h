@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -48,5 +50,21 @@ struct ParseError : std::runtime_error {
 
 // Throws ParseError("line L, column C: ..."). The caller has read `text` with a size cap.
 Json parse(std::string_view text);
+
+// The same strict parse, but each element of the top-level object's array `key` is handed to `each`
+// as it closes, with its byte span [begin, end) in `text` (an object's or array's; empty for a
+// scalar, whose start the lexer has passed), and not kept: the root comes back with
+// that array empty. A report of millions of entries is read in the memory of one. An exception from
+// `each` ends the parse and reaches the caller.
+using ElementHandler = std::function<void(Json&& element, size_t begin, size_t end)>;
+Json parseStreamingArray(std::string_view text, const std::string& key, const ElementHandler& each);
+
+// The line and column (from 1, in bytes) of byte `offset` of `text`.
+std::pair<size_t, size_t> lineColumn(std::string_view text, size_t offset);
+
+// What write() gives for `v` when it stands at `column` of a line whose container is indented by
+// `indent` (a value written in parts: the reports' entries); and whether it goes on one line there.
+std::string writeAt(const Json& v, size_t indent, size_t column);
+bool fitsOnOneLine(const Json& v, size_t column);
 
 }  // namespace sp::json

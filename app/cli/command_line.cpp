@@ -14,6 +14,7 @@
 #include "core/program_name.h"
 #include "headless/grader.h"
 #include "headless/headless_runner.h"
+#include "headless/report_merge.h"
 #include "scene/schema.h"
 #include "window/window_app.h"
 

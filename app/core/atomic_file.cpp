@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -94,51 +95,60 @@ std::string checkWritableTarget(const std::string& path) {
     return target;
 }
 
-void writeFileAtomically(const std::string& path, std::string_view bytes) {
-    const std::string target = checkWritableTarget(path);
-    const fs::path t(target);
+AtomicFileWriter::AtomicFileWriter(const std::string& path) : path_(path), target_(checkWritableTarget(path)) {
+    const fs::path t(target_);
     const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
     // A leading '.' and a '.tmp-' infix so that file watchers can ignore it.
-    std::string tmpl = (dir / ("." + t.filename().string() + ".tmp-XXXXXX")).string();
-    int fd = ::mkstemp(tmpl.data());
-    if (fd < 0) throw osError("cannot create a temporary file for", path);
-    const long long fault = faultPoint();
+    temporary_ = (dir / ("." + t.filename().string() + ".tmp-XXXXXX")).string();
+    fd_ = ::mkstemp(temporary_.data());
+    if (fd_ < 0) throw osError("cannot create a temporary file for", path);
+    fault_ = faultPoint();
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_) ::unlink(temporary_.c_str());
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
     const char* p = bytes.data();
     size_t left = bytes.size();
     while (left > 0) {
         size_t chunk = left;
-        const size_t done = bytes.size() - left;
-        if (fault >= 0 && size_t(fault) <= bytes.size()) {
-            if (size_t(fault) == done) killHere();
-            if (size_t(fault) > done) chunk = std::min(chunk, size_t(fault) - done);
+        if (fault_ >= 0 && size_t(fault_) >= written_) {
+            if (size_t(fault_) == written_) killHere();
+            chunk = std::min(chunk, size_t(fault_) - written_);
         }
-        ssize_t n = ::write(fd, p, chunk);
+        const ssize_t n = ::write(fd_, p, chunk);
         if (n < 0) {
             if (errno == EINTR) continue;
-            auto err = osError("cannot write", tmpl);
-            ::close(fd);
-            ::unlink(tmpl.c_str());
-            throw err;
+            throw osError("cannot write", temporary_);
         }
         p += n;
         left -= static_cast<size_t>(n);
+        written_ += static_cast<size_t>(n);
     }
-    if (fault >= 0 && size_t(fault) == bytes.size()) killHere();
+}
+
+void AtomicFileWriter::commit() {
+    // The fault points past the bytes: after the flush (K = size + 1) or after the rename (K = size + 2).
+    if (fault_ >= 0 && size_t(fault_) == written_) killHere();
     // mkstemp creates 0600: the file gets the mode it had (grades.csv kept 0600 stays 0600), or for a
     // new file what open(2) would give it, 0666 less the process's umask.
-    ::fchmod(fd, modeForReplacement(target));
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        auto err = osError("cannot flush", tmpl);
-        ::unlink(tmpl.c_str());
-        throw err;
-    }
-    if (fault >= 0 && size_t(fault) == bytes.size() + 1) killHere();
-    if (std::rename(tmpl.c_str(), target.c_str()) != 0) {
-        auto err = osError("cannot rename the temporary file over", path);
-        ::unlink(tmpl.c_str());
-        throw err;
-    }
-    if (fault >= 0 && size_t(fault) == bytes.size() + 2) killHere();
+    ::fchmod(fd_, modeForReplacement(target_));
+    const int fd = fd_;
+    fd_ = -1;
+    if (::fsync(fd) != 0 || ::close(fd) != 0) throw osError("cannot flush", temporary_);
+    if (fault_ >= 0 && size_t(fault_) == written_ + 1) killHere();
+    if (std::rename(temporary_.c_str(), target_.c_str()) != 0) throw osError("cannot rename the temporary file over", path_);
+    committed_ = true;
+    if (fault_ >= 0 && size_t(fault_) == written_ + 2) killHere();
+}
+
+void writeFileAtomically(const std::string& path, std::string_view bytes) {
+    AtomicFileWriter out(path);
+    out.write(bytes);
+    out.commit();
 }
 
 int removeStaleTemporaries(const std::string& folder, std::chrono::seconds age) {

@@ -42,6 +42,26 @@ struct WriteFailed : std::runtime_error {
 // the rename (K = size + 2).
 void writeFileAtomically(const std::string& path, std::string_view bytes);
 
+// The same written in parts, for what is too large to hold (a merged report of millions of
+// entries): the temporary is made at construction, filled by write(), renamed over the target by
+// commit(); destroyed without commit() (an exception on the way), it is removed and the target kept.
+class AtomicFileWriter {
+public:
+    explicit AtomicFileWriter(const std::string& path);  // throws WriteRefused, WriteFailed
+    ~AtomicFileWriter();
+    AtomicFileWriter(const AtomicFileWriter&) = delete;
+    AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+    void write(std::string_view bytes);  // throws WriteFailed
+    void commit();                        // throws WriteFailed
+
+private:
+    std::string path_, target_, temporary_;
+    int fd_ = -1;
+    size_t written_ = 0;
+    long long fault_ = -1;
+    bool committed_ = false;
+};
+
 // The mode a file written at `target` gets: the mode of the regular file there now, else 0666 less the
 // process's umask (as open(2) with O_CREAT gives).
 mode_t modeForReplacement(const std::string& target);

@@ -81,9 +81,6 @@ std::optional<std::pair<int, int>> parsePixel(const std::string& text);
 // `dirs`: where shaders/, presets/ and assets/ are (io/resource_paths.h).
 int runHeadless(const HeadlessOptions& options, const ResourceDirs& dirs);
 
-// --merge-reports: the JSON reports of several runs (shards) as one, written to `report` (.json or
-// .xml; "" prints JSON on stdout), with the summary line. Exit code as a batch of all their entries.
-int mergeReports(const std::vector<std::string>& inputs, const std::string& report);
 
 // Prints the headless context's API, version and renderer; exit code as above.
 int printGlInfo();

@@ -230,6 +230,12 @@ TEST(Batch, SeveralPresetsAListAndShardsCoverTheSetOnce) {
     RunResult absurd = runPlayground({"--merge-reports", t.path("absurd.json")});
     EXPECT_EQ(absurd.exit_code, 2);
     EXPECT_NE(absurd.err.find("3e+29 is not a duration"), std::string::npos) << absurd.err;
+    // What is wrong with an entry is told at its line and column, as a JSON error is.
+    writeFile(t.dir, "maybe.json", "{\"results\": [\n  {\"name\": \"a\", \"status\": \"ok\"},\n  {\"name\": \"b\", \"status\": \"maybe\"}]}");
+    RunResult maybe = runPlayground({"--merge-reports", t.path("maybe.json")});
+    EXPECT_EQ(maybe.exit_code, 2);
+    EXPECT_NE(maybe.err.find("maybe.json:3:3: entry \"b\": status \"maybe\" is not ok, failed or error"), std::string::npos)
+        << maybe.err;
     // Several --preset, and a list on stdin.
     RunResult two = runPlayground({"--headless", "--preset", all[0], "--preset", all[1], "--out-dir", t.path("two")});
     EXPECT_EQ(two.exit_code, 0) << two.err;

@@ -237,6 +237,56 @@ TEST(BatchReport, SummaryJsonAndJunitAgree) {
     EXPECT_EQ(batchExitCode(r), 3);
 }
 
+// The report written entry by entry (ReportWriter, which --merge-reports streams through) is the text of
+// the whole report as one JSON value: empty, one short entry (its array on one line), long entries
+// (one a line), the thresholds.
+TEST(BatchReport, WrittenEntryByEntryItIsTheWholeValuesText) {
+    BatchReport r;
+    r.seconds = 2.5;
+    EXPECT_EQ(reportJson(r), json::write(reportValue(r)) + "\n");
+    JobResult a;
+    a.name = a.preset = "a.toml";
+    r.results.push_back(a);
+    EXPECT_EQ(reportJson(r), json::write(reportValue(r)) + "\n");
+    EXPECT_NE(reportJson(r).find("\"results\": [{"), std::string::npos) << reportJson(r);
+    JobResult b = a;
+    b.status = JobStatus::Failed;
+    b.compare = CompareResult{};
+    b.compare->verdict = CompareVerdict::Fail;
+    b.index = 7;
+    r.results.push_back(b);
+    r.thresholds = CompareThresholds{};
+    for (int i = 0; i < 5; ++i) r.results.push_back(a);
+    EXPECT_EQ(reportJson(r), json::write(reportValue(r)) + "\n");
+    EXPECT_NE(reportJson(r).find("\"results\": [\n    {"), std::string::npos) << reportJson(r);
+}
+
+// A strict parse that hands the elements of one array on as they close, each with its text's span.
+TEST(Json, AStreamedArrayHandsEachElementWithItsSpan) {
+    const std::string text = "{\"a\": {\"results\": [9]},\n \"results\": [{\"x\": [1, {\"y\": 2}]}, 3, \"s\", {}], \"z\": 1}";
+    std::vector<std::string> spans;
+    std::vector<json::Json> values;
+    const json::Json root = json::parseStreamingArray(text, "results", [&](json::Json&& v, size_t b, size_t e) {
+        spans.push_back(text.substr(b, e - b));
+        values.push_back(std::move(v));
+    });
+    EXPECT_EQ(spans, (std::vector<std::string>{"{\"x\": [1, {\"y\": 2}]}", "", "", "{}"}));  // containers' spans
+    ASSERT_EQ(values.size(), 4u);
+    EXPECT_EQ(values[1], 3);
+    EXPECT_EQ(values[2], "s");
+    EXPECT_EQ(values[0], json::parse(spans[0]));
+    EXPECT_EQ(root.at("results"), json::Json::array());
+    EXPECT_EQ(root.at("a").at("results"), json::Json::array({9}));  // only the top level's array
+    EXPECT_EQ(root.at("z"), 1);
+    // Strictness inside the streamed elements: a key twice, with its place.
+    try {
+        json::parseStreamingArray("{\"results\": [\n{\"k\": 1, \"k\": 2}]}", "results", [](json::Json&&, size_t, size_t) {});
+        FAIL();
+    } catch (const json::ParseError& e) {
+        EXPECT_EQ(e.line, 2u);
+    }
+}
+
 TEST(Shards, EveryPresetIsInExactlyOneShard) {
     std::vector<PresetJob> jobs;
     for (int i = 0; i < 23; ++i) jobs.push_back({"p" + std::to_string(100 + i) + ".toml", "", ""});
