@@ -3,6 +3,7 @@
 #include "core/bounded_read.h"
 #include "io/obj_reader.h"
 #include "io/ply_reader.h"
+#include "io/stl_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -401,6 +402,7 @@ void summarizeModel(LoadedModel& model, size_t skipped_faces, size_t degenerate_
 LoadedModel importModelFromMemory(const std::string& bytes, const std::string& hint, const std::string& name) {
     if (isObj("x." + hint)) return readObjText(bytes, name);
     if (isPlyFile("x." + hint)) return readPlyBytes(bytes, name);
+    if (isStlFile("x." + hint)) return readStlBytes(bytes, name);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
     if (!scene) throw AssetError(name, std::string("cannot be loaded: ") + importer.GetErrorString());
@@ -451,10 +453,11 @@ LoadedModel importModelInProcess(const std::string& path, const ImportProgress& 
         }
         return importModelFromMemory(converted, hint, path);
     }
-    // OBJ and PLY: the playground's own readers, the fastest (io/obj_reader.h, io/ply_reader.h); every
-    // other format through assimp.
+    // OBJ, PLY and STL: the playground's own readers, the fastest (io/obj_reader.h, io/ply_reader.h,
+    // io/stl_reader.h); every other format through assimp.
     if (isObj(path)) return readObjFile(path, progress);
     if (isPlyFile(path)) return readPlyFile(path, progress);
+    if (isStlFile(path)) return readStlFile(path, progress);
     return importModelWithAssimp(path, progress);
 }
 

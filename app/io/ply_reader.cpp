@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/bounded_read.h"
+#include "io/chunked_input.h"
 
 namespace sp {
 
@@ -19,7 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr size_t kChunk = size_t(1) << 20;
 constexpr size_t kMaxHeader = size_t(64) << 10;
 constexpr size_t kMaxProperties = 256;
 constexpr size_t kMaxPolygon = 1024;  // corners of one face
@@ -87,91 +87,9 @@ struct Element {
 
 enum class Format { Ascii, Little, Big };
 
-// The file in chunks of kChunk bytes: values are read across chunk boundaries without holding the file.
-class Input {
-public:
-    Input(FILE* f, const std::string* bytes, const std::string& path) : f_(f), bytes_(bytes), path_(path) {
-        if (bytes_) {
-            p_ = bytes_->data();
-            end_ = p_ + bytes_->size();
-        }
-    }
-    std::function<void(size_t)> on_chunk;
-
-    // At least `n` bytes (n <= kChunk) at data(), else false at the end of the file.
-    bool need(size_t n) {
-        if (size_t(end_ - p_) >= n) return true;
-        if (!f_) return false;
-        const size_t left = size_t(end_ - p_);
-        if (buffer_.empty()) buffer_.resize(2 * kChunk);
-        if (left) std::memmove(buffer_.data(), p_, left);
-        const size_t got = std::fread(buffer_.data() + left, 1, buffer_.size() - left, f_);
-        read_ += got;
-        if (on_chunk && got) on_chunk(read_);
-        p_ = buffer_.data();
-        end_ = p_ + left + got;
-        return size_t(end_ - p_) >= n;
-    }
-    const char* data() const { return p_; }
-    void skip(size_t n) { p_ += n; }
-    // The header: lines up to and including "end_header".
-    bool line(std::string_view& out) {
-        for (;;) {
-            const char* nl = p_ < end_ ? static_cast<const char*>(std::memchr(p_, '\n', size_t(end_ - p_))) : nullptr;
-            if (nl) {
-                out = std::string_view(p_, size_t(nl - p_));
-                if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
-                header_ += size_t(nl + 1 - p_);
-                p_ = nl + 1;
-                return header_ <= kMaxHeader;
-            }
-            const size_t have = size_t(end_ - p_);
-            if (have > kMaxHeader || !need(have + 1)) return false;
-        }
-    }
-    // The next whitespace-separated token of the current line of an ASCII body (at most 256
-    // characters); false at the line's end: one element a line, so a short line leaves the rest unset.
-    bool token(std::string_view& out) {
-        for (;;) {
-            while (p_ < end_ && (*p_ == ' ' || *p_ == '\t' || *p_ == '\r')) ++p_;
-            if (p_ < end_) break;
-            if (!need(1)) return false;
-        }
-        if (*p_ == '\n') return false;
-        if (!need(257)) need(size_t(end_ - p_));  // the last token of the file
-        const char* start = p_;
-        while (p_ < end_ && !(*p_ == ' ' || *p_ == '\t' || *p_ == '\r' || *p_ == '\n')) ++p_;
-        if (p_ - start > 256) throw AssetError(path_, "a value of more than 256 characters");
-        out = std::string_view(start, size_t(p_ - start));
-        return true;
-    }
-    // Past the end of the current line (what is left on it is ignored).
-    void nextLine() {
-        for (;;) {
-            const char* nl = p_ < end_ ? static_cast<const char*>(std::memchr(p_, '\n', size_t(end_ - p_))) : nullptr;
-            if (nl) {
-                p_ = nl + 1;
-                return;
-            }
-            p_ = end_;
-            if (!need(1)) return;
-        }
-    }
-    size_t bodyOffset() const { return header_; }
-
-private:
-    FILE* f_;
-    const std::string* bytes_;
-    std::string path_;
-    std::vector<char> buffer_;
-    const char* p_ = nullptr;
-    const char* end_ = nullptr;
-    size_t read_ = 0, header_ = 0;
-};
-
 class PlyParser {
 public:
-    PlyParser(Input& in, const std::string& path, size_t file_size) : in_(in), path_(path), file_size_(file_size) {}
+    PlyParser(ChunkedInput& in, const std::string& path, size_t file_size) : in_(in), path_(path), file_size_(file_size) {}
 
     LoadedModel parse() {
         readHeader();
@@ -196,10 +114,10 @@ private:
 
     void readHeader() {
         std::string_view line;
-        if (!in_.line(line) || line != "ply") fail("not a PLY file (its first line is not \"ply\")");
+        if (!in_.line(line, 256) || line != "ply") fail("not a PLY file (its first line is not \"ply\")");
         bool have_format = false;
         while (true) {
-            if (!in_.line(line)) fail("its header has no end_header within " + std::to_string(kMaxHeader / 1024) + " KiB");
+            if (!in_.line(line, 4096) || in_.consumed() > kMaxHeader) fail("its header has no end_header within " + std::to_string(kMaxHeader / 1024) + " KiB");
             std::vector<std::string_view> w = words(line);
             if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
             if (w[0] == "end_header") break;
@@ -231,7 +149,7 @@ private:
         }
         if (!have_format) fail("its header names no format");
         // Every count must fit in the bytes after the header: nothing is allocated for what is not there.
-        const size_t body = file_size_ > in_.bodyOffset() ? file_size_ - in_.bodyOffset() : 0;
+        const size_t body = file_size_ > in_.consumed() ? file_size_ - in_.consumed() : 0;
         size_t least = 0;
         for (const Element& e : elements_) {
             const size_t each = e.leastBytes(format_ == Format::Ascii);
@@ -383,7 +301,7 @@ private:
         return out;
     }
 
-    Input& in_;
+    ChunkedInput& in_;
     std::string path_;
     size_t file_size_;
     Format format_ = Format::Ascii;
@@ -395,32 +313,15 @@ private:
 
 }  // namespace
 
-bool isPlyFile(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".ply";
-}
+bool isPlyFile(const std::string& path) { return hasExtension(path, ".ply"); }
 
 LoadedModel readPlyBytes(const std::string& bytes, const std::string& path) {
-    Input in(nullptr, &bytes, path);
+    ChunkedInput in(nullptr, &bytes, path);
     return PlyParser(in, path, bytes.size()).parse();
 }
 
 LoadedModel readPlyFile(const std::string& path, const ImportProgress& progress) {
-    size_t size = 0;
-    try {
-        size = checkRegularFile(path, kMaxModelFileBytes);
-    } catch (const FileRefused& e) {
-        throw AssetError(path, e.reason == "no such file" ? "no such model file" : e.reason);
-    }
-    std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!file) throw AssetError(path, "cannot be opened for reading");
-    Input in(file.get(), nullptr, path);
-    if (progress && size > 0)
-        in.on_chunk = [&](size_t read) { progress(LoadPhase::Read, float(std::min(1.0, double(read) / double(size)))); };
-    LoadedModel model = PlyParser(in, path, size).parse();
-    if (progress) progress(LoadPhase::Import, -1.0f);
-    return model;
+    return readModelInChunks(path, progress, [&](ChunkedInput& in, size_t size) { return PlyParser(in, path, size).parse(); });
 }
 
 }  // namespace sp

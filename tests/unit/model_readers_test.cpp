@@ -1,6 +1,6 @@
-// The playground's PLY reader (io/ply_reader.h) against assimp's import of the same files: the same
-// triangles (count, area, bounds), the same vertex attributes; and the hostile cases a reader of
-// binary counts must refuse cheaply.
+// The playground's PLY and STL readers (io/ply_reader.h, io/stl_reader.h) against assimp's import of
+// the same files: the same triangles (count, area, bounds), the same vertex attributes; and the
+// hostile cases a reader of binary counts must refuse cheaply.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "io/ply_reader.h"
+#include "io/stl_reader.h"
 
 namespace fs = std::filesystem;
 using namespace sp;
@@ -144,4 +145,49 @@ TEST(PlyReader, AFileWithoutFacesIsItsPoints) {
     const LoadedModel m = readPlyFile("/usr/share/assimp/models/PLY/points.ply");
     EXPECT_TRUE(m.mesh.indices.empty());
     EXPECT_EQ(m.mesh.point_indices.size(), 4u);
+}
+
+TEST(StlReader, EveryStlOfAssimpsTestModelsGivesAssimpsTriangles) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator("/usr/share/assimp/models/STL")) {
+        const std::string path = e.path().string();
+        if (!isStlFile(path)) continue;
+        LoadedModel ours, theirs;
+        try {
+            theirs = importModelWithAssimp(path);
+        } catch (const AssetError&) {
+            continue;
+        }
+        ASSERT_NO_THROW(ours = readStlFile(path)) << path;
+        EXPECT_EQ(ours.mesh.triangleCount(), theirs.mesh.triangleCount()) << path;
+        EXPECT_NEAR(area(ours.mesh), area(theirs.mesh), 1e-4 * std::max(1.0, area(theirs.mesh))) << path;
+        EXPECT_LT(glm::length(lowest(ours.mesh) - lowest(theirs.mesh)), 1e-4f) << path;
+        ++n;
+    }
+    EXPECT_GE(n, 5);
+}
+
+TEST(StlReader, BinaryIsToldBySizeAndACountTheFileCannotHoldIsText) {
+    // A binary file whose header starts with "solid", as some exporters write it.
+    std::string bin = "solid but binary" + std::string(64, ' ');
+    const uint32_t count = 1;
+    bin.append(reinterpret_cast<const char*>(&count), 4);
+    const float tri[12] = {0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 2, 0};  // a zero normal: the triangle's own
+    bin.append(reinterpret_cast<const char*>(tri), sizeof tri);
+    bin += std::string(2, '\0');
+    const LoadedModel m = readStlFile(write("solid_binary.stl", bin));
+    ASSERT_EQ(m.mesh.triangleCount(), 1u);
+    EXPECT_EQ(m.mesh.vertices[1].position, glm::vec3(2, 0, 0));
+    EXPECT_EQ(m.mesh.vertices[0].normal, glm::vec3(0, 0, 1));
+    // A count of 2^32 - 1 in a 134-byte file: not binary, and not text either.
+    std::string lie = std::string(80, 'x');
+    const uint32_t huge = 0xffffffffu;
+    lie.append(reinterpret_cast<const char*>(&huge), 4);
+    lie += std::string(50, '\0');
+    try {
+        readStlFile(write("lie.stl", lie));
+        FAIL();
+    } catch (const AssetError& e) {
+        EXPECT_NE(std::string(e.what()).find("not an STL file"), std::string::npos) << e.what();
+    }
 }
