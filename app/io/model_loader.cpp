@@ -332,6 +332,14 @@ private:
 // smooth across shared corners.
 constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_FindInvalidData;
 
+// glTF is indexed already: its vertices are shared where its exporter shared them, and joining them
+// again took assimp 2.3 s and 900 MB for 3M triangles (of 2.7 s and 1.1 GB; bench/model_bench.sh).
+// A glTF whose vertices are not shared is welded with mesh.weld, like an STL.
+unsigned importFlags(const std::string& extension) {
+    return extension == ".gltf" || extension == ".glb" ? kImportFlags & ~unsigned(aiProcess_JoinIdenticalVertices)
+                                                       : kImportFlags;
+}
+
 LoadedModel collect(const aiScene* scene, const std::string& path) {
     Collector c{scene, {}, {}};
     if (scene->mRootNode) c.visitAll(scene->mRootNode);
@@ -404,7 +412,7 @@ LoadedModel importModelFromMemory(const std::string& bytes, const std::string& h
     if (isPlyFile("x." + hint)) return readPlyBytes(bytes, name);
     if (isStlFile("x." + hint)) return readStlBytes(bytes, name);
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, hint.c_str());
+    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), importFlags("." + hint), hint.c_str());
     if (!scene) throw AssetError(name, std::string("cannot be loaded: ") + importer.GetErrorString());
     return collect(scene, name);
 }
@@ -466,7 +474,7 @@ LoadedModel importModelWithAssimp(const std::string& path, const ImportProgress&
     auto* io = new CheckedIOSystem(path);
     importer.SetIOHandler(io);  // the importer owns and deletes it
     if (progress) importer.SetProgressHandler(new ProgressHandler(progress));  // owned by the importer too
-    const aiScene* scene = importer.ReadFile(path, kImportFlags);
+    const aiScene* scene = importer.ReadFile(path, importFlags(lowerExtension(path)));
     if (!scene) {
         const std::string why = io->outside.empty() ? std::string()
                                                     : " (it names " + io->outside.front() +

@@ -191,3 +191,24 @@ TEST(StlReader, BinaryIsToldBySizeAndACountTheFileCannotHoldIsText) {
         EXPECT_NE(std::string(e.what()).find("not an STL file"), std::string::npos) << e.what();
     }
 }
+
+// glTF is indexed already: assimp's joining of identical vertices (2.3 s and 900 MB of a 3M-triangle
+// file) is not asked for, so a file's vertices stay as it indexes them, duplicates included.
+TEST(GltfImport, VerticesStayAsTheFileIndexesThem) {
+    // Two triangles over four vertices, of which vertex 3 repeats vertex 0's position.
+    std::string bin;
+    const float pos[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0};
+    const uint16_t idx[6] = {0, 1, 2, 3, 2, 1};
+    bin.append(reinterpret_cast<const char*>(pos), sizeof pos);
+    bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    write("quad.bin", bin);
+    const std::string gltf = write("quad.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+ "nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+ "buffers": [{"byteLength": 60, "uri": "quad.bin"}],
+ "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+               {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}]})");
+    const LoadedModel m = importModelInProcess(gltf);
+    EXPECT_EQ(m.mesh.vertices.size(), 4u);
+    EXPECT_EQ(m.mesh.triangleCount(), 2u);
+}
