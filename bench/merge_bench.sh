@@ -39,12 +39,12 @@ with open(f"{out}/one.json", "w") as f:
 PY
 size=$(cat "$OUT"/shard*.json | wc -c)
 /usr/bin/time -f "%e %M" -o "$OUT/t" "$BIN" --merge-reports "$OUT/one.json" --report "$OUT/one_merged.json" >/dev/null
-read -r _ base < "$OUT/t"
+read -r _ base < <(tail -1 "$OUT/t")
 echo "machine: $(bench_machine)"
 echo "input: $SHARDS reports, $ENTRIES entries, $((size / 1000000)) MB; baseline (one entry) $((base / 1024)) MB"
 for fmt in json xml; do
   /usr/bin/time -f "%e %M" -o "$OUT/t" "$BIN" --merge-reports "$OUT"/shard*.json --report "$OUT/merged.$fmt" >/dev/null
-  read -r t m < "$OUT/t"
+  read -r t m < <(tail -1 "$OUT/t")
   printf '%-4s %6.1f s  peak %5d MB  (baseline + %.2fx the input)  output %d MB\n' "$fmt" "$t" "$((m / 1024))" \
     "$(echo "($m - $base) * 1024 / $size" | bc -l)" "$(($(wc -c < "$OUT/merged.$fmt") / 1000000))"
 done

@@ -484,6 +484,9 @@ void throwFailure(const std::string& path, const ModelImportLimits& limits, cons
 LoadedModel loadModelFile(const std::string& path, const ModelImportLimits& limits, LoadProgress* progress) {
     int fds[2], err[2];
     if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    // A large mesh crosses in 1 MiB pieces rather than the default 64 KiB (fewer wake-ups of either
+    // side); refused by the system's pipe-max-size, the default stays.
+    ::fcntl(fds[1], F_SETPIPE_SZ, 1 << 20);
     if (::pipe2(err, O_CLOEXEC | O_NONBLOCK) != 0) {
         ::close(fds[0]);
         ::close(fds[1]);
