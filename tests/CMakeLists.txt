@@ -18,7 +18,7 @@ add_executable(unit_tests
   unit/hardening_test.cpp unit/scene_schema_test.cpp unit/obj_reader_test.cpp unit/lesson_list_test.cpp
   unit/formula_text_test.cpp unit/gizmos_test.cpp unit/batch_tools_test.cpp unit/layering_test.cpp unit/subprocess_test.cpp
   unit/uniform_table_test.cpp unit/panel_keys_test.cpp unit/run_mode_test.cpp unit/function_length_test.cpp
-  unit/sandbox_files_test.cpp unit/preset_merge_test.cpp unit/png_reader_test.cpp unit/model_readers_test.cpp)
+  unit/sandbox_files_test.cpp unit/preset_merge_test.cpp unit/png_reader_test.cpp unit/model_readers_test.cpp unit/scene_memory_test.cpp)
 target_link_libraries(unit_tests PRIVATE sp_scene sp_geometry sp_io sp_texture sp_render sp_ui sp_batch sp_headless sp_cli
   GTest::gtest_main)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${STB_INCLUDE_DIR})

@@ -12,10 +12,11 @@ void SceneMemory::begin() {
 
 std::string SceneMemory::charge(const std::string& key, size_t bytes) {
     if (counted_.count(key)) return {};
-    if (bytes > limit_ || used_ > limit_ - bytes)
+    const std::string budget = "the scene memory budget of " + describeBytes(limit_) + " (--scene-memory-limit SIZE raises it)";
+    if (bytes > limit_) return "needs " + describeBytes(bytes) + ", more than all of " + budget;
+    if (used_ > limit_ - bytes)
         return "needs " + describeBytes(bytes) + ", and the scene's textures and meshes before it take " +
-               describeBytes(used_) + " of the scene memory budget of " + describeBytes(limit_) +
-               " (--scene-memory-limit SIZE raises it)";
+               describeBytes(used_) + " of " + budget;
     counted_.insert(key);
     used_ += bytes;
     return {};

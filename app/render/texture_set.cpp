@@ -228,12 +228,17 @@ size_t expectedBytes(const std::string& source, const std::string& path, bool in
             index = std::isdigit(static_cast<unsigned char>(source[i])) ? index * 10 + size_t(source[i] - '0') : (1u << 20);
         if (!embedded->images || index >= embedded->images->size()) return 0;
         const EmbeddedImage& img = (*embedded->images)[index];
-        if (img.height != 0 || !headerImageSize(img.bytes.substr(0, 64 * 1024), w, h)) return 0;
+        if (img.height != 0 || !headerImageSize(img.bytes.substr(0, 64 * 1024), w, h) || w > kMaxImageDimension ||
+            h > kMaxImageDimension || w * h > kMaxImageTexels)
+            return 0;
         return textureBytes(w, h, 4, mipmaps);
     }
     if (path.empty()) return 0;
     const auto size = imageFileSize(path);
-    if (!size) return 0;
+    // Over the image limits the loader refuses it for its size, which says more than the budget would.
+    if (!size || size->first > kMaxImageDimension || size->second > kMaxImageDimension ||
+        size->first * size->second > kMaxImageTexels)
+        return 0;
     std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     return textureBytes(size->first, size->second, ext == ".hdr" ? 8 : 4, mipmaps);
