@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -233,21 +234,23 @@ private:
                     skipProperty(p);
                     continue;
                 }
-                const double x = value(p.type);
+                // A double beyond float's range is infinite (a plain conversion of it is undefined).
+                const double d = value(p.type);
+                const float x = std::fabs(d) > double(std::numeric_limits<float>::max()) ? float(d > 0 ? INFINITY : -INFINITY) : float(d);
                 // Colours: integers are 0..max of their type, floats 0..1.
-                const double c = p.type == Type::Uint8 ? x / 255.0 : p.type == Type::Uint16 ? x / 65535.0 : x;
+                const float c = p.type == Type::Uint8 ? x / 255.0f : p.type == Type::Uint16 ? x / 65535.0f : x;
                 switch (p.role) {
-                    case Role::X: v.position.x = float(x); break;
-                    case Role::Y: v.position.y = float(x); break;
-                    case Role::Z: v.position.z = float(x); break;
-                    case Role::NX: v.normal.x = float(x); break;
-                    case Role::NY: v.normal.y = float(x); break;
-                    case Role::NZ: v.normal.z = float(x); break;
-                    case Role::U: v.uv.x = float(x); break;
-                    case Role::V: v.uv.y = float(x); break;
-                    case Role::Red: v.color.r = float(c); break;
-                    case Role::Green: v.color.g = float(c); break;
-                    case Role::Blue: v.color.b = float(c); break;
+                    case Role::X: v.position.x = x; break;
+                    case Role::Y: v.position.y = x; break;
+                    case Role::Z: v.position.z = x; break;
+                    case Role::NX: v.normal.x = x; break;
+                    case Role::NY: v.normal.y = x; break;
+                    case Role::NZ: v.normal.z = x; break;
+                    case Role::U: v.uv.x = x; break;
+                    case Role::V: v.uv.y = x; break;
+                    case Role::Red: v.color.r = c; break;
+                    case Role::Green: v.color.g = c; break;
+                    case Role::Blue: v.color.b = c; break;
                     case Role::None: break;
                 }
             }

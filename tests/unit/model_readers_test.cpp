@@ -132,13 +132,14 @@ TEST(PlyReader, CountsThatTheFileCannotHoldAreRefusedBeforeAllocating) {
 }
 
 TEST(PlyReader, FacesOnMissingOrNonFiniteVerticesAreSkippedAndCounted) {
-    const std::string path = write("bad_faces.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                                                    "property float z\nelement face 3\nproperty list uchar int vertex_indices\n"
-                                                    "end_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 0\n3 0 1 2\n3 0 1 9\n3 0 1 3\n");
+    // Vertex 3 is not a number, vertex 4 beyond a float's range (an infinity, not undefined behaviour).
+    const std::string path = write("bad_faces.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+                                                    "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                                                    "end_header\n0 0 0\n1 0 0\n0 1 0\nnan 0 0\n1e300 0 0\n3 0 1 2\n3 0 1 9\n3 0 1 3\n3 0 1 4\n");
     const LoadedModel m = readPlyFile(path);
     EXPECT_EQ(m.mesh.triangleCount(), 1u);
     ASSERT_FALSE(m.warnings.empty());
-    EXPECT_NE(m.warnings[0].find("2 faces skipped"), std::string::npos) << m.warnings[0];
+    EXPECT_NE(m.warnings[0].find("3 faces skipped"), std::string::npos) << m.warnings[0];
 }
 
 TEST(PlyReader, AFileWithoutFacesIsItsPoints) {
