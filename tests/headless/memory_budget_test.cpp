@@ -76,7 +76,13 @@ TEST(MemoryBudget, A16BitTextureOf8192SquaredPeaksUnder600MB) {
                                            "--height", "64"},
                                           120);
     ASSERT_EQ(r.exit_code, 0) << r.err;
+#ifdef SP_SANITIZER_BUILD
+    // ASan's shadow (an eighth of what is mapped) and its own allocator's memory come on top: 618 MB
+    // in CI. The normal build holds the 600 MB line (437 MB here).
+    EXPECT_LT(r.peak_rss_kb, 720 * 1024);
+#else
     EXPECT_LT(r.peak_rss_kb, 600 * 1024);
+#endif
     // The high byte of each 16-bit channel, 0xC0 : 0x40 : 0x20, scaled alike by the (white, specular-free) light.
     const glm::vec3 c = loadPng(dir + "/out.png").at(32, 32);
     ASSERT_GT(c.b, 0.02f) << c.r << " " << c.g << " " << c.b;
