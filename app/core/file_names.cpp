@@ -1,5 +1,8 @@
 #include "core/file_names.h"
 
+#include <cctype>
+#include <filesystem>
+
 namespace sp {
 
 namespace {
@@ -53,6 +56,12 @@ std::optional<std::string> decodeFileName(std::string_view file) {
         i += 2;
     }
     return out;
+}
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
 }
 
 }  // namespace sp

@@ -19,4 +19,8 @@ std::string portableFileName(std::string_view name);
 // The name portableFileName made `file` from; nullopt when `file` is not one it makes.
 std::optional<std::string> decodeFileName(std::string_view file);
 
+// A path's extension in lower case, with its dot: ".obj" for "a/B.OBJ", "" for none. What the readers
+// and writers go by to tell a file's format.
+std::string lowerExtension(const std::string& path);
+
 }  // namespace sp

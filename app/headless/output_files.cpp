@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/file_names.h"
 #include "headless/preset_render.h"
 #include "io/image_loader.h"
 #include "io/png_writer.h"
@@ -20,8 +21,7 @@ namespace fs = std::filesystem;
 
 void checkPngPath(const std::string& option, const std::string& path, PngPathUse use) {
     if (path == "-" && use == PngPathUse::WrittenOrStdout) return;
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower((unsigned char)c));
+    const std::string ext = lowerExtension(path);
     if (ext == ".png") return;
     if (use == PngPathUse::Reference)
         throw BadInput(option + " " + path + ": a reference is a PNG image, so its name must end in .png" +

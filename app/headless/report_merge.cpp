@@ -19,7 +19,7 @@ namespace sp {
 
 namespace {
 
-// Where one entry's text lies, and what the head of the merged report needs of it.
+// Where one entry's text lies, in which report, and its place in the whole batch (for the order).
 struct EntrySpan {
     uint64_t begin = 0;
     uint32_t length = 0;

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_names.h"
 #include "platform/gl_context.h"
 
 namespace sp {
@@ -20,12 +21,6 @@ namespace sp {
 namespace fs = std::filesystem;
 
 namespace {
-std::string lowerExtension(const std::string& path) {
-    std::string e = fs::path(path).extension().string();
-    for (char& c : e) c = char(std::tolower((unsigned char)c));
-    return e;
-}
-
 // ffmpeg's last lines: what it said when it failed.
 std::string tail(const std::string& path, size_t bytes = 600) {
     std::ifstream in(path, std::ios::binary | std::ios::ate);

@@ -105,10 +105,4 @@ LoadedModel readModelInChunks(const std::string& path, const ImportProgress& pro
     return model;
 }
 
-bool hasExtension(const std::string& path, const char* extension) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == extension;
-}
-
 }  // namespace sp

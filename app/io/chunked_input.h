@@ -52,7 +52,4 @@ private:
 LoadedModel readModelInChunks(const std::string& path, const ImportProgress& progress,
                               const std::function<LoadedModel(ChunkedInput&, size_t size)>& read);
 
-// Whether `path` ends in `extension` (".ply"), in any case.
-bool hasExtension(const std::string& path, const char* extension);
-
 }  // namespace sp

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/bounded_read.h"
+#include "core/file_names.h"
 #include "io/png_reader.h"
 
 #include <stb/stb_image.h>
@@ -41,9 +42,6 @@ int32_t le32(const std::string& s, size_t i) { return int32_t(le16(s, i) | le16(
                                std::to_string(kMaxImageTexels / (1024 * 1024)) + " Mi texels in all");
 }
 
-bool tooLarge(long long w, long long h) {
-    return w > kMaxImageDimension || h > kMaxImageDimension || w * h > kMaxImageTexels;
-}
 
 // A PNG's chunks must fit in the file: stb allocates what a chunk's length
 // field claims before it reads the chunk (a 168-byte file claiming a 1.8 GB
@@ -110,6 +108,12 @@ FILE* openChecked(const std::string& path, size_t& size) {
 }
 
 }  // namespace
+
+bool tooLarge(long long w, long long h) {
+    return w > kMaxImageDimension || h > kMaxImageDimension || w * h > kMaxImageTexels;
+}
+
+bool isRadianceFile(const std::string& path) { return lowerExtension(path) == ".hdr"; }
 
 bool headerImageSize(const std::string& s, long long& w, long long& h) {
     if (s.size() >= 24 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 && s.compare(12, 4, "IHDR") == 0) {
@@ -186,13 +190,6 @@ void decodeImageFromMemory(const std::string& bytes, const std::string& name, Im
     std::unique_ptr<FILE, int (*)(FILE*)> file(fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb"), &std::fclose);
     if (!file) throw AssetError(name, "cannot be read");
     decodeImage(file.get(), bytes.size(), name, rows, sink);
-}
-
-Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows) {
-    Image img;
-    ImageBuilder builder(img);
-    decodeImageFromMemory(bytes, name, builder, rows);
-    return img;
 }
 
 namespace {

@@ -24,6 +24,11 @@ inline constexpr long long kMaxImageTexels = 64ll * 1024 * 1024;
 // The file itself (a regular file, core/bounded_read.h).
 inline constexpr size_t kMaxImageFileBytes = size_t(256) << 20;
 
+// Whether an image of w x h texels is over those limits (and refused for its size).
+bool tooLarge(long long width, long long height);
+// Whether `path` names a Radiance HDR file (by its extension): its texels are float, RGBA16F on the GPU.
+bool isRadianceFile(const std::string& path);
+
 // The size an image file's header claims (PNG, BMP, GIF, PSD, JPEG), read
 // without stb: stbi_info refuses a PNG over 2^30 bytes decoded with "unknown
 // image type", and the user should hear the size instead. False when the
@@ -59,12 +64,11 @@ public:
 
 // Decodes into `sink`; throws AssetError naming the file: missing, unreadable, corrupt, too large.
 void decodeImageFile(const std::string& path, ImageSink& sink, ImageRows rows = ImageRows::BottomUp);
+// The same for an image file's bytes in memory (a model's embedded texture); `name` names it in errors.
 void decodeImageFromMemory(const std::string& bytes, const std::string& name, ImageSink& sink,
                            ImageRows rows = ImageRows::BottomUp);
 
 // Throws AssetError naming the file: missing, unreadable, corrupt, too large.
 Image loadImageFile(const std::string& path, ImageRows rows = ImageRows::BottomUp);
-// The same for an image file's bytes in memory (a model's embedded texture); `name` names it in errors.
-Image loadImageFromMemory(const std::string& bytes, const std::string& name, ImageRows rows = ImageRows::BottomUp);
 
 }  // namespace sp

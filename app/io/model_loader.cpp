@@ -1,6 +1,7 @@
 #include "io/model_loader.h"
 
 #include "core/bounded_read.h"
+#include "core/file_names.h"
 #include "io/obj_reader.h"
 #include "io/ply_reader.h"
 #include "io/stl_reader.h"
@@ -88,13 +89,6 @@ FileMaterial readMaterial(const aiScene* scene, const aiMaterial* m, const std::
                                "': its metallic-roughness texture is ignored (the Phong model has no metalness)");
     }
     return out;
-}
-
-// ".obj" for "a/B.OBJ".
-std::string lowerExtension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    return ext;
 }
 
 struct Collector {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/bounded_read.h"
+#include "core/file_names.h"
 #include "io/chunked_input.h"
 
 namespace sp {
@@ -316,7 +317,7 @@ private:
 
 }  // namespace
 
-bool isPlyFile(const std::string& path) { return hasExtension(path, ".ply"); }
+bool isPlyFile(const std::string& path) { return lowerExtension(path) == ".ply"; }
 
 LoadedModel readPlyBytes(const std::string& bytes, const std::string& path) {
     ChunkedInput in(nullptr, &bytes, path);

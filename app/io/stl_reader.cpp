@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/bounded_read.h"
+#include "core/file_names.h"
 #include "io/chunked_input.h"
 
 namespace sp {
@@ -117,7 +118,7 @@ LoadedModel readStl(ChunkedInput& in, size_t size, const std::string& path) {
 
 }  // namespace
 
-bool isStlFile(const std::string& path) { return hasExtension(path, ".stl"); }
+bool isStlFile(const std::string& path) { return lowerExtension(path) == ".stl"; }
 
 LoadedModel readStlBytes(const std::string& bytes, const std::string& path) {
     ChunkedInput in(nullptr, &bytes, path);

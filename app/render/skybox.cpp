@@ -25,10 +25,7 @@ public:
         if (width != size_ || height != size_) throw AssetError(file_, "its size changed since its header was read");
         hdr_ = hdr;
     }
-    void rows(int first, int count, const void* texels) override {
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexSubImage2D(face_, 0, 0, first, size_, count, GL_RGBA, hdr_ ? GL_FLOAT : GL_UNSIGNED_BYTE, texels);
-    }
+    void rows(int first, int count, const void* texels) override { uploadRows(face_, size_, first, count, hdr_, texels); }
 
 private:
     GLenum face_;
@@ -36,12 +33,6 @@ private:
     std::string file_;
     bool hdr_ = false;
 };
-
-bool isRadianceFile(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".hdr";
-}
 
 // The six faces of a folder (px.* ... nz.*, whatever the extension): their headers are read and checked
 // (square, of one size) and counted against the scene's budget before any is decoded; then each is

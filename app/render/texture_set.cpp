@@ -50,15 +50,20 @@ const std::string& slotSource(const TextureSettings& t, int i) {
     return *sources[i];
 }
 
-// A model's embedded image "*N": a compressed file's bytes (PNG, JPEG), or raw RGBA8 rows top first.
-const EmbeddedImage& embeddedImage(const EmbeddedTextures& e, const std::string& source, const std::string& name) {
+// A model's embedded image "*N": a compressed file's bytes (PNG, JPEG), or raw RGBA8 rows top first;
+// null when the file has no such image.
+const EmbeddedImage* findEmbedded(const EmbeddedTextures& e, const std::string& source) {
     size_t index = 0;
     for (size_t i = 1; i < source.size(); ++i) {
-        if (!std::isdigit(static_cast<unsigned char>(source[i])) || index > 1u << 20) throw AssetError(name, "no such image in the file");
+        if (!std::isdigit(static_cast<unsigned char>(source[i])) || index > 1u << 20) return nullptr;
         index = index * 10 + size_t(source[i] - '0');
     }
-    if (!e.images || index >= e.images->size()) throw AssetError(name, "no such image in the file");
-    return (*e.images)[index];
+    return e.images && index < e.images->size() ? &(*e.images)[index] : nullptr;
+}
+
+const EmbeddedImage& embeddedImage(const EmbeddedTextures& e, const std::string& source, const std::string& name) {
+    if (const EmbeddedImage* img = findEmbedded(e, source)) return *img;
+    throw AssetError(name, "no such image in the file");
 }
 
 Image rawEmbeddedImage(const EmbeddedImage& img, const std::string& name) {
@@ -126,9 +131,8 @@ public:
     }
     bool hdr() const { return hdr_; }
     void rows(int first, int count, const void* texels) override {
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         glBindTexture(GL_TEXTURE_2D, t_.texture.id());
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, first, t_.width, count, GL_RGBA, hdr_ ? GL_FLOAT : GL_UNSIGNED_BYTE, texels);
+        uploadRows(GL_TEXTURE_2D, t_.width, first, count, hdr_, texels);
     }
 
 private:
@@ -138,6 +142,11 @@ private:
     bool hdr_ = false;
 };
 }  // namespace
+
+void uploadRows(GLenum target, int width, int first, int count, bool hdr, const void* texels) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexSubImage2D(target, 0, 0, first, width, count, GL_RGBA, hdr ? GL_FLOAT : GL_UNSIGNED_BYTE, texels);
+}
 
 GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label) {
     GpuTexture t;
@@ -222,26 +231,16 @@ GpuTexture loadSlot(const std::string& source, const std::string& path, int i, b
 size_t expectedBytes(const std::string& source, const std::string& path, bool inside, bool mipmaps,
                      const EmbeddedTextures* embedded) {
     long long w = 0, h = 0;
+    // Over the image limits the loader refuses it for its size, which says more than the budget would.
     if (inside) {
-        size_t index = 0;
-        for (size_t i = 1; i < source.size() && index < (1u << 20); ++i)
-            index = std::isdigit(static_cast<unsigned char>(source[i])) ? index * 10 + size_t(source[i] - '0') : (1u << 20);
-        if (!embedded->images || index >= embedded->images->size()) return 0;
-        const EmbeddedImage& img = (*embedded->images)[index];
-        if (img.height != 0 || !headerImageSize(img.bytes.substr(0, 64 * 1024), w, h) || w > kMaxImageDimension ||
-            h > kMaxImageDimension || w * h > kMaxImageTexels)
-            return 0;
+        const EmbeddedImage* img = findEmbedded(*embedded, source);
+        if (!img || img->height != 0 || !headerImageSize(img->bytes.substr(0, 64 * 1024), w, h) || tooLarge(w, h)) return 0;
         return textureBytes(w, h, 4, mipmaps);
     }
     if (path.empty()) return 0;
     const auto size = imageFileSize(path);
-    // Over the image limits the loader refuses it for its size, which says more than the budget would.
-    if (!size || size->first > kMaxImageDimension || size->second > kMaxImageDimension ||
-        size->first * size->second > kMaxImageTexels)
-        return 0;
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return textureBytes(size->first, size->second, ext == ".hdr" ? 8 : 4, mipmaps);
+    if (!size || tooLarge(size->first, size->second)) return 0;
+    return textureBytes(size->first, size->second, isRadianceFile(path) ? 8 : 4, mipmaps);
 }
 
 }  // namespace

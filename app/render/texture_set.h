@@ -132,6 +132,10 @@ int mipLevelCount(int width, int height);
 // glTexImage2D of `img` at `level` of `target` (bound): RGBA8, or RGBA16F for HDR texels.
 void uploadImage(GLenum target, GLint level, const Image& img);
 
+// glTexSubImage2D of `count` rows from row `first` of level 0 of `target` (bound), `width` RGBA texels
+// each: uint8_t, or float for HDR (an image decoded strip by strip, io/image_loader.h's ImageSink).
+void uploadRows(GLenum target, int width, int first, int count, bool hdr, const void* texels);
+
 // Uploads `img` as a 2D texture; with `mipmaps` builds the chain with
 // glGenerateMipmap, else limits it to level 0 (GL_TEXTURE_MAX_LEVEL = 0).
 GpuTexture uploadTexture2D(const Image& img, bool mipmaps, const std::string& label);
