@@ -2,9 +2,10 @@
 // first frame presented with the new program, over 100 saves, split into
 //   detection  rename -> the watcher's reader thread sees the event
 //   settle     event -> the frame loop takes the settled change (quiet period + frame)
-//   build      taken -> program rebuilt and the scene reconciled (GLSL compile and link)
-//   present    built -> the frame drawn with it is swapped (includes Mesa's
-//              LLVM code generation, which happens at the first draw)
+//   build      taken -> program rebuilt and the scene reconciled (GLSL compile and link, and the
+//              program sent to the watchdog's trial on its worker thread)
+//   present    built -> the frame drawn with it is swapped (includes Mesa's LLVM code generation,
+//              which happens at the first draw, beside the trial, and the wait for its verdict)
 // Run under an X server (bench/reload_bench.sh starts Xvfb):
 //   reload_latency PLAYGROUND WORK_DIR [SAVES]
 #include <algorithm>

@@ -68,7 +68,7 @@ add_test(NAME window_tests
 set_tests_properties(window_tests PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
 # The renderer against a real (EGL) context: sharing between objects, reload, picking.
-add_executable(render_tests headless/render_objects_test.cpp)
+add_executable(render_tests headless/render_objects_test.cpp headless/program_trial_test.cpp)
 target_link_libraries(render_tests PRIVATE sp_render sp_platform GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE SP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

@@ -26,7 +26,7 @@ const char* kInstallHint =
 
 }  // namespace
 
-EglContext::EglContext() {
+EglContext::EglContext(Role role) : role_(role) {
     const char* client_ext = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     // The surfaceless platform needs no display server at all; the device
     // platform is what NVIDIA's driver offers headless.
@@ -76,12 +76,16 @@ EglContext::EglContext() {
 
 EglContext::~EglContext() {
     if (display_ != EGL_NO_DISPLAY) {
-        checkLeaksBeforeDriverUnloads();
+        if (role_ == Role::Main) checkLeaksBeforeDriverUnloads();
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         if (context_ != EGL_NO_CONTEXT) eglDestroyContext(display_, context_);
-        eglTerminate(display_);
+        // A worker's display may be the main context's too (two surfaceless contexts of one process):
+        // terminating it would take the other's from under it.
+        if (role_ == Role::Main) eglTerminate(display_);
     }
 }
+
+std::unique_ptr<GlContext> makeWorkerContext() { return std::make_unique<EglContext>(EglContext::Role::Worker); }
 
 std::string EglContext::description() const {
     auto str = [](GLenum e) {

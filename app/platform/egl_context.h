@@ -11,8 +11,12 @@ namespace sp {
 
 class EglContext final : public GlContext {
 public:
+    // Main: the process's context. Worker: a second one on a thread of its own (the shader watchdog's,
+    // render/trial_worker.h), whose end neither terminates the display (a main EglContext may share it)
+    // nor runs the sanitizers' leak check (platform/leak_check.h), which runs once, when the main one goes.
+    enum class Role { Main, Worker };
     // Throws EnvironmentError when no OpenGL 3.3 core context can be made.
-    EglContext();
+    explicit EglContext(Role role = Role::Main);
     ~EglContext() override;
     EglContext(const EglContext&) = delete;
     EglContext& operator=(const EglContext&) = delete;
@@ -23,6 +27,7 @@ private:
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLContext context_ = EGL_NO_CONTEXT;
     std::string platform_;
+    Role role_ = Role::Main;
 };
 
 }  // namespace sp

@@ -3,6 +3,7 @@
 // window, GLFW's. Neither knows anything of shading.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,11 @@ public:
     virtual ~GlContext() = default;
     virtual std::string description() const = 0;  // API, version, renderer
 };
+
+// A headless context of its own (EglContext's Role::Worker, platform/egl_context.h), made current on
+// the calling thread, for a worker (the shader watchdog's): without EGL's headers, which bring X11's
+// macros into whatever includes them. Throws EnvironmentError.
+std::unique_ptr<GlContext> makeWorkerContext();
 
 // A second context sharing the first one's objects (buffers, textures), made
 // current on a worker thread to upload there: a large mesh's buffers cost

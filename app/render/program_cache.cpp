@@ -222,9 +222,15 @@ std::vector<CustomUniform> introspect(GLuint program, const std::map<std::string
 
 }  // namespace
 
+std::vector<CustomUniform> customUniformsOf(GLuint program, const std::string& glsl) {
+    return introspect(program, parseUniformAnnotations(glsl));
+}
+
 void ProgramCache::build(Entry& entry) {
     ++builds_;
     entry.diagnostics.clear();
+    entry.candidate.reset();  // a trial still running is for older text: its verdict no longer counts
+    entry.trial_id = 0;
     std::vector<std::string> files;
     std::vector<gl::StageSource> stages;
     std::string all_text;
@@ -249,25 +255,66 @@ void ProgramCache::build(Entry& entry) {
         return;
     }
     auto program = std::make_unique<CachedProgram>(std::move(*built.program));
-    if (entry.variant.kind == ProgramKind::Custom)
-        program->custom_uniforms = introspect(program->id(), parseUniformAnnotations(all_text));
+    if (entry.variant.kind == ProgramKind::Custom) program->custom_uniforms = customUniformsOf(program->id(), all_text);
+    std::string front;
+    for (const gl::StageSource& stage : stages)
+        if (stage.stage != GL_FRAGMENT_SHADER) front += stage.source.text;
     if (trial_) {
-        if (std::optional<std::string> rejected = trial_(*program, entry.variant)) {
-            const std::string main = stages.empty() || stages.back().source.files.empty()
-                                         ? entry.variant.name()
-                                         : stages.back().source.files.front();
-            entry.diagnostics.push_back({main, 0, *rejected, {}});
+        entry.trial_file = stages.empty() || stages.back().source.files.empty() ? entry.variant.name()
+                                                                               : stages.back().source.files.front();
+        const TrialStart started = trial_({*program, entry.variant, stages, all_text, entry.program != nullptr});
+        if (started.state == TrialStart::Rejected) {
+            entry.diagnostics.push_back({entry.trial_file, 0, started.message, {}});
             return;  // the last good program stays
+        }
+        if (started.state == TrialStart::Pending) {
+            entry.candidate = std::move(program);  // the last good program draws until the verdict
+            entry.candidate_front = std::move(front);
+            entry.trial_id = started.id;
+            entry.warmed = false;
+            return;
         }
     }
     entry.program = std::move(program);
+    entry.program_front = std::move(front);
+}
+
+int ProgramCache::settleTrials(const std::vector<TrialVerdict>& verdicts) {
+    int settled = 0;
+    for (const TrialVerdict& v : verdicts) {
+        for (auto& [key, entry] : entries_) {
+            if (!entry.candidate || entry.trial_id != v.id) continue;
+            if (v.rejection) entry.diagnostics.push_back({entry.trial_file, 0, *v.rejection, {}});
+            else {
+                entry.program = std::move(entry.candidate);
+                entry.program_front = std::move(entry.candidate_front);
+            }
+            entry.candidate.reset();
+            entry.trial_id = 0;
+            ++settled;
+        }
+    }
+    return settled;
+}
+
+const CachedProgram* ProgramCache::warmUpCandidate(const std::string& key) {
+    auto it = entries_.find(key);
+    if (it == entries_.end()) return nullptr;
+    Entry& e = it->second;
+    if (!e.candidate || e.warmed || !e.program || e.candidate_front != e.program_front) return nullptr;
+    e.warmed = true;
+    return e.candidate.get();
+}
+
+bool ProgramCache::trialsPending() const {
+    return std::any_of(entries_.begin(), entries_.end(), [](const auto& e) { return e.second.candidate != nullptr; });
 }
 
 const CachedProgram* ProgramCache::get(const ProgramVariant& variant, std::vector<gl::Diagnostic>* errors) {
     const std::string key = variant.key();
     auto it = entries_.find(key);
     if (it == entries_.end()) {
-        it = entries_.emplace(key, Entry{variant, nullptr, {}, {}}).first;
+        it = entries_.emplace(key, Entry{variant, nullptr, {}, {}, nullptr, 0, {}, {}, {}, false}).first;
         build(it->second);
     }
     if (errors) errors->insert(errors->end(), it->second.diagnostics.begin(), it->second.diagnostics.end());

@@ -95,6 +95,16 @@ private:
     UniformLocations locations_;
 };
 
+// The uniforms of a custom program that the renderer does not set, from the linked program and its
+// text's `// ui:` annotations.
+std::vector<CustomUniform> customUniformsOf(GLuint program, const std::string& glsl);
+
+// A pending trial's outcome (ProgramCache::settleTrials): nullopt passed, else the rejection.
+struct TrialVerdict {
+    uint64_t id = 0;
+    std::optional<std::string> rejection;
+};
+
 class ProgramCache {
 public:
     explicit ProgramCache(std::string shader_dir) : shader_dir_(std::move(shader_dir)) {}
@@ -118,10 +128,33 @@ public:
     // Which files a variant is built from.
     std::vector<std::pair<GLenum, std::string>> stageFiles(const ProgramVariant& variant) const;
 
-    // A check a newly built program must pass before it replaces the last good
-    // one (the window's watchdog draw, renderer.h): an error message rejects it.
-    using Trial = std::function<std::optional<std::string>(const CachedProgram&, const ProgramVariant&)>;
+    // A check a newly built program must pass before it replaces the last good one (the window's
+    // watchdog, Renderer::enableProgramTrials). The trial says at once that the program passed or was
+    // rejected (with the message), or that its verdict comes later under `id`: the last good program
+    // then keeps drawing until settleTrials() is given that verdict.
+    struct TrialInput {
+        const CachedProgram& program;
+        const ProgramVariant& variant;
+        const std::vector<gl::StageSource>& stages;  // the text as built, #includes expanded
+        const std::string& text;                     // every stage's text (a custom program's annotations)
+        bool has_last_good;
+    };
+    struct TrialStart {
+        enum State { Passed, Rejected, Pending } state = Passed;
+        std::string message;  // Rejected
+        uint64_t id = 0;      // Pending
+    };
+    using Trial = std::function<TrialStart(const TrialInput&)>;
     void setTrial(Trial trial) { trial_ = std::move(trial); }
+    // Takes verdicts of pending trials: a program that passed replaces the last good one, a rejection
+    // becomes its variant's diagnostic. Verdicts on text rebuilt since are ignored. Returns how many counted.
+    int settleTrials(const std::vector<TrialVerdict>& verdicts);
+    bool trialsPending() const;
+    // The program on trial for `key`, once, when its stages other than the fragment one are the last good
+    // program's to the letter: the frame may then draw one triangle with it, rasterizer discard on, so that
+    // llvmpipe generates its code while the trial runs. What executes is a vertex stage that draws every
+    // frame already; the fragment stage, the one on trial, runs nowhere but in the trial. Null otherwise.
+    const CachedProgram* warmUpCandidate(const std::string& key);
 
     // Off: an #include resolves beside the including file and in the shader folder only, never in the
     // preset's folder (--no-preset-includes: the grader renders a student's files beside a teacher's preset).
@@ -137,6 +170,11 @@ private:
         std::unique_ptr<CachedProgram> program;  // the last good one
         std::vector<gl::Diagnostic> diagnostics; // of the latest build, if it failed
         std::vector<std::string> files;
+        std::unique_ptr<CachedProgram> candidate;  // built, waiting for its trial's verdict
+        uint64_t trial_id = 0;
+        std::string trial_file;  // the file a rejection names
+        std::string program_front, candidate_front;  // the text of the stages before the fragment one
+        bool warmed = false;                          // the candidate's code was generated (warmUpCandidate)
     };
     void build(Entry& entry);
 

@@ -29,10 +29,12 @@ public:
 
     void enable(double seconds) { seconds_ = seconds; }
     bool enabled() const { return seconds_ > 0.0; }
+    double seconds() const { return seconds_; }
     // The scene the test frame stands for (the last prepare()'s), and the last frame's size in pixels.
     void setScene(const Scene& scene) { scene_ = scene; }
     const Scene* scene() const { return scene_ ? &*scene_ : nullptr; }
     void setFramePixels(double pixels) { frame_pixels_ = pixels; }
+    double framePixels() const { return frame_pixels_; }
 
     // Runs `draw` (it draws the test frame, kSize x kSize, with the program on trial) into the trial's
     // own target, restoring the caller's framebuffers and viewport; the rejection, or nullopt.

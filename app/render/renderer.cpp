@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iostream>
 
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/program_name.h"
 #include "io/mesh_source.h"
 #include "io/model_loader.h"
 #include "render/object_uniforms.h"
@@ -34,13 +36,54 @@ Renderer::Renderer(ResourcePaths paths, ModelImportLimits model_limits)
     programs_.setPresetIncludes(paths_.preset_includes);
 }
 
-void Renderer::enableProgramTrials(double seconds) {
+void Renderer::enableProgramTrials(double seconds, TrialWorker::ContextFactory context, std::function<void()> wake) {
     trial_.enable(seconds);
-    programs_.setTrial([this](const CachedProgram& p, const ProgramVariant& v) { return trialDraw(p, v); });
+    if (context) worker_ = std::make_unique<TrialWorker>(std::move(context), seconds, std::move(wake));
+    programs_.setTrial([this](const ProgramCache::TrialInput& in) { return startTrial(in); });
 }
+
+bool Renderer::settleProgramTrials() {
+    const int settled = std::exchange(settled_in_draw_, 0) + (worker_ ? programs_.settleTrials(worker_->take()) : 0);
+    return settled > 0;
+}
+
+bool Renderer::programTrialsPending() const { return programs_.trialsPending(); }
 
 const TextureSet* Renderer::textures(size_t object) const {
     return object < objects_.size() ? objects_[object].textures.get() : nullptr;
+}
+
+// A program tried on the worker's context draws while nothing waits for it; a variant's first program
+// (nothing to draw with meanwhile) is waited for, at most the limit and a margin. Without a worker
+// (its context could not be made) the test frame is drawn here (trialDraw).
+ProgramCache::TrialStart Renderer::startTrial(const ProgramCache::TrialInput& in) {
+    using Start = ProgramCache::TrialStart;
+    const Scene* scene = trial_.scene();
+    // The ID program writes integers: it cannot draw into the RGBA8 test target, and only pick() uses it.
+    if (!scene || in.variant.kind == ProgramKind::Id) return {};
+    std::string why;
+    if (!worker_ || !worker_->usable(&why)) {
+        if (worker_) {
+            std::cerr << programPrefix() << "the shader watchdog's own GL context failed (" << why
+                      << "); new programs are tried in the window's context\n";
+            worker_.reset();
+        }
+        std::optional<std::string> rejected = trialDraw(in.program, in.variant);
+        return rejected ? Start{Start::Rejected, *rejected, 0} : Start{};
+    }
+    if (scene->objects.empty()) return {};
+    const double pixels = trial_.framePixels() > 0.0 ? trial_.framePixels()
+                                                     : double(scene->output.width) * double(scene->output.height);
+    TrialRequest request{++trial_ids_, in.variant.key(), in.stages, in.variant.name(), in.text,
+                         in.variant.kind == ProgramKind::Custom, *scene, 0, pixels};
+    const uint64_t id = request.id;
+    worker_->submit(std::move(request));
+    if (!in.has_last_good) {
+        if (std::optional<TrialVerdict> v = worker_->wait(id, trial_.seconds() + 1.0))
+            return v->rejection ? Start{Start::Rejected, *v->rejection, 0} : Start{};
+    }
+    fresh_trials_ = true;
+    return {Start::Pending, {}, id};
 }
 
 std::optional<std::string> Renderer::trialDraw(const CachedProgram& program, const ProgramVariant& variant) {
@@ -240,7 +283,50 @@ PassContext Renderer::passContext() {
 void Renderer::draw(const Scene& scene, const FrameInput& frame) {
     trial_.setFramePixels(double(frame.width) * double(frame.height));
     draw_calls_ = 0;
+    if (fresh_trials_) awaitFreshTrials(scene, frame);
     drawFrame(scene, frame);
+}
+
+// The first frame after programs were sent to their trial: this thread generates their code while the
+// worker tries them (warmUpTrials), then waits a moment for the verdicts. An ordinary program's comes in
+// about 15 ms on the reload benchmark, and this frame then draws with it; a slower trial is left to
+// come in later (settleProgramTrials), and the frames go on with the last good programs meanwhile.
+void Renderer::awaitFreshTrials(const Scene& scene, const FrameInput& frame) {
+    fresh_trials_ = false;
+    if (!worker_) return;
+    warmUpTrials(scene, frame);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(kTrialWaitMs);
+    while (programs_.trialsPending()) {
+        std::vector<TrialVerdict> verdicts = worker_->waitUntil(until);
+        if (verdicts.empty()) break;
+        settled_in_draw_ += programs_.settleTrials(verdicts);
+    }
+}
+
+// The programs on trial, drawn with the frame's state but no fragment (rasterizer discard, one triangle):
+// llvmpipe generates a program's code at its first draw (10-20 ms on the reload benchmark), which this
+// does while the worker runs the trial. ProgramCache::warmUpCandidate says when that is safe.
+void Renderer::warmUpTrials(const Scene& scene, const FrameInput& frame) {
+    glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
+    skybox_.bind();
+    glEnable(GL_RASTERIZER_DISCARD);
+    for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
+        const SceneObject& obj = scene.objects[i];
+        const ObjectGpu& og = objects_[i];
+        if (!obj.visible || !og.mesh || !og.variant || !og.parts.empty()) continue;
+        const CachedProgram* next = programs_.warmUpCandidate(og.program_key);
+        if (!next) continue;
+        applyRasterState(effectiveShading(scene, obj), effectiveDepth(scene, obj));
+        og.textures->bind(obj.texture);
+        glUseProgram(next->id());
+        setObjectUniforms(*next, scene, obj, frame);
+        og.mesh->drawTriangleRange(0, 1, 1);
+        og.textures->unbind();
+    }
+    glDisable(GL_RASTERIZER_DISCARD);
+    glUseProgram(0);
+    restoreRasterState();
+    skybox_.unbind();
 }
 
 PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, int y) {

@@ -29,6 +29,7 @@
 #include "render/probe_sample.h"
 #include "render/program_cache.h"
 #include "render/program_trial.h"
+#include "render/trial_worker.h"
 #include "render/skybox.h"
 #include "render/texture_set.h"
 #include "scene/file_material.h"
@@ -141,10 +142,17 @@ public:
     // Whether the picture changes with time alone: a program in use reads `time`.
     bool animated();
     // The window's watchdog (render/program_trial.h): from now on every newly built program first draws
-    // the current mesh into a 64x64 target, waited on for at most `seconds`; a program that does not
-    // finish, or would take over 10 x `seconds` a frame of the window's size, is rejected and the last
-    // good one keeps drawing.
-    void enableProgramTrials(double seconds);
+    // a 64x64 test frame, waited on for at most `seconds`; a program that does not finish, or would take
+    // over 10 x `seconds` a frame of the window's size, is rejected and the last good one keeps drawing.
+    // With `context` (it makes a GL context on the calling thread) the test frames are drawn on a worker
+    // thread in that context (render/trial_worker.h), `wake` called after each verdict; without it, in
+    // this renderer's context.
+    void enableProgramTrials(double seconds, TrialWorker::ContextFactory context = {}, std::function<void()> wake = {});
+    // Takes the worker's verdicts: true when a program changed (passed, or rejected with its message), so
+    // that the scene is prepared again. Each frame, before prepare().
+    bool settleProgramTrials();
+    // Whether a newly built program still waits for its verdict (the last good one draws meanwhile).
+    bool programTrialsPending() const;
 
     // An object's loaded textures, for the UI's previews; null when there is no such object.
     const TextureSet* textures(size_t object) const;
@@ -192,11 +200,14 @@ private:
     };
     void drawObject(const Scene& scene, size_t index, const FrameInput& frame, const CachedProgram& program,
                     const DrawHooks* hooks = nullptr);
+    void awaitFreshTrials(const Scene& scene, const FrameInput& frame);
+    void warmUpTrials(const Scene& scene, const FrameInput& frame);
     // The scene and its overlays into the bound framebuffer, adding to draw_calls_ (draw() and the
     // observer's inset).
     void drawFrame(const Scene& scene, const FrameInput& frame);
     // What the overlays and picking read of the objects: the programs and each object's mesh.
     PassContext passContext();
+    ProgramCache::TrialStart startTrial(const ProgramCache::TrialInput& in);
     std::optional<std::string> trialDraw(const CachedProgram& program, const ProgramVariant& variant);
     // The probe's two passes at pixel (x, y), and what they wrote there (render/renderer_probe.cpp).
     struct ProbeOutputs;
@@ -220,6 +231,11 @@ private:
     float max_anisotropy_ = 1.0f;
     int draw_calls_ = 0;
     ProgramTrial trial_;
+    std::unique_ptr<TrialWorker> worker_;  // null: trials in this context, or none
+    uint64_t trial_ids_ = 0;
+    bool fresh_trials_ = false;  // programs were sent to trial since the last draw()
+    int settled_in_draw_ = 0;    // verdicts draw() took, for settleProgramTrials()
+    static constexpr int kTrialWaitMs = 25;  // how long the first frame after a rebuild waits for verdicts
 };
 
 }  // namespace sp

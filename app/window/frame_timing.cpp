@@ -38,6 +38,7 @@ void FrameTiming::report() const {
     std::sort(sorted.begin(), sorted.end());
     std::cout << "frame-time-median-ms: " << sorted[sorted.size() / 2] << " over " << sorted.size() << " frames"
               << std::endl;
+    std::cout << "frame-time-slowest-ms: " << sorted.back() << std::endl;
 }
 
 }  // namespace sp

@@ -16,7 +16,8 @@ public:
     // whether it still is (the frame that shows the new mesh is not a loading frame), `ms` the frame's time.
     void frameDrawn(bool loading, bool still_loading, bool counts, double ms, const std::string& phase);
     void swapped(uint64_t frame);
-    // On closing: the median interval between swaps, on stdout (bench/window_bench.sh reads it).
+    // On closing: the median interval between swaps, then the slowest, on stdout (bench/window_bench.sh
+    // reads them).
     void report() const;
 
 private:

@@ -28,6 +28,7 @@ void LiveReload::take(WindowState& s, Renderer& renderer, const std::vector<Over
     auto settled = watcher_->takeSettled(FileWatcher::Clock::now());
     if (!settled.empty()) {
         pending_ = true;
+        built_known_ = false;
         event_ = settled.front().first_event;
         taken_ = FileWatcher::Clock::now();
     }
@@ -44,15 +45,20 @@ void LiveReload::take(WindowState& s, Renderer& renderer, const std::vector<Over
 }
 
 void LiveReload::prepared(const WindowState& s, const Renderer& renderer) {
-    if (pending_) built_ = FileWatcher::Clock::now();
+    // Programs still on trial: the first frame's draw waits for their verdicts a moment (render/renderer.h),
+    // so the reload counts as presented only once none is pending.
+    if (pending_ && !built_known_) {
+        built_ = FileWatcher::Clock::now();
+        built_known_ = true;
+    }
     if (!watcher_) return;
     std::set<std::string> files = renderer.watchedFiles();
     files.insert(s.preset_path);
     watcher_->setFiles(files);
 }
 
-void LiveReload::presented() {
-    if (!pending_) return;
+void LiveReload::presented(const Renderer& renderer) {
+    if (!pending_ || !built_known_ || renderer.programTrialsPending()) return;
     // glFinish would change what is measured; the swap has waited for the frame.
     auto ns = [](FileWatcher::Clock::time_point t) {
         return (long long)std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
@@ -61,6 +67,7 @@ void LiveReload::presented() {
         std::cerr << "reload-timing: event_ns=" << ns(event_) << " taken_ns=" << ns(taken_) << " built_ns=" << ns(built_)
                   << " presented_ns=" << ns(FileWatcher::Clock::now()) << std::endl;
     pending_ = false;
+    built_known_ = false;
 }
 
 }  // namespace sp

@@ -22,13 +22,14 @@ public:
     void take(WindowState& s, Renderer& renderer, const std::vector<Override>& overrides);
     // After Renderer::prepare: watch what the scene reads now.
     void prepared(const WindowState& s, const Renderer& renderer);
-    // After the swap that shows a reload.
-    void presented();
+    // After each swap: the one that shows a reload (no new program still on trial) is logged.
+    void presented(const Renderer& renderer);
 
 private:
     std::unique_ptr<FileWatcher> watcher_;
     bool log_timing_ = false;
     bool pending_ = false;
+    bool built_known_ = false;  // built_ is set
     FileWatcher::Clock::time_point event_, taken_, built_;
 };
 

@@ -225,8 +225,10 @@ int WindowApp::initRenderer() {
     renderer_->setAsyncLoads(true);     // model files load off the frame loop
     if (upload_context_) renderer_->setUploadContext(upload_context_.get());
     else std::cerr << programPrefix() << "no shared GL context; large models upload in slices between frames\n";
-    // A saved shader that loops forever must not replace the program drawing now.
-    renderer_->enableProgramTrials(2.0);
+    // A saved shader that loops forever must not replace the program drawing now, nor hold up the
+    // frames while it is tried: its test frame is drawn on a thread, in a headless context of its own.
+    renderer_->enableProgramTrials(
+        2.0, makeWorkerContext, [] { glfwPostEmptyEvent(); });
     s_.live.renderer = window_->description();
     try {
         ui_layer_ = std::make_unique<UiLayer>(dirs_.shaders);
@@ -520,6 +522,8 @@ void WindowApp::frame(uint64_t index) {
     }
     // A background load finished (or failed): the next prepare() puts it to use.
     if (renderer_->pollLoads()) s_.dirty = true;
+    // A new program's trial ended: it draws from now on, or its rejection is shown.
+    if (renderer_->settleProgramTrials()) s_.dirty = true;
     if (s_.reload_all) {
         renderer_->reloadAll();
         s_.reload_all = false;
@@ -538,7 +542,7 @@ void WindowApp::frame(uint64_t index) {
     ui_layer_->draw(ImGui::GetDrawData(), s_.fb_w, s_.fb_h);
     window_->swapBuffers();
     timing_->swapped(index);
-    reload_->presented();
+    reload_->presented(*renderer_);
 }
 
 void WindowApp::shutdown() {

@@ -277,9 +277,17 @@ TEST(HostileReload, HugeLinesSavedWhileTheWindowRunsKeepItAlive) {
     EXPECT_EQ(w.close(), 0);
 }
 
+// The slowest interval between two swaps that --log-frame-times reported on closing; -1 if none.
+double slowestFrameMs(const std::string& log) {
+    const std::string tag = "frame-time-slowest-ms: ";
+    const size_t at = log.rfind(tag);
+    return at == std::string::npos ? -1.0 : std::atof(log.c_str() + at + tag.size());
+}
+
 TEST(HostileReload, RunawayShaderIsRejectedAndTheLastGoodProgramKeepsDrawing) {
     ShaderProject p("hostile_loop");
-    PlaygroundWindow w({"--preset", p.preset, "--hide-ui"});
+    // --log-frame-times: the window draws continuously and says on closing how long its slowest frame took.
+    PlaygroundWindow w({"--preset", p.preset, "--hide-ui", "--log-frame-times"});
     ASSERT_TRUE(w.ok()) << w.readLog();
     ASSERT_GE(waitForColour(w, {0.2f, 0.4f, 0.6f}), 0.0) << w.readLog();
     // llvmpipe ends the loop after 65,535 turns. With 16 statements the 64x64 test frame took about
@@ -309,6 +317,13 @@ TEST(HostileReload, RunawayShaderIsRejectedAndTheLastGoodProgramKeepsDrawing) {
     writeFile(p.dir, "solid.frag", ShaderProject::fragmentFile(""));
     EXPECT_GE(waitForColour(w, {0.1f, 0.8f, 0.2f}, 20.0), 0.0) << w.readLog();
     EXPECT_EQ(w.close(), 0);
+    // The test frame runs on a context of its own (render/trial_worker.h): the window's frames never wait
+    // behind it. In its own context it held a frame for 2 s (the fence) and the next for the rest of the
+    // test frame, about 4 s here. The bound leaves room for a loaded machine; the figure (frames <= 100 ms)
+    // is bench/runaway_bench.sh's.
+    const double slowest = slowestFrameMs(w.readLog());
+    EXPECT_GT(slowest, 0.0) << w.readLog();
+    EXPECT_LT(slowest, 1000.0) << w.readLog();
 }
 
 TEST(HostileReload, ShaderFolderDeletedAndRecreatedIsWatchedAgain) {
