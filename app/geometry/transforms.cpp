@@ -1,5 +1,8 @@
 #include "geometry/transforms.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace sp {
@@ -28,6 +31,19 @@ glm::mat4 projectionMatrix(const CameraSettings& c, float aspect) {
         return glm::ortho(-w, w, -h, h, c.near, c.far);
     }
     return glm::perspective(glm::radians(c.fov_y), aspect, c.near, c.far);
+}
+
+CameraSettings framedCamera(CameraSettings c, float framed_aspect, float view_aspect) {
+    if (!(framed_aspect > 0.0f) || !(view_aspect > 0.0f) || view_aspect >= framed_aspect) return c;
+    const float ratio = framed_aspect / view_aspect;
+    if (c.projection == Projection::Orthographic) {
+        c.ortho_height *= ratio;
+    } else {
+        // Below 180 degrees, whatever the ratio: the projection stays defined.
+        const float half = std::atan(std::tan(glm::radians(c.fov_y) * 0.5f) * ratio);
+        c.fov_y = std::min(glm::degrees(2.0f * half), 179.0f);
+    }
+    return c;
 }
 
 }  // namespace sp

@@ -18,4 +18,11 @@ glm::mat3 normalMatrix(const glm::mat4& model);  // inverse transpose of the upp
 glm::mat4 viewMatrix(const CameraSettings& c);
 glm::mat4 projectionMatrix(const CameraSettings& c, float aspect);
 
+// The camera for a view of aspect `view_aspect` that keeps the framing of a frame of `framed_aspect`
+// (a preset's [output], which its headless render has): a narrower view widens the field of view so that
+// the framed width stays in view, tan(fov_y' / 2) = tan(fov_y / 2) x framed_aspect / view_aspect (an
+// orthographic camera's height grows by the same ratio); a view as wide or wider keeps fov_y and shows
+// more at the sides. The window's docked view, a narrow window and a split's halves draw through it.
+CameraSettings framedCamera(CameraSettings c, float framed_aspect, float view_aspect);
+
 }  // namespace sp

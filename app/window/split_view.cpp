@@ -1,6 +1,11 @@
 #include "window/split_view.h"
 
 #include <algorithm>
+
+#include "geometry/transforms.h"
+#include "scene/animation.h"
+
+#include <algorithm>
 #include <cmath>
 
 #include <epoxy/gl.h>
@@ -96,13 +101,32 @@ void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h) {
 
 bool updateSplitInspector(Renderer& renderer, WindowState& s, const FrameInput& frame) {
     auto pin = s.inspector.pinned();
-    if (!pin) return false;
+    if (!pin || !s.shown_right) return false;
     const SplitLayout l = splitLayout(s.scene.compare, frame);
     const bool right_side = pin->first - frame.origin_x >= l.split_x;
-    if (!right_side) renderer.prepare(s.scene, presetDir(s));
-    const bool changed = s.inspector.update(renderer, right_side ? *s.right : s.scene, right_side ? l.right : l.left);
-    if (!right_side) renderer.prepare(*s.right, presetDir(s));
+    if (!right_side) renderer.prepare(s.shown, presetDir(s));
+    const bool changed = s.inspector.update(renderer, right_side ? *s.shown_right : s.shown, right_side ? l.right : l.left);
+    if (!right_side) renderer.prepare(*s.shown_right, presetDir(s));
     return changed;
+}
+
+void updateShownScenes(WindowState& s, double t, const FrameInput& frame) {
+    const bool animation = s.scene.animation.duration > 0.0f;
+    const OutputSettings& out = s.scene.output;
+    const float framed = float(out.width) / float(std::max(out.height, 1));
+    // Side by side, each half is framed as the headless render's half: half as wide.
+    const SplitLayout l = splitLayout(s.scene.compare, frame);
+    const bool halves = s.right && l.side_by_side;
+    auto show = [&](const Scene& from, const FrameInput& part) {
+        Scene shown = animation ? animatedScene(from, t) : from;
+        const float aspect = float(part.width) / float(std::max(part.height, 1));
+        shown.camera = framedCamera(shown.camera, halves ? framed * 0.5f : framed, aspect);
+        return shown;
+    };
+    s.shown = show(s.scene, halves ? l.left : frame);
+    if (s.right) s.shown_right = show(*s.right, halves ? l.right : frame);
+    else s.shown_right.reset();
+    s.shown_ready = true;
 }
 
 }  // namespace sp

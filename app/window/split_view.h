@@ -12,6 +12,11 @@ namespace sp {
 // compare.right on top (every key checked as --set checks it). Clears it when there is no split.
 void updateCompare(WindowState& s);
 
+// The scenes the view shows this frame (WindowState::shown, shown_right): at the playback's time `t`,
+// each camera framed for its part of `frame` as the preset's [output] frames it headless (a side-by-side
+// half for half of it), so that what the headless render shows stays in view when the view is narrower.
+void updateShownScenes(WindowState& s, double t, const FrameInput& frame);
+
 // The Compare panel: the keys the right-hand side changes, each removable, and one to add.
 bool drawComparePanel(WindowState& s);
 

@@ -443,18 +443,16 @@ void WindowApp::drawScene(uint64_t index) {
     else glBindFramebuffer(GL_FRAMEBUFFER, 0);
     // [animation]: the scene at the playback clock's time; the time uniform follows the same clock.
     s_.playback.advance(s_.scene.animation, now);
-    const bool animation = s_.scene.animation.duration > 0.0f;
-    if (animation) s_.animated = animatedScene(s_.scene, s_.playback.t);
-    const Scene& scene = viewScene(s_);
     // The view's frame: the docked column is not drawn under (its pixels are the panels').
     FrameInput frame{s_.view_w, fb_h, shaderTime(s_.scene.animation, s_.playback.t), index};
     frame.origin_x = s_.view_x;
     // The selection is outlined only while the UI is shown: a screenshot is the scene alone.
     frame.selected_object = s_.show_ui && s_.outline && opt_.screenshot.empty() ? s_.selected : -1;
     updateCompare(s_);
-    if (!s_.right) renderer_->draw(scene, frame);
-    else drawSplit(*renderer_, scene, animation ? animatedScene(*s_.right, s_.playback.t) : *s_.right, presetDir(s_),
-                   splitLayout(s_.scene.compare, frame));
+    updateShownScenes(s_, s_.playback.t, frame);
+    const Scene& scene = viewScene(s_);
+    if (!s_.shown_right) renderer_->draw(scene, frame);
+    else drawSplit(*renderer_, scene, *s_.shown_right, presetDir(s_), splitLayout(s_.scene.compare, frame));
     s_.live.draw_calls = renderer_->drawCalls();
     if (target_) target_->present(0);
     const bool probed = s_.right ? updateSplitInspector(*renderer_, s_, frame) : s_.inspector.update(*renderer_, scene, frame);

@@ -64,7 +64,11 @@ struct WindowState {
     float ui_scale = 1.0f;                     // the View section's setting; the frame loop applies a change
     bool docked = false;                       // D: the panels in columns beside the view, which shrinks
     Playback playback;                         // [animation]: Space, `,` `.`, the timeline (playback.h)
-    Scene animated;                            // the scene at the playback's time: what the view shows
+    // What the view shows (updateShownScenes, split_view.h): the scene and the split's right side at the
+    // playback's time, each camera framed for its part of the view (framedCamera, geometry/transforms.h).
+    Scene shown;
+    std::optional<Scene> shown_right;
+    bool shown_ready = false;
     // The 3D view in framebuffer pixels (origin bottom-left): the whole frame, or what the docked columns leave.
     int view_x = 0, view_w = 0;
     struct {
@@ -76,10 +80,8 @@ struct WindowState {
     } click;
 };
 
-// The scene the view shows: `animated` when the preset has an [animation], else the scene itself.
-inline const Scene& viewScene(const WindowState& s) {
-    return s.scene.animation.duration > 0.0f ? s.animated : s.scene;
-}
+// The scene the view shows (`shown`), once a frame has been drawn; the scene itself before.
+inline const Scene& viewScene(const WindowState& s) { return s.shown_ready ? s.shown : s.scene; }
 
 // The selected object, or null when the scene has none.
 SceneObject* selectedObject(WindowState& s);

@@ -1,4 +1,6 @@
 // The model, view and projection matrices against hand-worked cases.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "geometry/transforms.h"
@@ -61,6 +63,30 @@ TEST(Transforms, OrthographicShowsOrthoHeight) {
     c.ortho_height = 4.0f;
     glm::mat4 p = projectionMatrix(c, 1.5f);
     expectVec(p * glm::vec4(3, 2, -c.near, 1), {1, 1, -1, 1});
+}
+
+// Issue #24: a view narrower than the preset's frame keeps the frame's width in view. The right edge of
+// a 16:9 frame at the depth z = -1 (x = tan(fov / 2) x 16/9) is the right edge of a 1:1 view.
+TEST(Transforms, ANarrowerViewKeepsThePresetsWidthInView) {
+    CameraSettings c;
+    c.fov_y = 50.0f;
+    const float framed = 16.0f / 9.0f;
+    const float edge = std::tan(glm::radians(25.0f)) * framed;
+    const CameraSettings narrow = framedCamera(c, framed, 1.0f);
+    EXPECT_NEAR(std::tan(glm::radians(narrow.fov_y) / 2.0f), std::tan(glm::radians(25.0f)) * framed, 1e-5f);
+    glm::vec4 right = projectionMatrix(narrow, 1.0f) * glm::vec4(edge, 0, -1, 1);
+    EXPECT_NEAR(right.x / right.w, 1.0f, 1e-5f);
+    // As wide or wider: the camera is the preset's (more is seen at the sides).
+    EXPECT_EQ(framedCamera(c, framed, framed), c);
+    EXPECT_EQ(framedCamera(c, framed, 2.5f), c);
+    // Orthographic: the visible height grows by the same ratio, so the width stays ortho_height x 16/9.
+    c.projection = Projection::Orthographic;
+    c.ortho_height = 4.0f;
+    EXPECT_NEAR(framedCamera(c, framed, 0.8f).ortho_height, 4.0f * framed / 0.8f, 1e-5f);
+    // A degenerate frame or view changes nothing; an extreme ratio stays under 180 degrees.
+    c.projection = Projection::Perspective;
+    EXPECT_EQ(framedCamera(c, 0.0f, 1.0f), c);
+    EXPECT_LT(framedCamera(c, framed, 1e-6f).fov_y, 180.0f);
 }
 
 }  // namespace

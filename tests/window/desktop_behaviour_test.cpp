@@ -1,5 +1,7 @@
 // The window behaves as desktop tools do: closing with unsaved changes asks (save / discard / cancel),
 // the window's size, docking and last preset are remembered, and docked panels leave the view to the scene.
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -116,7 +118,9 @@ TEST(Desktop, AMalformedWindowFileIsTheDefaultsWithAMessage) {
 }
 
 // Docked, the panels are a column at the left and the 3D view is what is left: the --screenshot is the view
-// alone, and it is the headless render at the view's size.
+// alone, and it is the headless render at the view's size with the preset's 16:9 framing kept, that is
+// with the vertical field of view widened to tan(fov' / 2) = tan(fov / 2) x (16/9) / (view width / 720)
+// (framedCamera, geometry/transforms.h).
 TEST(Desktop, DockedPanelsLeaveTheViewToTheScene) {
     const std::string preset = freshPreset("docked.toml");
     const std::string shot = scratchDir("window_desktop") + "/docked_view.png";
@@ -137,8 +141,11 @@ TEST(Desktop, DockedPanelsLeaveTheViewToTheScene) {
     EXPECT_GT(centre.r, 0.3f) << "no sphere in the middle of the view";
     // The headless render at the view's size is the view.
     const std::string out = scratchDir("window_desktop") + "/docked_headless.png";
+    const double fov = 2.0 * std::atan(std::tan(glm::radians(50.0) / 2.0) * (1280.0 / 720.0) / (view.width / 720.0));
+    char set_fov[64];
+    std::snprintf(set_fov, sizeof set_fov, "camera.fov_y=%.6f", glm::degrees(fov));
     RunResult r = runPlayground({"--headless", "--preset", preset, "--out", out, "--width", std::to_string(view.width),
-                                 "--height", "720"});
+                                 "--height", "720", "--set", set_fov});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     Image ref = loadPng(out);
     int off = 0;
@@ -148,6 +155,41 @@ TEST(Desktop, DockedPanelsLeaveTheViewToTheScene) {
             off += std::max({d.r, d.g, d.b}) > 3.0f / 255.0f ? 1 : 0;
         }
     EXPECT_LE(off, view.width * view.height / 1000) << off << " pixels differ from the headless render";
+}
+
+}  // namespace
+}  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// Issue #24: the docked view at projector scale keeps a lesson's framing. shading_models_side_by_side puts
+// three spheres across a 16:9 frame; docked at --ui-scale 2 the view is about as tall as it is wide, and
+// before the framing was kept it cut the flat and the Phong spheres at its sides.
+TEST(Desktop, DockedAtScaleTwoALessonKeepsItsFraming) {
+    const std::string shot = scratchDir("window_desktop") + "/docked_lesson.png";
+    fs::remove(shot);
+    PlaygroundWindow w({"--preset", sourceDir() + "/presets/shading_models_side_by_side.toml", "--ui-scale",
+                        "2", "--screenshot", shot});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    settle();  // from scale 1.5 on the panels start docked
+    ASSERT_EQ(w.close(), 0) << w.readLog();
+    Image view = loadPng(shot);
+    ASSERT_FALSE(view.empty());
+    ASSERT_LT(view.width, view.height * 16 / 10) << "the view did not become narrower than 16:10";
+    const glm::vec3 bg = view.at(view.width / 2, 2);  // the top row: background
+    auto isBackground = [&](int x, int y) { return glm::all(glm::lessThan(glm::abs(view.at(x, y) - bg), glm::vec3(0.02f))); };
+    // No sphere is cut by the view's left or right edge...
+    for (int y = 0; y < view.height; ++y) {
+        ASSERT_TRUE(isBackground(0, y)) << "the left edge cuts an object at y " << y;
+        ASSERT_TRUE(isBackground(view.width - 1, y)) << "the right edge cuts an object at y " << y;
+    }
+    // ...and all three are there: a run of sphere pixels in each third of the middle row.
+    for (int third = 0; third < 3; ++third) {
+        int lit = 0;
+        for (int x = third * view.width / 3; x < (third + 1) * view.width / 3; ++x) lit += isBackground(x, view.height / 2) ? 0 : 1;
+        EXPECT_GT(lit, view.width / 12) << "no sphere in third " << third;
+    }
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs a command under a private Xvfb that this script starts and stops:
-#   with_xvfb.sh COMMAND [ARGS...]
+#   with_xvfb.sh COMMAND [ARGS...]     (XVFB_SCREEN=1920x1080x24 for another screen than 1280x800x24)
 # The window tests need a real X server; CI has no display, so they bring one.
 set -u
 command -v Xvfb >/dev/null || { echo "with_xvfb.sh: Xvfb is missing (scripts/setup.sh installs xvfb)" >&2; exit 1; }
@@ -9,7 +9,7 @@ for n in $(seq 90 140); do
   if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then display=$n; break; fi
 done
 [ -n "$display" ] || { echo "with_xvfb.sh: no free display number" >&2; exit 1; }
-Xvfb ":$display" -screen 0 1280x800x24 -nolisten tcp -noreset >/dev/null 2>&1 &
+Xvfb ":$display" -screen 0 "${XVFB_SCREEN:-1280x800x24}" -nolisten tcp -noreset >/dev/null 2>&1 &
 xvfb_pid=$!
 trap 'kill $xvfb_pid 2>/dev/null; wait $xvfb_pid 2>/dev/null' EXIT
 for _ in $(seq 100); do
