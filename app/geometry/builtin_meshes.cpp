@@ -16,22 +16,34 @@ struct SurfacePoint {
     glm::vec3 normal;
 };
 
+// How a grid closes on itself. Wrap: the last column (row) is the first one's points again, to the bit,
+// with u (v) = 1: a UV seam, its vertices duplicated on purpose for their texture coordinates, where
+// sin(2 pi) != 0 in float would leave a crack of 1e-7. Poles: the first and last rows are one point
+// each (the sphere), and the triangle of each of their quads with two corners on the pole, which has
+// no area, is left out.
+struct GridClosure {
+    bool wrap_u = false, wrap_v = false, poles = false;
+};
+
 // Appends the (u,v) grid of a parametric surface to `mesh`.
 template <typename Surface>
-void appendGrid(MeshData& mesh, int res_u, int res_v, Surface surface) {
+void appendGrid(MeshData& mesh, int res_u, int res_v, Surface surface, GridClosure closure = {}) {
     const uint32_t base = static_cast<uint32_t>(mesh.vertices.size());
+    auto at = [&](int i, int j) { return base + uint32_t(j * (res_u + 1) + i); };
     for (int j = 0; j <= res_v; ++j) {
         for (int i = 0; i <= res_u; ++i) {
             float u = float(i) / float(res_u), v = float(j) / float(res_v);
-            SurfacePoint p = surface(u, v);
+            const int si = closure.wrap_u && i == res_u ? 0 : i, sj = closure.wrap_v && j == res_v ? 0 : j;
+            SurfacePoint p = surface(float(si) / float(res_u), float(sj) / float(res_v));
+            if (si != i || sj != j) p = SurfacePoint{mesh.vertices[at(si, sj)].position, mesh.vertices[at(si, sj)].normal};
             mesh.vertices.push_back(Vertex{p.position, p.normal, {u, v}, glm::vec3(1.0f)});
         }
     }
-    auto at = [&](int i, int j) { return base + uint32_t(j * (res_u + 1) + i); };
     for (int j = 0; j < res_v; ++j) {
         for (int i = 0; i < res_u; ++i) {
-            mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-            mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+            if (!(closure.poles && j == 0)) mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            if (!(closure.poles && j == res_v - 1))
+                mesh.indices.insert(mesh.indices.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
         }
     }
 }
@@ -42,8 +54,10 @@ void appendCap(MeshData& mesh, int res, float y) {
     const uint32_t centre = static_cast<uint32_t>(mesh.vertices.size());
     mesh.vertices.push_back(Vertex{{0.0f, y, 0.0f}, n, {0.5f, 0.5f}, glm::vec3(1.0f)});
     for (int i = 0; i <= res; ++i) {
-        float a = 2.0f * kPi * float(i) / float(res);
-        float x = std::sin(a), z = std::cos(a);
+        // The rim is the side's edge, to the bit (the side's angle from -Z, its last point its first),
+        // so that the cap and the side share their edges: a closed cylinder.
+        float a = 2.0f * kPi * float(i == res ? 0 : i) / float(res);
+        float x = -std::sin(a), z = -std::cos(a);
         // Planar mapping seen from outside: u along +x, v along -z on top, +z below.
         glm::vec2 uv(0.5f + 0.5f * x, 0.5f - 0.5f * z * n.y);
         mesh.vertices.push_back(Vertex{{x, y, z}, n, uv, glm::vec3(1.0f)});
@@ -61,14 +75,19 @@ MeshData makeSphere(int res) {
     MeshData m;
     // p(u,v) = (-sin(pi v) sin(2 pi u), -cos(pi v), -sin(pi v) cos(2 pi u)); n = p.
     // The seam u = 0 is at the back (-Z), so a camera on +Z looks at u = 0.5.
-    appendGrid(m, res, res, [](float u, float v) {
-        float theta = kPi * v, phi = 2.0f * kPi * u;
-        // sin(pi) is -8.7e-8 in float: the top ring would be mirrored and its triangles inverted.
-        float ring = (v <= 0.0f || v >= 1.0f) ? 0.0f : std::sin(theta);
-        float y = v <= 0.0f ? -1.0f : v >= 1.0f ? 1.0f : -std::cos(theta);
-        glm::vec3 p(-ring * std::sin(phi), y, -ring * std::cos(phi));
-        return SurfacePoint{p, p};
-    });
+    appendGrid(
+        m, res, res,
+        [](float u, float v) {
+            // The poles exactly (0, -+1, 0): sin(pi) is -8.7e-8 in float, which would mirror the top ring.
+            if (v <= 0.0f || v >= 1.0f) {
+                const glm::vec3 pole(0.0f, v <= 0.0f ? -1.0f : 1.0f, 0.0f);
+                return SurfacePoint{pole, pole};
+            }
+            float theta = kPi * v, phi = 2.0f * kPi * u;
+            glm::vec3 p(-std::sin(theta) * std::sin(phi), -std::cos(theta), -std::sin(theta) * std::cos(phi));
+            return SurfacePoint{p, p};
+        },
+        GridClosure{true, false, true});
     return m;
 }
 
@@ -129,7 +148,7 @@ MeshData makeTorus(int res) {
         glm::vec3 n(-std::cos(b) * std::sin(a), std::sin(b), -std::cos(b) * std::cos(a));
         glm::vec3 p(-(R + r * std::cos(b)) * std::sin(a), r * std::sin(b), -(R + r * std::cos(b)) * std::cos(a));
         return SurfacePoint{p, n};
-    });
+    }, GridClosure{true, true, false});
     return m;
 }
 
@@ -139,7 +158,7 @@ MeshData makeCylinder(int res) {
         float a = 2.0f * kPi * u;  // from -Z, like the sphere: the seam at the back
         glm::vec3 n(-std::sin(a), 0.0f, -std::cos(a));
         return SurfacePoint{{n.x, 2.0f * v - 1.0f, n.z}, n};
-    });
+    }, GridClosure{true, false, false});
     appendCap(m, res, 1.0f);
     appendCap(m, res, -1.0f);
     return m;
@@ -147,7 +166,8 @@ MeshData makeCylinder(int res) {
 
 std::optional<MeshSize> builtinMeshSize(const std::string& name, int res) {
     const size_t r = size_t(std::max(res, 0)), grid_vertices = (r + 1) * (r + 1), grid_triangles = 2 * r * r;
-    if (name == "sphere" || name == "plane" || name == "torus") return MeshSize{grid_vertices, grid_triangles};
+    if (name == "sphere") return MeshSize{grid_vertices, grid_triangles - 2 * r};  // no triangle on a pole
+    if (name == "plane" || name == "torus") return MeshSize{grid_vertices, grid_triangles};
     if (name == "cylinder") return MeshSize{grid_vertices + 2 * (r + 2), grid_triangles + 2 * r};  // and two caps
     if (name == "cube") return MeshSize{24, 12};
     if (name == "quad") return MeshSize{4, 2};

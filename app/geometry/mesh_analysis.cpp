@@ -42,10 +42,19 @@ MeshReport analyzeMesh(const MeshData& mesh) {
     {
         std::unordered_map<PositionKey, uint32_t, PositionHash> ids;
         ids.reserve(mesh.vertices.size());
+        std::vector<uint32_t> first;  // by position id: the first vertex there
         for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-            const glm::vec3& p = mesh.vertices[i].position;
-            auto [it, fresh] = ids.emplace(PositionKey{bits(p.x), bits(p.y), bits(p.z)}, uint32_t(ids.size()));
+            const Vertex& v = mesh.vertices[i];
+            auto [it, fresh] =
+                ids.emplace(PositionKey{bits(v.position.x), bits(v.position.y), bits(v.position.z)}, uint32_t(ids.size()));
             position_id[i] = it->second;
+            if (fresh) {
+                first.push_back(uint32_t(i));
+                continue;
+            }
+            const Vertex& f = mesh.vertices[first[it->second]];
+            if (v.uv != f.uv) ++r.uv_seam_vertices;
+            if (v.normal != f.normal) ++r.normal_seam_vertices;
         }
         r.duplicated_positions = mesh.vertices.size() - ids.size();
     }

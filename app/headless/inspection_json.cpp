@@ -1,5 +1,7 @@
 #include "headless/inspection_json.h"
 
+#include "ui/formula_text.h"
+
 #include "batch/json.h"
 
 namespace sp {
@@ -21,7 +23,8 @@ Json rows(const glm::mat4& m) {
     return out;
 }
 
-Json term(const TermValue& t) { return {{"value", vec3(t.value)}, {"formula", t.formula}}; }
+// Formulas in the notes' notation, as the window's tooltips and panels draw them (ui/formula_text.h).
+Json term(const TermValue& t) { return {{"value", vec3(t.value)}, {"formula", notationText(t.formula)}}; }
 
 Json lightJson(const LightInspection& l) {
     Json o = {{"index", l.index}, {"enabled", l.enabled}};
@@ -44,9 +47,9 @@ Json matricesJson(const MatrixChain& m) {
             {"view", rows(m.view)},
             {"projection", rows(m.projection)},
             {"mvp", rows(m.mvp)},
-            {"model_formula", m.model_formula},
-            {"view_formula", m.view_formula},
-            {"projection_formula", m.projection_formula}};
+            {"model_formula", notationText(m.model_formula)},
+            {"view_formula", notationText(m.view_formula)},
+            {"projection_formula", notationText(m.projection_formula)}};
 }
 
 Json vertexJson(const VertexTrace& v) {
@@ -63,6 +66,8 @@ void objectFields(Json& o, const Inspection& r) {
     o["instance"] = r.instance;
     o["vertex_indices"] = Json::array({r.indices[0], r.indices[1], r.indices[2]});
     o["barycentric"] = vec3(r.barycentric);
+    o["barycentric_areas"] = {{"A", number(r.areas.whole)}, {"A1", number(r.areas.a1)}, {"A2", number(r.areas.a2)},
+                              {"A3", number(r.areas.a3)}, {"formula", notationText(r.barycentric_formula)}};
     o["shading_model"] = r.shading_model;
     o["evaluated_at"] = r.evaluated_at;
     o["p"] = vec3(r.p);
@@ -73,7 +78,7 @@ void objectFields(Json& o, const Inspection& r) {
     o["uv_parallax"] = vec2(r.uv);
     o["texel"] = vec3(r.texel);
     o["specular_scale"] = number(r.specular_scale);
-    if (r.mip.sampled) o["mip"] = {{"lambda", number(r.mip.lambda)}, {"level", number(r.mip.level)}, {"how", r.mip.how}};
+    if (r.mip.sampled) o["mip"] = {{"lambda", number(r.mip.lambda)}, {"level", number(r.mip.level)}, {"how", notationText(r.mip.how)}};
     o["c_o"] = vec3(r.c_o);
     Json lights = Json::array();
     for (const LightInspection& l : r.lights) lights.push_back(lightJson(l));
@@ -100,6 +105,16 @@ Json entry(const Inspection& r) {
     Json o = {{"x", r.x}, {"y", r.y}, {"hit", r.hit}};
     if (r.hit == "object") objectFields(o, r);
     else if (r.hit == "light_marker") o["light"] = r.object;
+    if (r.sky_hit) {
+        const SkyInspection& k = *r.sky_hit;
+        o["sky"] = {{"direction", vec3(k.direction)},
+                    {"face", k.face},
+                    {"face_size", k.face_size},
+                    {"st", {number(k.st.x), number(k.st.y)}},
+                    {"texel", {k.texel.x, k.texel.y}},
+                    {"texel_color", k.texel_color ? vec3(*k.texel_color) : Json()},
+                    {"formula", notationText(k.formula)}};
+    }
     o["debug_view"] = r.debug_view;
     o["evaluated"] = r.evaluated;
     o["notes"] = r.notes;

@@ -36,6 +36,7 @@ Json fields(const MeshInfoEntry& e) {
             {"non_manifold_edges", r.non_manifold_edges},
             {"degenerate_triangles", r.degenerate_triangles},
             {"duplicated_positions", r.duplicated_positions},
+            {"seams", {{"uv", r.uv_seam_vertices}, {"normal", r.normal_seam_vertices}}},
             {"from_file", {{"normals", file && m.origin.normals}, {"uvs", file && m.origin.uvs},
                            {"colors", file && m.origin.colors}}},
             {"materials", m.materials},

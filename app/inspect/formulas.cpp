@@ -64,6 +64,13 @@ glm::vec3 barycentric(const glm::vec3& p, const std::array<glm::vec3, 3>& v) {
     return {float(1.0 - beta - gamma), float(beta), float(gamma)};
 }
 
+TriangleAreas barycentricAreas(const glm::vec3& p, const std::array<glm::vec3, 3>& v) {
+    auto area = [](const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+        return 0.5f * glm::length(glm::cross(b - a, c - a));
+    };
+    return {area(v[0], v[1], v[2]), area(p, v[1], v[2]), area(v[0], p, v[2]), area(v[0], v[1], p)};
+}
+
 glm::vec3 instanceOffset(int i, const std::array<int, 3>& count, const glm::vec3& spacing) {
     const glm::ivec3 cell(i % count[0], (i / count[0]) % count[1], i / (count[0] * count[1]));
     return (glm::vec3(cell) - 0.5f * glm::vec3(count[0] - 1, count[1] - 1, count[2] - 1)) * spacing;

@@ -44,8 +44,17 @@ glm::vec3 environmentMix(const glm::vec3& c, const glm::vec3& sky, float k);
 // Flat shading's face normal: normalize((p1 - p0) x (p2 - p0)), turned to the side the
 // vertex normals point to (flat.geom).
 glm::vec3 faceNormal(const std::array<glm::vec3, 3>& p, const std::array<glm::vec3, 3>& vertex_normals);
-// (alpha, beta, gamma) with p = alpha p0 + beta p1 + gamma p2 for p in the triangle's plane.
+// (alpha, beta, gamma) with p = alpha p1 + beta p2 + gamma p3 for p in the triangle's plane (the notes'
+// numbering: p1, p2, p3 are v[0], v[1], v[2]).
 glm::vec3 barycentric(const glm::vec3& p, const std::array<glm::vec3, 3>& v);
+// The areas the barycentric coordinates are the ratios of, in the triangle's own space (world space for
+// the inspector): A = |(p2 - p1) x (p3 - p1)| / 2 and the sub-triangles facing each vertex,
+// A1 = area(p, p2, p3), A2 = area(p1, p, p3), A3 = area(p1, p2, p); alpha = A1 / A, beta = A2 / A,
+// gamma = A3 / A for p inside the triangle.
+struct TriangleAreas {
+    float whole = 0.0f, a1 = 0.0f, a2 = 0.0f, a3 = 0.0f;
+};
+TriangleAreas barycentricAreas(const glm::vec3& p, const std::array<glm::vec3, 3>& v);
 // An instanced copy's offset: cell (i mod nx, (i / nx) mod ny, i / (nx ny)) - (count - 1) / 2,
 // times the spacing (instancing.glsl).
 glm::vec3 instanceOffset(int i, const std::array<int, 3>& count, const glm::vec3& spacing);

@@ -1,5 +1,7 @@
 #include "inspect/fragment_inspector.h"
 
+#include "geometry/cube_map.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,6 +123,27 @@ MipInspection mipOf(const ProbeSample& s) {
 
 }  // namespace
 
+// The projection in the notes' form, its entries named and then given their numbers: θ = fov_y and the
+// aspect ratio r = W / H of the frame (the window's view, or the image).
+std::string projectionFormula(const CameraSettings& c, int frame_width, int frame_height) {
+    const float r = float(frame_width) / float(std::max(frame_height, 1));
+    const std::string n = formatNumber(c.near), f = formatNumber(c.far);
+    const std::string depth = "−(f + n)/(f − n) = " + formatNumber(-(c.far + c.near) / (c.far - c.near)) +
+                              ", −2 f n/(f − n) = " + formatNumber(-2.0f * c.far * c.near / (c.far - c.near));
+    const std::string frame = "r = W/H = " + std::to_string(frame_width) + "/" + std::to_string(frame_height) + " = " +
+                              formatNumber(r) + ", n = " + n + ", f = " + f;
+    if (c.projection == Projection::Orthographic) {
+        const float h = 0.5f * c.ortho_height;
+        return "P = diag(1/(r h), 1/h, −2/(f − n), 1) with the last column (0, 0, −(f + n)/(f − n), 1); h = ortho_height/2 = " +
+               formatNumber(h) + ", " + frame + ": 1/(r h) = " + formatNumber(1.0f / (r * h)) + ", 1/h = " +
+               formatNumber(1.0f / h) + ", −2/(f − n) = " + formatNumber(-2.0f / (c.far - c.near));
+    }
+    const float cot = 1.0f / std::tan(glm::radians(c.fov_y) * 0.5f);
+    return "P = [1/(r tan(θ/2)) 0 0 0; 0 1/tan(θ/2) 0 0; 0 0 −(f + n)/(f − n) −2 f n/(f − n); 0 0 −1 0], θ = fov_y = " +
+           formatNumber(c.fov_y) + "°, " + frame + ": 1/tan(θ/2) = " + formatNumber(cot) + ", 1/(r tan(θ/2)) = " +
+           formatNumber(cot / r) + ", " + depth;
+}
+
 MatrixChain matrixChain(const Scene& scene, size_t object, int frame_width, int frame_height) {
     MatrixChain m;
     const CameraSettings& c = scene.camera;
@@ -136,13 +159,7 @@ MatrixChain matrixChain(const Scene& scene, size_t object, int frame_width, int 
     m.view_formula = "View = look-at(eye " + formatVector(toGlm(c.position)) + ", target " + formatVector(toGlm(c.target)) +
                      ", up " + formatVector(toGlm(c.up)) + ")";
     m.projection = projectionMatrix(c, aspect);
-    m.projection_formula =
-        c.projection == Projection::Perspective
-            ? "perspective(fov_y " + formatNumber(c.fov_y) + " degrees, aspect " + formatNumber(aspect) + ", near " +
-                  formatNumber(c.near) + ", far " + formatNumber(c.far) + ")"
-            : "orthographic(height " + formatNumber(c.ortho_height) + ", width " +
-                  formatNumber(c.ortho_height * aspect) + ", near " + formatNumber(c.near) + ", far " +
-                  formatNumber(c.far) + ")";
+    m.projection_formula = projectionFormula(c, frame_width, frame_height);
     m.mvp = m.projection * m.view * m.model;
     return m;
 }
@@ -161,6 +178,26 @@ VertexTrace traceVertex(const MatrixChain& m, const glm::vec3& local, const glm:
 }
 
 namespace {
+
+// The sky through the pixel: the direction, the cube face and the texel there. The colour is the cube map
+// sampled with the skybox's filter, as the frame drew it (the probe draws the sky too).
+void inspectSky(const ProbeSample& s, Inspection& r) {
+    const ProbeSample::Sky& sky = *s.sky_hit;
+    SkyInspection k;
+    k.direction = sky.direction;
+    k.face = cubeFaceName(sky.lookup.face);
+    k.face_size = sky.face_size;
+    k.st = sky.lookup.st;
+    k.texel = sky.lookup.texel;
+    k.texel_color = sky.texel_color;
+    k.formula = "d = normalize((P R)⁻¹ (x_ndc, y_ndc, 1, 1)) = " + formatVector(sky.direction) + "; face " + k.face +
+                " (its largest |component|), (s, t) = (" + formatNumber(k.st.x) + ", " + formatNumber(k.st.y) +
+                "), texel (" + std::to_string(k.texel.x) + ", " + std::to_string(k.texel.y) + ") of " +
+                std::to_string(k.face_size) + " x " + std::to_string(k.face_size);
+    r.notes.push_back("the skybox: the cube map in the direction d through the pixel's centre");
+    r.final_color = glm::clamp(s.probe_color, 0.0f, 1.0f);
+    r.sky_hit = k;
+}
 
 // A pixel that is not a surface's fragment: the observer inset, a light marker or the background.
 // False when the probe hit an object.
@@ -192,11 +229,8 @@ bool inspectNotAnObject(const Scene& scene, const ProbeSample& s, Inspection& r)
     if (s.hit == ProbeSample::Hit::Background || s.object < 0 || size_t(s.object) >= scene.objects.size()) {
         r.hit = "background";
         r.final_color = toGlm(scene.background.color);
-        if (!scene.skybox.source.empty()) {
-            r.evaluated = false;
-            r.notes.push_back("the skybox: its texel in the view direction");
-            r.final_color = s.probe_color;
-        }
+        if (s.sky_hit) inspectSky(s, r);
+        else if (!scene.skybox.source.empty()) r.final_color = s.probe_color;
         r.final_255 = to255(r.final_color);
         return true;
     }
@@ -226,6 +260,16 @@ WorldTriangle inspectVertexStage(const Scene& scene, const SceneObject& obj, con
         t.n[size_t(k)] = glm::normalize(normal_matrix * s.vertices[size_t(k)].normal);
     }
     r.barycentric = f::barycentric(s.p, t.p);
+    r.areas = f::barycentricAreas(s.p, t.p);
+    const auto ratio = [&](const char* name, const char* sub, float a, float b) {
+        return std::string(name) + " = A_" + sub + " / A = " + formatNumber(a) + " / " + formatNumber(r.areas.whole) + " = " +
+               formatNumber(b);
+    };
+    r.barycentric_formula = "p = alpha p_1 + beta p_2 + gamma p_3 (p_1, p_2, p_3 the triangle's vertices in order); A = "
+                            "|(p_2 - p_1) x (p_3 - p_1)| / 2, A_1 = area(p, p_2, p_3), A_2 = area(p_1, p, p_3), A_3 = "
+                            "area(p_1, p_2, p) in world space: " + ratio("alpha", "1", r.areas.a1, r.barycentric.x) + ", " +
+                            ratio("beta", "2", r.areas.a2, r.barycentric.y) + ", " +
+                            ratio("gamma", "3", r.areas.a3, r.barycentric.z);
     r.matrices = matrixChain(scene, size_t(s.object), frame_width, frame_height);
     for (int k = 0; k < 3; ++k) {
         r.trace[size_t(k)] = traceVertex(r.matrices, s.vertices[size_t(k)].position, offset, frame_width, frame_height);

@@ -19,6 +19,7 @@
 
 #include <glm/glm.hpp>
 
+#include "inspect/formulas.h"
 #include "render/probe_sample.h"
 #include "scene/scene.h"
 
@@ -64,8 +65,21 @@ struct MipInspection {
     std::string how;
 };
 
+// A sky pixel (a background under a skybox): the direction through the pixel's centre, the face and
+// texel the cube-map lookup reads there (geometry/cube_map.h), and that texel's colour when read back.
+struct SkyInspection {
+    glm::vec3 direction{0.0f};
+    std::string face;  // "+X" ... "-Z"
+    int face_size = 0;
+    glm::vec2 st{0.0f};
+    glm::ivec2 texel{0};
+    std::optional<glm::vec3> texel_color;
+    std::string formula;  // d = normalize((P R)^-1 (x_ndc, y_ndc, 1, 1)) with its numbers
+};
+
 struct Inspection {
     std::string hit = "background";  // "object", "light_marker", "background"
+    std::optional<SkyInspection> sky_hit;  // background under a skybox
     int x = 0, y = 0;                // in the image, origin top-left (as --probe takes them)
     // Hit object.
     int object = -1;
@@ -75,6 +89,8 @@ struct Inspection {
     int instance = 0;
     std::array<uint32_t, 3> indices{};
     glm::vec3 barycentric{0.0f};
+    formulas::TriangleAreas areas;  // the world-space areas the barycentrics are ratios of
+    std::string barycentric_formula;
     std::string shading_model;  // flat, gouraud, phong, custom
     std::string evaluated_at;   // "fragment", "vertices", "face"
     std::vector<std::string> notes;
@@ -125,5 +141,7 @@ VertexTrace traceVertex(const MatrixChain& m, const glm::vec3& local, const glm:
 // Numbers as the panel and the formulas print them: 3 significant digits, "(a, b, c)" for vectors.
 std::string formatNumber(float v);
 std::string formatVector(const glm::vec3& v);
+// The projection matrix in the notes' form with θ = fov_y and r = W / H named, then their numbers.
+std::string projectionFormula(const CameraSettings& c, int frame_width, int frame_height);
 
 }  // namespace sp

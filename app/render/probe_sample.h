@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "geometry/cube_map.h"
 #include "geometry/mesh_data.h"
 #include "render/variant_flags.h"
 #include "scene/file_material.h"
@@ -63,6 +64,15 @@ struct ProbeSample {
     float height = 0.0f;       // the height map at uv_in (parallax)
     glm::vec3 tangent{1.0f, 0.0f, 0.0f};
     float handedness = 1.0f;
+
+    // Hit::Background under a skybox: what the sky shows there (render/renderer_probe.cpp).
+    struct Sky {
+        glm::vec3 direction{0.0f, 0.0f, -1.0f};
+        int face_size = 0;
+        CubeMapTexel lookup;
+        std::optional<glm::vec3> texel_color;  // level 0's texel, read back (GL 4.5)
+    };
+    std::optional<Sky> sky_hit;
 
     glm::vec3 probe_color{0.0f};  // what the probe's own colour output holds (single-sampled)
     // What the caller's framebuffer holds at the pixel (0..255), when it read it.

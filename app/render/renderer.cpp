@@ -333,6 +333,21 @@ PickResult Renderer::pick(const Scene& scene, const FrameInput& frame, int x, in
     return picker_.pick(scene, frame, x, y, passContext(), overlays_);
 }
 
+Renderer::SkyMatrices Renderer::skyMatrices(const Scene& scene, const FrameInput& frame) {
+    // The sky is directions, not places: a perspective view of them even for an orthographic camera.
+    CameraSettings cam = scene.camera;
+    cam.projection = Projection::Perspective;
+    return {viewMatrix(scene.camera), projectionMatrix(cam, float(frame.width) / float(std::max(frame.height, 1)))};
+}
+
+void Renderer::drawSky(const Scene& scene, const FrameInput& frame) {
+    if (!skybox_.ready()) return;
+    if (const CachedProgram* sky = programs_.get(skyboxVariant())) {
+        const SkyMatrices m = skyMatrices(scene, frame);
+        skybox_.draw(*sky, m.view, m.projection);
+    }
+}
+
 void Renderer::drawFrame(const Scene& scene, const FrameInput& frame) {
     glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
     const Vec3& bg = scene.background.color;
@@ -349,15 +364,7 @@ void Renderer::drawFrame(const Scene& scene, const FrameInput& frame) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     if (!scissored) glDisable(GL_SCISSOR_TEST);
 
-    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
-    if (skybox_.ready()) {
-        if (const CachedProgram* sky = programs_.get(skyboxVariant())) {
-            // The sky is directions, not places: a perspective view of them even for an orthographic camera.
-            CameraSettings cam = scene.camera;
-            cam.projection = Projection::Perspective;
-            skybox_.draw(*sky, viewMatrix(scene.camera), projectionMatrix(cam, aspect));
-        }
-    }
+    drawSky(scene, frame);
     skybox_.bind();  // environment reflection reads it too
     for (size_t i = 0; i < scene.objects.size() && i < objects_.size(); ++i) {
         const ObjectGpu& og = objects_[i];

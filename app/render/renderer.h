@@ -205,6 +205,13 @@ private:
     // The scene and its overlays into the bound framebuffer, adding to draw_calls_ (draw() and the
     // observer's inset).
     void drawFrame(const Scene& scene, const FrameInput& frame);
+    // The sky's camera: the scene's view, and a perspective projection even for an orthographic camera.
+    struct SkyMatrices {
+        glm::mat4 view, projection;
+    };
+    static SkyMatrices skyMatrices(const Scene& scene, const FrameInput& frame);
+    // The skybox, when one is loaded, behind everything (no depth written).
+    void drawSky(const Scene& scene, const FrameInput& frame);
     // What the overlays and picking read of the objects: the programs and each object's mesh.
     PassContext passContext();
     ProgramCache::TrialStart startTrial(const ProgramCache::TrialInput& in);
@@ -213,6 +220,7 @@ private:
     struct ProbeOutputs;
     void probePasses(const Scene& scene, const FrameInput& frame, int x, int y, bool exact, ProbeOutputs& out);
     void describeFragment(const Scene& scene, const ProbeOutputs& out, ProbeSample& sample) const;
+    void describeSky(const Scene& scene, const FrameInput& frame, int x, int y, ProbeSample& sample) const;
     // Prepares one object: its textures, program variant (and the warnings about them) and mesh.
     template <class ProgramFor>
     void prepareObject(const Scene& scene, size_t index, const std::string& preset_dir, PrepareReport& report,

@@ -17,6 +17,7 @@
 #include "render/renderer.h"
 
 #include "gl/scoped_state.h"
+#include "geometry/cube_map.h"
 #include "geometry/transforms.h"
 
 namespace sp {
@@ -51,6 +52,11 @@ struct ProbeTarget {
         for (int i = 1; i <= kProbeOutputs; ++i) glClearBufferfv(GL_COLOR, i, none);
         glDepthMask(GL_TRUE);
         glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    }
+    void drawToAll() const {
+        std::array<GLenum, kProbeOutputs + 1> all{};
+        for (int i = 0; i <= kProbeOutputs; ++i) all[size_t(i)] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+        glDrawBuffers(GLsizei(all.size()), all.data());
     }
     glm::vec4 read(int output, int px, int py) const {
         glm::vec4 v(0.0f);
@@ -134,7 +140,10 @@ std::optional<ProbeSample> Renderer::probe(const Scene& scene, const FrameInput&
         }
         sample.framebuffer = framebuffer;
     }
-    if (out.pass1[0].w < 0.0f) return sample;  // nothing drawn there: the background
+    if (out.pass1[0].w < 0.0f) {  // nothing drawn there: the background, or the sky
+        if (skybox_.ready()) describeSky(scene, frame, x, y, sample);
+        return sample;
+    }
     describeFragment(scene, out, sample);
     return sample;
 }
@@ -164,6 +173,14 @@ void Renderer::probePasses(const Scene& scene, const FrameInput& frame, int x, i
     skybox_.bind();
     for (int pass = 1; pass <= 2; ++pass) {
         target.clear(scene.background.color);
+        if (pass == 1 && skybox_.ready()) {
+            // The sky behind, as the frame draws it, into the colour alone: where no object is drawn the
+            // probe's colour is the frame's, and its outputs still say "nothing drawn here".
+            const GLenum colour_only[1] = {GL_COLOR_ATTACHMENT0};
+            glDrawBuffers(1, colour_only);
+            drawSky(scene, frame);
+            target.drawToAll();
+        }
         // The frame's draws, each program swapped for its probe variant, with the ids the probe writes.
         size_t object = 0;
         DrawHooks hooks;
@@ -190,6 +207,20 @@ void Renderer::probePasses(const Scene& scene, const FrameInput& frame, int x, i
     restoreRasterState();
     glDisable(GL_SCISSOR_TEST);
     skybox_.unbind();
+}
+
+// The sky at pixel (x, y): the direction through its centre (shaders/skybox.frag), the face and texel
+// the GPU's cube-map lookup reads (geometry/cube_map.h), and that texel's colour.
+void Renderer::describeSky(const Scene& scene, const FrameInput& frame, int x, int y, ProbeSample& sample) const {
+    const SkyMatrices m = skyMatrices(scene, frame);
+    const glm::vec2 ndc((float(x) + 0.5f) / float(frame.width) * 2.0f - 1.0f,
+                        (float(y) + 0.5f) / float(frame.height) * 2.0f - 1.0f);
+    ProbeSample::Sky sky;
+    sky.direction = skyDirection(m.view, m.projection, ndc);
+    sky.face_size = skybox_.faceSize();
+    sky.lookup = cubeMapTexel(sky.direction, sky.face_size);
+    sky.texel_color = skybox_.texel(sky.lookup.face, sky.lookup.texel.x, sky.lookup.texel.y);
+    sample.sky_hit = sky;
 }
 
 // The fragment's quantities as the probe variants wrote them (shaders/probe.glsl), the object and

@@ -159,6 +159,25 @@ void Skybox::draw(const CachedProgram& program, const glm::mat4& view, const glm
     glDepthMask(GL_TRUE);
 }
 
+int Skybox::faceSize() const {
+    if (!cube_) return 0;
+    GLint size = 0;
+    glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());
+    glGetTexLevelParameteriv(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, GL_TEXTURE_WIDTH, &size);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    return size;
+}
+
+std::optional<glm::vec3> Skybox::texel(int face, int column, int row) const {
+    const int size = faceSize();
+    if (!cube_ || epoxy_gl_version() < 45 || face < 0 || face >= 6 || column < 0 || row < 0 || column >= size || row >= size)
+        return std::nullopt;
+    float rgba[4] = {0, 0, 0, 0};
+    // A cube map's faces are its layers, in GL's order.
+    glGetTextureSubImage(cube_.id(), 0, column, row, face, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof rgba, rgba);
+    return glm::vec3(rgba[0], rgba[1], rgba[2]);
+}
+
 void Skybox::bind() const {
     glActiveTexture(GL_TEXTURE0 + kUnitEnvironment);
     glBindTexture(GL_TEXTURE_CUBE_MAP, cube_.id());

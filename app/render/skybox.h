@@ -8,6 +8,7 @@
 // writes off, so whatever the scene draws lands in front of it.
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -47,6 +48,12 @@ public:
     // Draws the sky with `program` (shaders/skybox.*) for a camera whose
     // view matrix rotation and projection are given.
     void draw(const CachedProgram& program, const glm::mat4& view, const glm::mat4& projection) const;
+
+    // The faces' size in texels (0 when none is loaded), and one texel of level 0 of face `face`
+    // (+X, -X, +Y, -Y, +Z, -Z), read back for the pixel inspector; nullopt without GL 4.5's
+    // glGetTextureSubImage.
+    int faceSize() const;
+    std::optional<glm::vec3> texel(int face, int column, int row) const;
 
     std::set<std::string> files() const { return {files_.begin(), files_.end()}; }
     bool reloadChanged(const std::set<std::string>& files);

@@ -148,4 +148,153 @@ void formulaTooltip(std::string_view ascii) {
     ImGui::EndTooltip();
 }
 
+namespace {
+
+// A word of a formula: the runs between two spaces of its normal text.
+using FormulaWord = std::vector<FormulaRun>;
+
+std::vector<FormulaWord> formulaWords(const std::vector<FormulaRun>& line) {
+    std::vector<FormulaWord> words(1);
+    for (const FormulaRun& r : line) {
+        if (r.kind != FormulaRun::Normal) {
+            words.back().push_back(r);
+            continue;
+        }
+        size_t at = 0;
+        while (at <= r.text.size()) {
+            const size_t space = r.text.find(' ', at);
+            const size_t end = space == std::string::npos ? r.text.size() : space;
+            if (end > at) words.back().push_back({r.text.substr(at, end - at), FormulaRun::Normal});
+            if (space == std::string::npos) break;
+            if (!words.back().empty()) words.emplace_back();
+            at = space + 1;
+        }
+    }
+    if (words.back().empty()) words.pop_back();
+    return words;
+}
+
+}  // namespace
+
+void wrappedFormula(std::string_view ascii, float indent, bool disabled) {
+    ImFont* font = ImGui::GetFont();
+    const float size = ImGui::GetFontSize();
+    ImFont* script = scriptFont();
+    const float small = script ? script->FontSize : 0.7f * size;
+    if (!script) script = font;
+    const ImU32 colour = ImGui::GetColorU32(disabled ? ImGuiCol_TextDisabled : ImGuiCol_Text);
+    const float right = ImGui::GetWindowContentRegionMax().x;
+    const float space = font->CalcTextSizeA(size, FLT_MAX, 0.0f, " ").x;
+    auto width = [&](const FormulaRun& r) {
+        return (r.kind == FormulaRun::Normal ? font : script)
+            ->CalcTextSizeA(r.kind == FormulaRun::Normal ? size : small, FLT_MAX, 0.0f, r.text.data(), r.text.data() + r.text.size())
+            .x;
+    };
+    bool first_line = true;
+    for (const std::vector<FormulaRun>& line : formulaLines(ascii)) {
+        if (!first_line) ImGui::SetCursorPosX(indent);
+        bool first = true;
+        for (const FormulaWord& word : formulaWords(line)) {
+            float w = 0.0f;
+            bool lowered = false;
+            for (const FormulaRun& r : word) w += width(r), lowered |= r.kind == FormulaRun::Sub;
+            if (!first) {
+                ImGui::SameLine(0.0f, space);
+                if (ImGui::GetCursorPosX() + w > right) {
+                    ImGui::NewLine();
+                    ImGui::SetCursorPosX(indent);
+                }
+            }
+            const ImVec2 at = ImGui::GetCursorScreenPos();
+            float x = at.x;
+            for (const FormulaRun& r : word) {
+                const float y = at.y + (r.kind == FormulaRun::Sub ? 0.45f * size : r.kind == FormulaRun::Sup ? -0.05f * size : 0.0f);
+                ImGui::GetWindowDrawList()->AddText(r.kind == FormulaRun::Normal ? font : script,
+                                                    r.kind == FormulaRun::Normal ? size : small, ImVec2(x, y), colour,
+                                                    r.text.data(), r.text.data() + r.text.size());
+                x += width(r);
+            }
+            ImGui::Dummy(ImVec2(w, size * (lowered ? 1.2f : 1.0f)));
+            first = false;
+        }
+        if (first) ImGui::Dummy(ImVec2(0.0f, size));
+        first_line = false;
+    }
+}
+
+namespace {
+
+// Unicode's sub- and superscript forms of the characters that have one; "" for the others.
+const char* subscriptOf(char c) {
+    static const char* const digits[10] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+    if (c >= '0' && c <= '9') return digits[c - '0'];
+    switch (c) {
+        case 'a': return "ₐ"; case 'e': return "ₑ"; case 'h': return "ₕ"; case 'i': return "ᵢ";
+        case 'j': return "ⱼ"; case 'k': return "ₖ"; case 'l': return "ₗ"; case 'm': return "ₘ";
+        case 'n': return "ₙ"; case 'o': return "ₒ"; case 'p': return "ₚ"; case 'r': return "ᵣ";
+        case 's': return "ₛ"; case 't': return "ₜ"; case 'u': return "ᵤ"; case 'v': return "ᵥ";
+        case 'x': return "ₓ"; case '+': return "₊"; case '-': return "₋";
+        default: return "";
+    }
+}
+const char* superscriptOf(char c) {
+    static const char* const digits[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    if (c >= '0' && c <= '9') return digits[c - '0'];
+    switch (c) {
+        case 'a': return "ᵃ"; case 'b': return "ᵇ"; case 'c': return "ᶜ"; case 'd': return "ᵈ";
+        case 'e': return "ᵉ"; case 'f': return "ᶠ"; case 'g': return "ᵍ"; case 'h': return "ʰ";
+        case 'i': return "ⁱ"; case 'j': return "ʲ"; case 'k': return "ᵏ"; case 'l': return "ˡ";
+        case 'm': return "ᵐ"; case 'n': return "ⁿ"; case 'o': return "ᵒ"; case 'p': return "ᵖ";
+        case 'r': return "ʳ"; case 's': return "ˢ"; case 't': return "ᵗ"; case 'u': return "ᵘ";
+        case 'v': return "ᵛ"; case 'w': return "ʷ"; case 'x': return "ˣ"; case 'y': return "ʸ";
+        case 'z': return "ᶻ"; case '+': return "⁺"; case '-': return "⁻";
+        default: return "";
+    }
+}
+
+// The run in Unicode script letters, or "" when one of its characters has none.
+std::string scriptLetters(const std::string& text, bool sub) {
+    std::string out;
+    for (char c : text) {
+        const char* g = sub ? subscriptOf(c) : superscriptOf(c);
+        if (!*g) return "";
+        out += g;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string notationText(std::string_view ascii) {
+    std::string out;
+    bool first_line = true;
+    for (const std::vector<FormulaRun>& line : formulaLines(ascii)) {
+        if (!first_line) out += '\n';
+        first_line = false;
+        for (const FormulaRun& r : line) {
+            if (r.kind == FormulaRun::Normal) {
+                // The positive part, (x)+: a subscript plus, where a ')' ends a group and a space, '^' or the
+                // end follows.
+                for (size_t i = 0; i < r.text.size(); ++i) {
+                    // " x " between two factors is a product.
+                    if (r.text.compare(i, 3, " x ") == 0) {
+                        out += " × ";
+                        i += 2;
+                        continue;
+                    }
+                    const bool plus = r.text[i] == '+' && i > 0 && r.text[i - 1] == ')' &&
+                                      (i + 1 == r.text.size() || r.text[i + 1] == ' ' || r.text[i + 1] == '^');
+                    out += plus ? std::string("₊") : std::string(1, r.text[i]);
+                }
+                continue;
+            }
+            const bool sub = r.kind == FormulaRun::Sub;
+            const std::string letters = scriptLetters(r.text, sub);
+            if (!letters.empty()) out += letters;
+            else out += (sub ? "_" : "^") + (r.text.size() > 1 && !sub ? "{" + r.text + "}" : r.text);
+        }
+    }
+    return out;
+}
+
 }  // namespace sp

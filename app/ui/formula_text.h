@@ -29,4 +29,13 @@ void formulaText(std::string_view ascii);
 // formulaText in a tooltip, when the last item is hovered.
 void formulaTooltip(std::string_view ascii);
 
+// formulaText wrapped between words only (a number is never cut), in the window's width; lines after the
+// first start at `indent` (window x). `disabled`: in the disabled text colour.
+void wrappedFormula(std::string_view ascii, float indent, bool disabled = false);
+
+// The same notation as plain UTF-8, for text that is not drawn by formulaText (--probe's JSON): Greek
+// letters, " · ", a sub- or superscript as Unicode's sub- or superscript letters where every one of its
+// characters has one (C_l: Cₗ, ^2: ²), else kept as _x or ^x (α_d), and the positive part ")+" as ")₊".
+std::string notationText(std::string_view ascii);
+
 }  // namespace sp

@@ -1,6 +1,8 @@
 #include "ui/inspector_panel.h"
+#include "ui/formula_text.h"
 #include "ui/shown_text.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <imgui.h>
@@ -9,17 +11,28 @@ namespace sp {
 
 namespace {
 
+// Every width here is in units of the font's size, so that the panel reads the same at every UI scale.
+float em(float n) { return ImGui::GetFontSize() * n; }
+
+// After a label: the value's column at `column` ems, or right after the label where it is longer, so
+// that a label is never drawn over its value.
+float valueColumn(float column) {
+    const float after = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x;
+    const float x = std::max(em(column), after);
+    ImGui::SameLine(x);
+    return x;
+}
+
 void row(const char* label, const std::string& value) {
     ImGui::TextDisabled("%s", label);
-    ImGui::SameLine(110.0f);
-    ImGui::TextUnformatted(value.c_str());
+    wrappedFormula(shownText(value), valueColumn(7.5f));
 }
 
 std::string vec2Text(const glm::vec2& v) { return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ")"; }
 
 void swatch(const char* id, const std::array<int, 3>& c) {
     ImGui::ColorButton(id, ImVec4(float(c[0]) / 255.0f, float(c[1]) / 255.0f, float(c[2]) / 255.0f, 1.0f),
-                       ImGuiColorEditFlags_NoTooltip, ImVec2(18, 18));
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
 }
 
 std::string rgbText(const std::array<int, 3>& c) {
@@ -28,10 +41,7 @@ std::string rgbText(const std::array<int, 3>& c) {
 
 void term(const char* name, const TermValue& t) {
     ImGui::TextDisabled("%s", name);
-    ImGui::SameLine(80.0f);
-    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 440.0f);
-    ImGui::TextWrapped("%s", shownText(t.formula).c_str());
-    ImGui::PopTextWrapPos();
+    wrappedFormula(shownText(t.formula), valueColumn(5.5f));
 }
 
 void matrix(const char* name, const glm::mat4& m, const std::string& formula) {
@@ -43,7 +53,9 @@ void matrix(const char* name, const glm::mat4& m, const std::string& formula) {
             ImGui::TableNextRow();
             for (int c = 0; c < 4; ++c) {
                 ImGui::TableSetColumnIndex(c);
-                ImGui::Text("%9.4f", double(m[c][r]));  // glm is column-major: m[column][row]
+                // glm is column-major: m[column][row]. What rounds to 0 is shown as 0, never -0.0000.
+                const double v = std::fabs(m[c][r]) < 5e-5f ? 0.0 : double(m[c][r]);
+                ImGui::Text("%9.4f", v);
             }
         }
         ImGui::EndTable();
@@ -64,8 +76,7 @@ void geometrySection(const Inspection& r) {
     row("texel", formatVector(r.texel) + (r.specular_scale != 1.0f ? ", specular map " + formatNumber(r.specular_scale) : ""));
     if (r.mip.sampled) {
         ImGui::TextDisabled("mip");
-        ImGui::SameLine(110.0f);
-        ImGui::TextWrapped("%s", shownText(r.mip.how).c_str());
+        wrappedFormula(shownText(r.mip.how), valueColumn(7.5f));
     }
     row("C_o", formatVector(r.c_o));
 }
@@ -117,6 +128,9 @@ void objectInspection(const Inspection& r) {
     row("triangle", std::to_string(r.triangle) + ", vertices " + std::to_string(r.indices[0]) + ", " +
                         std::to_string(r.indices[1]) + ", " + std::to_string(r.indices[2]));
     row("barycentric", "(alpha, beta, gamma) = " + formatVector(r.barycentric));
+    formulaTooltip(r.barycentric_formula);
+    row("areas", "A_1, A_2, A_3 / A = " + formatNumber(r.areas.a1) + ", " + formatNumber(r.areas.a2) + ", " +
+                     formatNumber(r.areas.a3) + " / " + formatNumber(r.areas.whole));
     row("shading", r.shading_model + ", lit at the " + r.evaluated_at);
     geometrySection(r);
     lightSections(r);
@@ -135,7 +149,7 @@ void finalColour(const Inspection& r) {
         ImGui::SameLine();
         ImGui::Text("framebuffer %s", rgbText(*r.framebuffer).c_str());
     }
-    for (const std::string& n : r.notes) ImGui::TextWrapped("%s", shownText(n).c_str());
+    for (const std::string& n : r.notes) wrappedFormula(shownText(n), ImGui::GetCursorPosX());
 }
 
 }  // namespace
@@ -155,7 +169,17 @@ InspectorAction drawInspectorPanel(const InspectorView& view) {
     }
     const Inspection& r = *view.result;
     row("pixel", std::to_string(r.x) + ", " + std::to_string(r.y) + " (from the top-left)");
-    if (r.hit != "object") row("hit", r.hit == "background" ? "the background" : "light marker " + std::to_string(r.object));
+    if (r.hit != "object") {
+        row("hit", r.sky_hit ? "the sky (the skybox)" : r.hit == "background" ? "the background"
+                                                                                : "light marker " + std::to_string(r.object));
+        if (const auto& k = r.sky_hit) {
+            row("direction d", formatVector(k->direction));
+            row("cube face", k->face + " of " + std::to_string(k->face_size) + " x " + std::to_string(k->face_size));
+            row("texel", "(" + std::to_string(k->texel.x) + ", " + std::to_string(k->texel.y) + ") at (s, t) = " +
+                             vec2Text(k->st) + (k->texel_color ? ", colour " + formatVector(*k->texel_color) : ""));
+            row("formula", k->formula);
+        }
+    }
     else objectInspection(r);
     finalColour(r);
     return action;
@@ -181,10 +205,10 @@ bool drawVertexPanel(bool armed, const VertexTrace* t, const std::string& object
     ImGui::Text("%s, vertex %u", object_label.c_str(), t->index);
     auto step = [](const char* name, const std::string& formula, const std::string& value) {
         ImGui::TextDisabled("%s", name);
-        ImGui::SameLine(70.0f);
-        ImGui::TextUnformatted(value.c_str());
+        const float column = valueColumn(4.5f);
+        wrappedFormula(value, column);
         ImGui::SameLine();
-        ImGui::TextDisabled("%s", shownText(formula).c_str());
+        wrappedFormula(shownText(formula), column, true);
     };
     auto v4 = [](const glm::vec4& v) {
         return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ", " + formatNumber(v.w) + ")";

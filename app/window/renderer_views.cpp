@@ -84,6 +84,7 @@ std::vector<std::pair<std::string, std::string>> meshRows(const MeshInfo* m) {
         {"non-manifold edges", count(r.non_manifold_edges)},
         {"degenerate triangles", count(r.degenerate_triangles)},
         {"duplicated positions", count(r.duplicated_positions)},
+        {"of them uv / normal seams", count(r.uv_seam_vertices) + " / " + count(r.normal_seam_vertices)},
     };
     if (!m->path.empty()) {
         rows.push_back({"normals", yes(m->origin.normals)});

@@ -1,4 +1,5 @@
 #include "window/split_view.h"
+#include "window/window_panels.h"
 
 #include <algorithm>
 
@@ -96,7 +97,7 @@ void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h) {
     d.divider = l.side_by_side ? -1.0f : float(l.split_x) / float(s.view_w);
     d.left_label = splitLabel(left_keys);
     d.right_label = splitLabel(right_keys);
-    drawSplitDecorations(ImGui::GetForegroundDrawList(), d);
+    drawSplitDecorations(overlayDrawList(s), d);
 }
 
 bool updateSplitInspector(Renderer& renderer, WindowState& s, const FrameInput& frame) {

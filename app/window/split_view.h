@@ -20,7 +20,7 @@ void updateShownScenes(WindowState& s, double t, const FrameInput& frame);
 // The Compare panel: the keys the right-hand side changes, each removable, and one to add.
 bool drawComparePanel(WindowState& s);
 
-// The divider and the labels naming each side's values, in ImGui's foreground draw list.
+// The divider and the labels naming each side's values, in the overlays' draw list (overlayDrawList).
 void drawSplitOverlay(const WindowState& s, int fb_w, int fb_h);
 
 // Takes the pinned probe again: on the right-hand side it inspects the right-hand scene.

@@ -93,7 +93,7 @@ void UiLayer::rerender(ImDrawData* data, int width, int height) {
         if (x1 <= x0 || y1 <= y0) continue;
         Rect r{std::max(0, int(x0 * sx)), std::max(0, height - int(y1 * sy + 0.999f)),
                std::min(width, int(x1 * sx + 0.999f)), std::min(height, height - int(y0 * sy)),
-               list == ImGui::GetForegroundDrawList()};
+               list == ImGui::GetForegroundDrawList() || list == ImGui::GetBackgroundDrawList()};
         if (r.x1 > r.x0 && r.y1 > r.y0) rects_.push_back(r);
     }
     // Opaque rectangles first, then the blended ones over them.

@@ -295,13 +295,18 @@ void drawUi(WindowState& s, const std::vector<Override>& overrides) {
     if (s.scene.shading.toon_levels) s.last_toon_levels = s.scene.shading.toon_levels;
     // The probe's marker on the pinned pixel.
     if (auto at = s.inspector.pinned())
-        drawProbeMarker(ImGui::GetForegroundDrawList(), (float(at->first) + 0.5f) / s.fb_scale,
+        drawProbeMarker(overlayDrawList(s), (float(at->first) + 0.5f) / s.fb_scale,
                         (float(s.fb_h - 1 - at->second) + 0.5f) / s.fb_scale);
     // The traced vertex's marker, where it lands in the view.
     if (const auto& p = s.vertex.picked(); p && p->trace.clip.w > 0.0f)
-        drawVertexMarker(ImGui::GetForegroundDrawList(), (float(s.view_x) + p->trace.window.x) / s.fb_scale,
+        drawVertexMarker(overlayDrawList(s), (float(s.view_x) + p->trace.window.x) / s.fb_scale,
                          (float(s.fb_h) - p->trace.window.y) / s.fb_scale, p->index);
     s.dirty |= changed;
+}
+
+ImDrawList* overlayDrawList(const WindowState& s) {
+    const bool dialog = s.show_shortcuts || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+    return dialog ? ImGui::GetBackgroundDrawList() : ImGui::GetForegroundDrawList();
 }
 
 }  // namespace sp

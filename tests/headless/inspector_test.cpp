@@ -1,6 +1,8 @@
 // The pixel inspector (--probe): its numbers are trustworthy only if the colour it evaluates from
 // them is the colour the frame shows. For every shipped preset, 20 random pixels are probed and
 // the inspector's final colour is compared with the framebuffer's, within 1/255 per channel.
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -244,6 +246,101 @@ TEST(Inspector, ProbeArgumentsAreChecked) {
     const glm::vec3 c = img.at(32, 16);
     EXPECT_NEAR(probes[0].framebuffer[0], c.r * 255.0f, 0.5);
     EXPECT_NEAR(probes[0].framebuffer[1], c.g * 255.0f, 0.5);
+}
+
+}  // namespace
+}  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// Issue #24: on the sky the inspector gives the direction through the pixel, the cube face and the texel
+// the lookup reads, and the colour the frame has there (it once gave the clear colour, and a false
+// z-fighting note). The direction at the frame's centre is the camera's own (target - position); the
+// face and (s, t) are the GL specification's table, written out here again.
+TEST(Inspector, OnTheSkyItGivesTheDirectionTheFaceAndTheTexel) {
+    const std::string preset = sourceDir() + "/presets/skybox.toml";
+    // Three sky pixels: top left, top centre (above the torus), bottom left.
+    const std::vector<Probe> probes = probe(preset, {{100, 100}, {480, 40}, {20, 500}}, {"--width", "960", "--height", "540"});
+    ASSERT_EQ(probes.size(), 3u);
+    for (const Probe& p : probes) {
+        SCOPED_TRACE(p.text);
+        ASSERT_EQ(p.hit, "background");
+        ASSERT_TRUE(p.entry.contains("sky"));
+        EXPECT_TRUE(p.evaluated);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p.final_255[size_t(c)], p.framebuffer[size_t(c)], 1.0);
+        EXPECT_EQ(p.text.find("z-fighting"), std::string::npos);
+        const json::Json& sky = p.entry.at("sky");
+        const std::vector<double> d = numbersOf(sky, "direction"), st = numbersOf(sky, "st");
+        ASSERT_EQ(d.size(), 3u);
+        EXPECT_NEAR(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), 1.0, 1e-5);
+        // The major axis, and (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2).
+        const int axis = std::fabs(d[0]) >= std::fabs(d[1]) && std::fabs(d[0]) >= std::fabs(d[2]) ? 0
+                         : std::fabs(d[1]) >= std::fabs(d[2])                                    ? 1
+                                                                                                  : 2;
+        const bool positive = d[size_t(axis)] >= 0.0;
+        const char* names[3][2] = {{"-X", "+X"}, {"-Y", "+Y"}, {"-Z", "+Z"}};
+        EXPECT_EQ(stringOf(sky, "face"), names[axis][positive ? 1 : 0]);
+        const double ma = std::fabs(d[size_t(axis)]);
+        double sc = 0, tc = 0;
+        if (axis == 0) sc = positive ? -d[2] : d[2], tc = -d[1];
+        if (axis == 1) sc = d[0], tc = positive ? d[2] : -d[2];
+        if (axis == 2) sc = positive ? d[0] : -d[0], tc = -d[1];
+        EXPECT_NEAR(st[0], (sc / ma + 1.0) / 2.0, 1e-5);
+        EXPECT_NEAR(st[1], (tc / ma + 1.0) / 2.0, 1e-5);
+        const std::vector<double> texel = numbersOf(sky, "texel");
+        const double size = sky.at("face_size").get<double>();
+        EXPECT_EQ(texel[0], std::min(size - 1, std::floor(st[0] * size)));
+        EXPECT_EQ(texel[1], std::min(size - 1, std::floor(st[1] * size)));
+        // The gradient sky is smooth: the texel is within a few levels of the filtered colour.
+        const std::vector<double> colour = numbersOf(sky, "texel_color");
+        ASSERT_EQ(colour.size(), 3u);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(colour[size_t(c)] * 255.0, p.framebuffer[size_t(c)], 6.0);
+    }
+    // The camera looks from (0, 0.3, 3.2) at the origin: through the top-centre pixel the direction is
+    // above that, on the same vertical plane (x = 0 up to half a pixel).
+    const std::vector<double> top = numbersOf(probes[1].entry.at("sky"), "direction");
+    const double forward_y = -0.3 / std::sqrt(0.09 + 3.2 * 3.2);
+    EXPECT_NEAR(top[0], 0.0, 2e-3);
+    EXPECT_GT(top[1], forward_y);
+    EXPECT_LT(top[2], 0.0);
+}
+
+}  // namespace
+}  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// Issue #24: the barycentric coordinates are shown as the notes define them, ratios of the areas of the
+// sub-triangles facing each vertex (p1, p2, p3 the triangle's vertices in order), in world space. The
+// areas are computed here from the probe's own world positions.
+TEST(Inspector, BarycentricsAreTheRatiosOfTheSubTriangleAreas) {
+    const std::vector<Probe> probes = probe(sourceDir() + "/presets/compare_gouraud_phong.toml", {{640, 300}, {600, 500}});
+    ASSERT_EQ(probes.size(), 2u);
+    for (const Probe& p : probes) {
+        SCOPED_TRACE(p.text);
+        ASSERT_EQ(p.hit, "object");
+        const json::Json& vs = p.entry.at("vertices");
+        ASSERT_EQ(vs.size(), 3u);
+        std::array<glm::dvec3, 3> v;
+        for (size_t k = 0; k < 3; ++k) {
+            const std::vector<double> w = numbersOf(vs.at(k), "world");
+            v[k] = glm::dvec3(w[0], w[1], w[2]);
+        }
+        const glm::dvec3 q(p.p[0], p.p[1], p.p[2]);
+        auto area = [](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) { return 0.5 * glm::length(glm::cross(b - a, c - a)); };
+        const double whole = area(v[0], v[1], v[2]);
+        const double sub[3] = {area(q, v[1], v[2]), area(v[0], q, v[2]), area(v[0], v[1], q)};
+        const json::Json& areas = p.entry.at("barycentric_areas");
+        EXPECT_NEAR(areas.at("A").get<double>(), whole, 1e-4);
+        const char* names[3] = {"A1", "A2", "A3"};
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(areas.at(names[k]).get<double>(), sub[k], 1e-4);
+            EXPECT_NEAR(p.barycentric[size_t(k)], sub[k] / whole, 1e-3) << "barycentric " << k;
+        }
+        EXPECT_NE(stringOf(areas, "formula").find("α = A₁ / A"), std::string::npos);
+    }
 }
 
 }  // namespace

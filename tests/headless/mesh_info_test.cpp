@@ -136,7 +136,7 @@ TEST(MeshInfo, EveryObjectOfAPresetAndBadInputIsExitTwo) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("\"object\": \"ball\""), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"object\": \"box\""), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"triangles\": 128"), std::string::npos) << r.out;  // 2 x 8^2
+    EXPECT_NE(r.out.find("\"triangles\": 112"), std::string::npos) << r.out;  // 2 x 8^2 less the 2 x 8 on the poles
     EXPECT_NE(r.out.find("\"vertices\": 24"), std::string::npos) << r.out;
     r = runPlayground({"--mesh-info", dir + "/missing.obj"});
     EXPECT_EQ(r.exit_code, 2);

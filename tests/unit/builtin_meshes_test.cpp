@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/builtin_meshes.h"
+#include "geometry/mesh_analysis.h"
 
 namespace sp {
 namespace {
@@ -34,13 +35,14 @@ TEST(BuiltinMeshes, SphereIsAUnitGrid) {
     MeshData m = makeSphere(16);
     expectWellFormed(m, "sphere");
     EXPECT_EQ(m.vertices.size(), 17u * 17u);
-    EXPECT_EQ(m.triangleCount(), 2u * 16u * 16u);
+    // Two triangles a quad, but one in each quad of the two pole rows: the other would have no area.
+    EXPECT_EQ(m.triangleCount(), 2u * 16u * 16u - 2u * 16u);
     for (const Vertex& v : m.vertices) {
         EXPECT_NEAR(glm::length(v.position), 1.0f, 1e-5f);
         EXPECT_NEAR(glm::dot(v.normal, v.position), 1.0f, 1e-5f);
     }
-    // 256 x 256 is the benchmark's ~130,000-triangle sphere.
-    EXPECT_EQ(makeSphere(256).triangleCount(), 131072u);
+    // 256 x 256 is the benchmark's ~130,000-triangle sphere (131,072 before the pole triangles went).
+    EXPECT_EQ(makeSphere(256).triangleCount(), 130560u);
 }
 
 TEST(BuiltinMeshes, CubeHas24VerticesAndFaceNormals) {
@@ -162,6 +164,32 @@ TEST(BuiltinMeshes, FitCentresAndScalesIntoTheUnitSphere) {
 
 TEST(BuiltinMeshes, UnknownNameIsNotABuiltin) {
     EXPECT_FALSE(makeBuiltinMesh("teapot", 8).has_value());
+}
+
+// Issue #24: the course's own meshes are clean examples for the mesh inspector: closed (no boundary
+// edge), manifold, no zero-area triangle; what is duplicated is a seam, named as such. The sizes the
+// scene memory budget charges before building are what is built.
+TEST(BuiltinMeshes, TheParametricMeshesAreClosedAndClean) {
+    for (const char* name : {"sphere", "torus", "cylinder"}) {
+        for (int res : {3, 16, 64}) {
+            SCOPED_TRACE(std::string(name) + " at " + std::to_string(res));
+            const MeshData m = *makeBuiltinMesh(name, res);
+            const MeshReport r = analyzeMesh(m);
+            EXPECT_EQ(r.boundary_edges, 0u);
+            EXPECT_EQ(r.non_manifold_edges, 0u);
+            EXPECT_EQ(r.degenerate_triangles, 0u);
+            EXPECT_EQ(r.uv_seam_vertices, r.duplicated_positions) << "every duplicated vertex is a seam";
+            const MeshSize size = *builtinMeshSize(name, res);
+            EXPECT_EQ(size.vertices, m.vertices.size());
+            EXPECT_EQ(size.triangles, m.triangleCount());
+        }
+    }
+    // The sphere: its seam (res - 1 vertices between the poles) and each pole's res extra copies.
+    const MeshReport sphere = analyzeMesh(makeSphere(64));
+    EXPECT_EQ(sphere.duplicated_positions, 63u + 2u * 64u);
+    EXPECT_EQ(sphere.normal_seam_vertices, 0u);
+    // Euler: a closed surface of genus 0 has V - E + F = 2 (positions, edges, triangles).
+    EXPECT_EQ(long(sphere.vertices - sphere.duplicated_positions) - long(sphere.edges) + long(sphere.triangles), 2);
 }
 
 }  // namespace

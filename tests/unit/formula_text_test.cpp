@@ -37,6 +37,16 @@ TEST(FormulaText, KeyNamesAndOrdinaryWordsStayAsTheyAre) {
     EXPECT_EQ(formulaLines("a\nb").size(), 2u);
 }
 
+// Issue #24: --probe's JSON writes its formulas in the tooltips' notation, as plain UTF-8.
+TEST(FormulaText, NotationTextIsTheTooltipsNotationInUnicode) {
+    EXPECT_EQ(notationText("alpha_d (n . u_l)+ C_l C_o = 0.7 x 0.5"), "α_d (n · uₗ)₊ Cₗ Cₒ = 0.7 × 0.5");
+    EXPECT_EQ(notationText("alpha_s (u_r . u_v)+^s C_l"), "αₛ (uᵣ · uᵥ)₊ˢ Cₗ");
+    EXPECT_EQ(notationText("0.988^64 and p_1, A_3"), "0.988⁶⁴ and p₁, A₃");
+    // What has no Unicode script letter keeps TeX's mark; key names and ordinary words stay.
+    EXPECT_EQ(notationText("toon_levels = 4, x_ndc"), "toon_levels = 4, x_ndc");
+    EXPECT_EQ(notationText("a + b, (x)+y"), "a + b, (x)+y");
+}
+
 TEST(FormulaText, ALongHostileLineIsLinear) {
     std::string text(200000, '_');
     for (size_t i = 0; i < text.size(); i += 3) text[i] = 'a';

@@ -1,6 +1,7 @@
 // The real window under Xvfb (tests/window/with_xvfb.sh starts it): what it
 // shows against headless renders of the same scene, keys, and presets loaded
 // and saved from the UI.
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -152,8 +153,10 @@ TEST(Window, ResizingFollowsTheWindowsAspectRatio) {
     Image frame = loadPng(shot);
     ASSERT_EQ(frame.width, 640);
     ASSERT_EQ(frame.height, 640);
-    // A square window shows the sphere round, as headless does at 640x640.
-    expectSame(frame, headless(preset, 640, 640), "640x640");
+    // A square window shows the sphere round, as headless does at 640x640, and keeps the preset's 16:9
+    // framing (framedCamera): the field of view widened to tan(fov' / 2) = tan(25 degrees) x 16/9.
+    const double fov = glm::degrees(2.0 * std::atan(std::tan(glm::radians(25.0)) * 1280.0 / 720.0));
+    expectSame(frame, headless(preset, 640, 640, {"camera.fov_y=" + std::to_string(fov)}), "640x640");
 }
 
 TEST(Window, MouseOrbitsAndRResetsTheCamera) {
