@@ -14,6 +14,7 @@
 #include "core/program_name.h"
 #include "headless/grader.h"
 #include "headless/headless_runner.h"
+#include "headless/lesson_doc.h"
 #include "headless/report_merge.h"
 #include "scene/schema.h"
 #include "window/window_app.h"
@@ -261,6 +262,9 @@ void addInspectOptions(CLI::App& app, CommandLine& cl) {
         ->type_name("MODE");
     app.add_flag("--print-preset-reference", cl.print_reference,
                  "print every preset key (type, default, range, meaning) as Markdown: docs/presets.md holds it, and exit");
+    app.add_flag("--print-lessons", cl.print_lessons,
+                 "print the lesson path (presets/lessons.txt: each step's preset, title and look_at) as Markdown: "
+                 "docs/lessons.md holds it, and exit");
     app.add_flag("--gl-info", cl.gl_info, "print the OpenGL context headless mode gets (EGL), and exit");
     // Internal: a batch restarted after a preset that hung (headless/headless_runner.cpp); not in --help.
     app.add_option("--resume-state", cl.headless.resume_state)->group("");
@@ -291,6 +295,17 @@ void findPresets(RunMode& mode, const ResourceDirs& dirs) {
 }
 
 // The runs that need the resource folders.
+// --print-lessons: docs/lessons.md from the shipped lesson list (headless/lesson_doc.h).
+int printLessons(const ResourceDirs& dirs) {
+    try {
+        std::cout << lessonsMarkdown((std::filesystem::path(dirs.presets) / "lessons.txt").string());
+    } catch (const std::exception& e) {
+        std::cerr << programPrefix() << e.what() << "\n";
+        return kExitBadInput;
+    }
+    return std::cout.good() ? kExitOk : kExitEnvironment;
+}
+
 int runWithResources(RunMode& mode) {
     ResourceDirs dirs;
     try {
@@ -303,6 +318,7 @@ int runWithResources(RunMode& mode) {
     switch (mode.kind) {
         case RunKind::Grade: return runGrader(mode.grade, dirs);
         case RunKind::Window: return runWindow(mode.window, dirs);
+        case RunKind::LessonsDoc: return printLessons(dirs);
         default: return runHeadless(mode.headless, dirs);
     }
 }

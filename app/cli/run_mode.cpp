@@ -153,6 +153,10 @@ std::variant<RunMode, UsageError> resolve(const CommandLine& cl) {
         mode.kind = RunKind::GlInfo;
         return mode;
     }
+    if (cl.print_lessons) {
+        mode.kind = RunKind::LessonsDoc;
+        return mode;
+    }
     if (!opt.presets.empty()) opt.preset = opt.presets.front();
     if (!cl.grade_dir.empty() || !cl.grade_reference.empty()) return grade(cl, std::move(mode));
 

@@ -17,7 +17,7 @@ namespace sp {
 // Every option as given, before any rule between them.
 struct CommandLine {
     HeadlessOptions headless;  // the options that are fields of the headless run as they stand
-    bool headless_flag = false, version = false, gl_info = false, print_reference = false;
+    bool headless_flag = false, version = false, gl_info = false, print_reference = false, print_lessons = false;
     bool mesh_info_given = false, timeout_given = false;
     std::vector<std::string> sets, merge, probes, splits;
     std::string shard, split_mode = "split", model_memory = "2G", scene_memory = "1G", shader_dir;
@@ -35,6 +35,7 @@ enum class RunKind {
     MergeReports,     // --merge-reports
     PresetReference,  // --print-preset-reference
     GlInfo,           // --gl-info
+    LessonsDoc,       // --print-lessons
     Grade,            // --grade with --reference
     Window,           // the window on a preset
     Inspect,          // headless --probe or --mesh-info of one preset (or a model)

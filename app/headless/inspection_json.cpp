@@ -33,6 +33,7 @@ Json lightJson(const LightInspection& l) {
     o["u_r"] = vec3(l.u_r);
     o["distance"] = number(l.distance);
     o["attenuation"] = number(l.attenuation);
+    o["attenuation_formula"] = notationText(l.attenuation_formula);
     o["c_l"] = vec3(l.c_l);
     o["n_dot_u_l"] = number(l.n_dot_l);
     o["u_r_dot_u_v"] = number(l.r_dot_v);
@@ -78,6 +79,14 @@ void objectFields(Json& o, const Inspection& r) {
     o["uv_parallax"] = vec2(r.uv);
     o["texel"] = vec3(r.texel);
     o["specular_scale"] = number(r.specular_scale);
+    if (const auto& k = r.normal_map)
+        o["normal_map"] = {{"texel", vec3(k->texel)}, {"n_tangent", vec3(k->n_tangent)}, {"T", vec3(k->t)},
+                           {"B", vec3(k->b)}, {"N", vec3(k->n_geometric)}, {"handedness", number(k->handedness)},
+                           {"n", vec3(k->n)}, {"formula", notationText(k->formula)}};
+    if (const auto& k = r.parallax)
+        o["parallax"] = {{"mode", k->mode}, {"h", number(k->h)}, {"height_scale", number(k->scale)},
+                         {"V_tangent", vec3(k->v_tangent)}, {"offset", {number(k->offset.x), number(k->offset.y)}},
+                         {"layers", k->layers}, {"layers_down", number(k->layers_down)}, {"formula", notationText(k->formula)}};
     if (r.mip.sampled) o["mip"] = {{"lambda", number(r.mip.lambda)}, {"level", number(r.mip.level)}, {"how", notationText(r.mip.how)}};
     o["c_o"] = vec3(r.c_o);
     Json lights = Json::array();

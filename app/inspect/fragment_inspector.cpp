@@ -286,7 +286,13 @@ WorldTriangle inspectVertexStage(const Scene& scene, const SceneObject& obj, con
     return t;
 }
 
-void copyGeometry(const PointTerms& t, LightInspection& li) {
+void copyGeometry(const PointTerms& t, const Light& light, LightInspection& li) {
+    const float d_att = light.attenuation_distance;
+    li.attenuation_formula =
+        d_att > 0.0f ? "1 - min(d / d_att, 1) = 1 - min(" + formatNumber(t.distance) + " / " + formatNumber(d_att) +
+                           ", 1) = " + formatNumber(t.attenuation) + "; C_l = " + formatNumber(t.attenuation) + " x " +
+                           formatVector(toGlm(light.color)) + " = " + formatVector(t.c_l)
+                     : "d_att = 0: no attenuation (factor 1); C_l = " + formatVector(t.c_l);
     li.u_l = t.u_l;
     li.u_r = t.u_r;
     li.distance = t.distance;
@@ -311,7 +317,7 @@ void inspectGouraudLight(const Light& light, const ProbeSample& s, const WorldTr
         at[size_t(k)] = lightAt(light, pw[size_t(k)], nw[size_t(k)], eye, m, m.specular, c_o, cel);
     }
     const PointTerms here = lightAt(light, s.p, s.n, eye, m, m.specular, toGlm(m.color), cel);
-    copyGeometry(here, li);
+    copyGeometry(here, light, li);
     auto mix3 = [&](glm::vec3 PointTerms::*term) {
         return b.x * (at[0].*term) + b.y * (at[1].*term) + b.z * (at[2].*term);
     };
@@ -351,7 +357,7 @@ void inspectFragmentLight(const Light& light, const ProbeSample& s, const WorldT
         alpha_s = m.specular;
     }
     const PointTerms terms = lightAt(light, p, n, t.eye, m, alpha_s, c_o, cel);
-    copyGeometry(terms, li);
+    copyGeometry(terms, light, li);
     li.ambient.value = terms.ambient;
     li.diffuse.value = terms.diffuse;
     li.specular.value = terms.specular;
@@ -471,7 +477,8 @@ glm::vec3 inspectSurfaceStage(const Scene& scene, const ProbeSample& s, const gl
         r.g = f::fogFactor(s.p, eye, scene.fog.distance);
         const glm::vec3 before = c;
         c = f::applyFog(c, r.g, toGlm(scene.fog.color));
-        r.after_fog = {c, "g = min(|p - p_eye| / d_fog, 1) = " + formatNumber(r.g) + "; (1 - g) C + g C_fog = " +
+        r.after_fog = {c, "g = min(|p - p_eye| / d_fog, 1) = min(" + formatNumber(glm::length(s.p - eye)) + " / " +
+                              formatNumber(scene.fog.distance) + ", 1) = " + formatNumber(r.g) + "; (1 - g) C + g C_fog = " +
                               formatNumber(1.0f - r.g) + " x " + formatVector(before) + " + " + formatNumber(r.g) +
                               " x " + formatVector(toGlm(scene.fog.color)) + " = " + formatVector(c)};
     }
@@ -528,6 +535,64 @@ void finishInspection(const Scene& scene, const glm::vec3& c, Inspection& r) {
     }
 }
 
+// The tangent frame as the fragment's program builds it, from the probe's T (after Gram-Schmidt), its
+// handedness and the interpolated normal.
+glm::mat3 probedTangentFrame(const ProbeSample& s) {
+    const glm::vec3 n = glm::normalize(s.n_interp), t = glm::normalize(s.tangent);
+    return glm::mat3(t, s.handedness * glm::cross(n, t), n);
+}
+
+std::string vec2Of(const glm::vec2& v) { return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ")"; }
+
+void inspectNormalMap(const ProbeSample& s, Inspection& r) {
+    NormalMapInspection k;
+    const glm::mat3 tbn = probedTangentFrame(s);
+    const float strength = s.surface.normal_map.strength;
+    k.texel = s.normal_texel;
+    k.n_tangent = s.normal_texel * 2.0f - 1.0f;
+    k.n_tangent.x *= strength;
+    k.n_tangent.y *= strength;
+    k.t = tbn[0];
+    k.b = tbn[1];
+    k.n_geometric = tbn[2];
+    k.handedness = s.handedness;
+    k.n = f::mappedNormal(s.normal_texel, tbn, strength);
+    k.formula = "n_t = 2 texel - 1 = 2 x " + formatVector(k.texel) + " - 1" +
+                (strength != 1.0f ? ", x and y times the strength " + formatNumber(strength) : std::string()) + " = " +
+                formatVector(k.n_tangent) + "; T = " + formatVector(k.t) + ", B = w (N x T) = " + formatNumber(k.handedness) +
+                " x " + formatVector(k.b * k.handedness) + ", N = " + formatVector(k.n_geometric) +
+                "; n = normalize(TBN n_t) = normalize(" + formatNumber(k.n_tangent.x) + " T + " + formatNumber(k.n_tangent.y) +
+                " B + " + formatNumber(k.n_tangent.z) + " N) = " + formatVector(k.n);
+    r.normal_map = k;
+}
+
+void inspectParallax(const Scene& scene, const SceneObject& obj, const ProbeSample& s, Inspection& r) {
+    ParallaxInspection k;
+    const ParallaxSettings& ps = obj.parallax;
+    const glm::mat3 tbn = probedTangentFrame(s);
+    k.mode = s.program.parallax == ParallaxMode::Offset ? "offset" : s.program.parallax == ParallaxMode::Steep ? "steep" : "occlusion";
+    k.h = s.height;
+    k.scale = ps.height_scale;
+    k.v_tangent = glm::normalize(glm::transpose(tbn) * (toGlm(scene.camera.position) - s.p));
+    k.offset = s.uv - s.uv_in;
+    const glm::vec2 reach = ps.height_scale * glm::vec2(k.v_tangent) / k.v_tangent.z;  // uv_top - uv
+    const std::string v = "V_t = TBN^T (p_eye - p) / |p_eye - p| = " + formatVector(k.v_tangent);
+    if (s.program.parallax == ParallaxMode::Offset) {
+        k.formula = "h = " + formatNumber(k.h) + " (the height map at uv), " + v + "; offset = h s V_t.xy / V_t.z = " +
+                    formatNumber(k.h) + " x " + formatNumber(k.scale) + " x " + vec2Of(glm::vec2(k.v_tangent)) + " / " +
+                    formatNumber(k.v_tangent.z) + " = " + vec2Of(k.offset) + "; uv' = uv + offset = " + vec2Of(s.uv);
+    } else {
+        k.layers = ps.steps;
+        const float step = glm::length(reach) / float(std::max(ps.steps, 1));
+        k.layers_down = step > 0.0f ? glm::length(s.uv_in + reach - s.uv) / step : 0.0f;
+        k.formula = v + "; " + std::to_string(k.layers) + " layers from uv_top = uv + s V_t.xy / V_t.z = " +
+                    vec2Of(s.uv_in + reach) + " down to uv, a step of " + formatNumber(step) + " in uv; the march stopped " +
+                    formatNumber(k.layers_down) + " layers down" + (k.mode == "occlusion" ? " (between two layers: interpolated)" : "") +
+                    ", at uv' = " + vec2Of(s.uv) + ", offset " + vec2Of(k.offset) + "; h there = " + formatNumber(k.h);
+    }
+    r.parallax = k;
+}
+
 }  // namespace
 
 Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_width, int frame_height) {
@@ -561,6 +626,8 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     r.specular_scale = s.specular_scale;
     r.frag_z = s.frag_z;
     r.mip = mipOf(s);
+    if (prog.normal_mapping) inspectNormalMap(s, r);
+    if (prog.parallax != ParallaxMode::Off) inspectParallax(scene, obj, s, r);
 
     const WorldTriangle t = inspectVertexStage(scene, obj, s, frame_width, frame_height, r);
     inspectLights(scene, s, t, r);

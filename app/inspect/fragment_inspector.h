@@ -37,6 +37,7 @@ struct LightInspection {
     bool enabled = true;
     glm::vec3 u_l{0.0f}, u_r{0.0f};
     float distance = 0.0f, attenuation = 1.0f;
+    std::string attenuation_formula;  // 1 - min(d / d_att, 1) with its numbers, and C_l after it
     glm::vec3 c_l{0.0f};  // after attenuation
     float n_dot_l = 0.0f, r_dot_v = 0.0f;
     TermValue ambient, diffuse, specular;  // as they enter the fragment's colour
@@ -77,6 +78,28 @@ struct SkyInspection {
     std::string formula;  // d = normalize((P R)^-1 (x_ndc, y_ndc, 1, 1)) with its numbers
 };
 
+// Normal mapping at the fragment (textures.glsl's tangentFrame and mappedNormal): the map's texel, the
+// tangent-space normal n_tangent = 2 texel - 1 (x, y scaled by the strength), the frame T, B, N
+// (T re-orthonormalized against N, B = w (N x T)) and the mapped normal n = normalize(TBN n_tangent).
+struct NormalMapInspection {
+    glm::vec3 texel{0.5f, 0.5f, 1.0f}, n_tangent{0.0f, 0.0f, 1.0f}, t{1, 0, 0}, b{0, 1, 0}, n_geometric{0, 0, 1}, n{0, 0, 1};
+    float handedness = 1.0f;
+    std::string formula;
+};
+
+// Parallax at the fragment: the height h at uv, the unit vector to the eye in tangent space V_tangent =
+// TBN^T (p_eye - p) / |...|, and the offset uv' - uv; for steep and occlusion the layers and how many
+// the march went down (|uv_top - uv'| / |step|, fractional where occlusion interpolates).
+struct ParallaxInspection {
+    std::string mode;
+    float h = 0.0f, scale = 0.0f;
+    glm::vec3 v_tangent{0.0f, 0.0f, 1.0f};
+    glm::vec2 offset{0.0f};
+    int layers = 0;
+    float layers_down = 0.0f;
+    std::string formula;
+};
+
 struct Inspection {
     std::string hit = "background";  // "object", "light_marker", "background"
     std::optional<SkyInspection> sky_hit;  // background under a skybox
@@ -100,6 +123,8 @@ struct Inspection {
     glm::vec3 texel{1.0f};
     float specular_scale = 1.0f;
     MipInspection mip;
+    std::optional<NormalMapInspection> normal_map;
+    std::optional<ParallaxInspection> parallax;
     glm::vec3 c_o{0.0f};  // the surface colour (Phong: at the fragment; Gouraud: interpolated; flat: the face's)
     std::vector<LightInspection> lights;
     TermValue ambient, diffuse, specular, lit;  // the sums over the lights, and ambient + diffuse + specular

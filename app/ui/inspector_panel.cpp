@@ -79,6 +79,8 @@ void geometrySection(const Inspection& r) {
         wrappedFormula(shownText(r.mip.how), valueColumn(7.5f));
     }
     row("C_o", formatVector(r.c_o));
+    if (r.normal_map) row("normal map", r.normal_map->formula);
+    if (r.parallax) row(("parallax (" + r.parallax->mode + ")").c_str(), r.parallax->formula);
 }
 
 void lightSections(const Inspection& r) {
@@ -88,7 +90,7 @@ void lightSections(const Inspection& r) {
         if (!ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen) || !l.enabled) continue;
         row("u_l", formatVector(l.u_l));
         row("u_r", formatVector(l.u_r));
-        row("d, attenuation", formatNumber(l.distance) + ", " + formatNumber(l.attenuation) + " -> C_l = " + formatVector(l.c_l));
+        row("d, attenuation", "d = " + formatNumber(l.distance) + ", " + l.attenuation_formula);
         term("ambient", l.ambient);
         term("diffuse", l.diffuse);
         term("specular", l.specular);

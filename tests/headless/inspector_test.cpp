@@ -345,3 +345,52 @@ TEST(Inspector, BarycentricsAreTheRatiosOfTheSubTriangleAreas) {
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+glm::dvec3 vec3Of(const json::Json& o, const std::string& key) {
+    const std::vector<double> v = numbersOf(o, key);
+    return v.size() == 3 ? glm::dvec3(v[0], v[1], v[2]) : glm::dvec3(0.0);
+}
+
+// Issue #24: normal mapping is shown step by step (the texel, n_tangent, T, B, N, the TBN product) and
+// parallax with h, V_tangent and the offset. Each step is recomputed here from the steps before it and
+// compared with what the GPU drew: the mapped normal with the probe's n, the shifted uv with its uv_parallax.
+TEST(Inspector, NormalMappingAndParallaxAreShownStepByStep) {
+    const std::vector<Probe> mapped = probe(sourceDir() + "/presets/bricks_normal_mapped.toml", {{640, 360}, {500, 300}});
+    for (const Probe& p : mapped) {
+        SCOPED_TRACE(p.text);
+        ASSERT_TRUE(p.entry.contains("normal_map"));
+        const json::Json& k = p.entry.at("normal_map");
+        const glm::dvec3 texel = vec3Of(k, "texel"), nt = vec3Of(k, "n_tangent"), t = vec3Of(k, "T"), b = vec3Of(k, "B"),
+                         n = vec3Of(k, "N");
+        const double w = k.at("handedness").get<double>();
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(nt[c], 2.0 * texel[c] - 1.0, 1e-5);  // strength 1
+        EXPECT_NEAR(glm::dot(t, n), 0.0, 1e-4);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], w * glm::cross(n, t)[c], 1e-4);
+        const glm::dvec3 mapped_n = glm::normalize(nt.x * t + nt.y * b + nt.z * n);
+        const glm::dvec3 drawn = vec3Of(p.entry, "n");
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(vec3Of(k, "n")[c], mapped_n[c], 1e-4);
+            EXPECT_NEAR(drawn[c], mapped_n[c], 2e-3) << "the shader's mapped normal";
+        }
+    }
+    const std::vector<Probe> shifted = probe(sourceDir() + "/presets/parallax_offset.toml", {{640, 360}, {700, 420}});
+    for (const Probe& p : shifted) {
+        SCOPED_TRACE(p.text);
+        ASSERT_TRUE(p.entry.contains("parallax"));
+        const json::Json& k = p.entry.at("parallax");
+        EXPECT_EQ(stringOf(k, "mode"), "offset");
+        const double h = k.at("h").get<double>(), s = k.at("height_scale").get<double>();
+        const glm::dvec3 v = vec3Of(k, "V_tangent");
+        EXPECT_NEAR(glm::length(v), 1.0, 1e-4);
+        const std::vector<double> uv = numbersOf(p.entry, "uv"), shifted_uv = numbersOf(p.entry, "uv_parallax");
+        ASSERT_EQ(uv.size(), 2u);
+        ASSERT_EQ(shifted_uv.size(), 2u);
+        for (int c = 0; c < 2; ++c) EXPECT_NEAR(shifted_uv[size_t(c)], uv[size_t(c)] + h * s * v[c] / v.z, 2e-4) << "uv' = uv + h s V.xy / V.z";
+    }
+}
+
+}  // namespace
+}  // namespace sp::test

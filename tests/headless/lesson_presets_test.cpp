@@ -118,3 +118,31 @@ TEST(LessonPresets, TheForestIsAThousandTrees) {
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// Issue #24: docs/lessons.md is generated from presets/lessons.txt (--print-lessons) and must be what
+// the list and its presets say now; the path runs in the notes' order.
+TEST(Lessons, TheDocIsGeneratedFromTheList) {
+    RunResult r = runPlayground({"--print-lessons"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, readText(sourceDir() + "/docs/lessons.md"))
+        << "docs/lessons.md is stale: run `playground --print-lessons > docs/lessons.md`";
+    const char* chapters[] = {"Overview", "Triangle meshes", "Transformations", "Shaders and uniforms",
+                              "The pipeline and projection", "Rasterization and the depth buffer", "Illumination and shading",
+                              "Meshes and normals", "Textures", "Advanced texture effects"};
+    size_t at = 0;
+    for (int i = 0; i < 10; ++i) {
+        const std::string heading = "## " + std::to_string(i + 1) + ". " + chapters[i] + "\n";
+        const size_t found = r.out.find(heading, at);
+        ASSERT_NE(found, std::string::npos) << "chapter " << i + 1 << " is not " << chapters[i] << " in the notes' order";
+        at = found;
+    }
+    // The presets that were in no lesson have one now.
+    for (const char* p : {"`wireframe`", "`normal_lines`", "`specular_map`", "`custom_shader`"})
+        EXPECT_NE(r.out.find(p), std::string::npos) << p;
+}
+
+}  // namespace
+}  // namespace sp::test

@@ -18,7 +18,7 @@ TEST(Lessons, ShippedListNamesExistingPresetsInChapters) {
         EXPECT_TRUE(fs::is_regular_file(l.preset)) << l.preset;
         EXPECT_FALSE(l.chapter.empty()) << l.preset;
     }
-    EXPECT_EQ(lessons.front().chapter, "Coordinate spaces and projection");
+    EXPECT_EQ(lessons.front().chapter, "Overview");
 }
 
 TEST(Lessons, NextAndPreviousWrapAndStartAtTheEnds) {

@@ -375,7 +375,7 @@ TEST(Window, PageDownAndUpWalkTheLessons) {
     w.key("Next");
     settle();
     EXPECT_NE(w.readLog().find("lesson 2 of "), std::string::npos) << w.readLog();
-    EXPECT_NE(w.readLog().find("presets/orthographic.toml"), std::string::npos) << w.readLog();
+    EXPECT_NE(w.readLog().find("presets/wireframe.toml"), std::string::npos) << w.readLog();
     w.key("Prior");
     settle();
     EXPECT_NE(w.readLog().find("lesson 1 of "), std::string::npos) << w.readLog();
