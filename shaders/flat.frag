@@ -26,5 +26,6 @@ void main()
     vec3 c = surfaceColor(g_uv, g_ambient_diffuse) + specularScale(g_uv) * g_specular;
     FragColor = vec4(shadedColor(c, g_normal, g_world_position), 1.0);
 #endif
+    FragColor = faceColor(FragColor);
     PROBE_WRITE(g_world_position, g_normal, g_normal, g_uv, g_uv, vec3(1.0), normalize(g_tangent), 1.0, g_instance);
 }

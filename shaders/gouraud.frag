@@ -26,5 +26,6 @@ void main()
     vec3 c = surfaceColor(v_uv, v_ambient_diffuse) + specularScale(v_uv) * v_specular;
     FragColor = vec4(shadedColor(c, normalize(v_normal), v_world_position), 1.0);
 #endif
+    FragColor = faceColor(FragColor);
     PROBE_WRITE(v_world_position, normalize(v_normal), normalize(v_normal), v_uv, v_uv, vec3(1.0), normalize(v_tangent), 1.0, v_instance);
 }

@@ -45,6 +45,7 @@ void main()
     LightTerms lit = phongTerms(v_world_position, n, material_specular * specularScale(uv));
     FragColor = vec4(shadedColor(lit.ambient_diffuse * c_o + lit.specular, n, v_world_position), 1.0);
 #endif
+    FragColor = faceColor(FragColor);
 #if USE_VERTEX_COLOR
     PROBE_WRITE(v_world_position, n_interp, n, v_uv, uv, v_color, tbn[0], v_handedness >= 0.0 ? 1.0 : -1.0, v_instance);
 #else

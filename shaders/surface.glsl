@@ -9,6 +9,18 @@ uniform float camera_near;
 uniform float camera_far;
 uniform vec3 fog_color;     // C_fog
 uniform float fog_distance; // d_fog
+uniform vec3 backface_color; // [debug] backface_color
+
+// [debug] show_backfaces (SHOW_BACKFACES): a back face (gl_FrontFacing false) in its own flat colour,
+// so that the inside of a surface tells itself apart from its outside; the colour unchanged otherwise.
+vec4 faceColor(vec4 c)
+{
+#if SHOW_BACKFACES
+    return gl_FrontFacing ? c : vec4(backface_color, 1.0);
+#else
+    return c;
+#endif
+}
 
 // Toon quantization: C = floor(C N) / N, on the lit colour, before fog (toon_target = color;
 // with toon_target = diffuse lighting.glsl quantizes the diffuse factor instead).

@@ -518,7 +518,13 @@ glm::vec3 inspectDebugView(const Scene& scene, const ProbeSample& s, Inspection&
 }
 
 // The colour clamped as the framebuffer stores it, and what is drawn over the surface.
-void finishInspection(const Scene& scene, const glm::vec3& c, Inspection& r) {
+void finishInspection(const Scene& scene, const ProbeSample& s, glm::vec3 c, Inspection& r) {
+    if (s.program.show_backfaces && !s.front_facing) {
+        // surface.glsl's faceColor: a back face is drawn flat, whatever its lighting.
+        c = toGlm(scene.debug.backface_color);
+        r.notes.push_back("a back face (gl_FrontFacing false): drawn in [debug] backface_color " + formatVector(c) +
+                          "; the terms above are its lighting, unused");
+    }
     if (scene.debug.normal_lines > 0.0f)
         r.notes.push_back("[debug] normal_lines is drawn over the frame: the framebuffer may show a line here");
     r.final_color = glm::clamp(c, glm::vec3(0.0f), glm::vec3(1.0f));
@@ -652,7 +658,7 @@ Inspection inspectFragment(const Scene& scene, const ProbeSample& s, int frame_w
     } else {
         c = inspectDebugView(scene, s, r);
     }
-    finishInspection(scene, c, r);
+    finishInspection(scene, s, c, r);
     return r;
 }
 }  // namespace sp

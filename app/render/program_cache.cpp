@@ -82,6 +82,7 @@ ProgramVariant variantFor(const Scene& scene, const SceneObject& object, const s
     v.normal_mapping = per_fragment && object.normal_map.enabled && bound.normal;
     if (per_fragment && bound.height) v.parallax = object.parallax.mode;
     v.instanced = object.instances.total() > 1;
+    v.show_backfaces = scene.debug.show_backfaces;
     if (scene.environment.reflect > 0.0f) v.environment = bound.skybox ? 2 : 1;
     return v;
 }

@@ -111,6 +111,8 @@ constexpr std::array<UniformRow, kUniformCount> kRows = {{
      UniformPass::Draw, [](GLint l, const In& in) { glUniform2i(l, int(in.texture->wrap_s), int(in.texture->wrap_t)); }},
     {UniformId::TextureBorderColor, "texture_border_color", "vec4", "[texture] border_color", UniformPass::Draw,
      [](GLint l, const In& in) { glUniform4fv(l, 1, in.texture->border_color.data()); }},
+    {UniformId::BackfaceColor, "backface_color", "vec3", "[debug] backface_color", UniformPass::Draw,
+     [](GLint l, const In& in) { setVec3(l, in.scene->debug.backface_color); }},
     {UniformId::PickId, "pick_id", "uint", "the picking pass: the object's index + 1 (light markers 0x10000 + light + 1)",
      UniformPass::Picking, nullptr},
     {UniformId::ProbeObject, "probe_object", "float", "the pixel inspector's pass: the object's index in the scene",

@@ -29,7 +29,7 @@ enum class UniformId : int {
     InstanceCount, InstanceSpacing, UvScale, UvOffset,
     DiffuseMap, NormalMap, HeightMap, SpecularMap, EnvironmentMap, MipLevelMap,
     NormalStrength, ParallaxHeightScale, ParallaxSteps, EnvironmentColor, BackgroundColor, EnvironmentReflect,
-    TextureWrap, TextureBorderColor,
+    TextureWrap, TextureBorderColor, BackfaceColor,
     PickId, ProbeObject, ProbePart, NormalLineLength, SkyboxInverseViewProjection, GizmoViewProjection, GizmoAlpha,
     Count
 };

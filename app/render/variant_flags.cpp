@@ -34,6 +34,7 @@ const std::vector<VariantFlagRow>& variantFlagTable() {
          [] { return std::vector<std::string>{"#define ENVIRONMENT_NONE 0", "#define ENVIRONMENT_BACKGROUND 1",
                                               "#define ENVIRONMENT_SKYBOX 2"}; }},
         {"INSTANCED", "instanced", Show::Label, [](const F& f) { return int(f.instanced); }},
+        {"SHOW_BACKFACES", "back faces", Show::Label, [](const F& f) { return int(f.show_backfaces); }},
         {"PROBE", "probe", Show::LabelAndValue, [](const F& f) { return f.probe; }},
     };
     return rows;

@@ -26,6 +26,7 @@ struct VariantFlags {
     ParallaxMode parallax = ParallaxMode::Off;
     int environment = 0;      // 0 none, 1 background colour, 2 skybox
     bool instanced = false;   // [objects.instances]: offsets from gl_InstanceID
+    bool show_backfaces = false;  // [debug] show_backfaces: back faces in backface_color (surface.glsl's faceColor)
     int probe = 0;            // the pixel inspector's passes 1 and 2 (shaders/probe.glsl); 0 in every frame
 };
 

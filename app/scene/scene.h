@@ -202,6 +202,8 @@ struct DebugSettings {
     bool axes = false;         // the world axes at the origin (render/gizmos.h)
     bool light_lines = false;  // a line from each enabled light to the selected object
     bool observer = false;     // an inset: the scene and the camera's frustum, from a second camera
+    bool show_backfaces = false;                 // back faces drawn flat in backface_color
+    Vec3 backface_color{1.0f, 0.0f, 1.0f};
     bool operator==(const DebugSettings&) const = default;
 };
 

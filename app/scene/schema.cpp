@@ -390,6 +390,11 @@ void declareSceneTables(Schema& s) {
                  "beside and above the main one, with the main camera's frustum: the near plane yellow, the far "
                  "plane orange (cut at 1.6 times the camera's distance to its target when it lies beyond, then drawn "
                  "dashed), the edges from the eye white; O toggles it")
+        .boolean("show_backfaces", &DebugSettings::show_backfaces,
+                 "back faces (gl_FrontFacing false: wound clockwise on screen) drawn unlit in `backface_color`, "
+                 "so that a surface seen from behind tells itself apart; only where they are drawn, that is with "
+                 "shading.cull_backfaces off")
+        .colour3("backface_color", &DebugSettings::backface_color, kUnit, "the colour of back faces with show_backfaces")
         .integer("magnify", &DebugSettings::magnify, NumberRange{0, 16},
                  "the window's magnifier: a 240-pixel inset beside the cursor showing the pixels around it, each "
                  "drawn magnify x magnify with no filtering (for aliasing, mip selection, parallax steps, texel "

@@ -93,6 +93,17 @@ TEST(LessonPresets, CullingHidesTheInsideOfTheOpenBox) {
         return n;
     };
     EXPECT_GT(covered(off), covered(on) * 2) << "the inside walls show only without culling";
+    // Issue #24: the inside is told apart: [debug] show_backfaces paints the back faces in backface_color
+    // (0.85, 0.2, 0.75), and only them: none of it with culling on, or with the key off.
+    auto backfaces = [](const Image& img) {
+        int n = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) n += glm::length(img.at(x, y) - glm::vec3(0.85f, 0.2f, 0.75f)) < 0.02f;
+        return n;
+    };
+    EXPECT_GT(backfaces(off), covered(off) / 4) << "the inside walls are the back faces' colour";
+    EXPECT_EQ(backfaces(renderPreset("backface_culling_off", {"--set", "debug.show_backfaces=false"})), 0);
+    EXPECT_EQ(backfaces(renderPreset("backface_culling_off", {"--set", "shading.cull_backfaces=true"})), 0);
 }
 
 TEST(LessonPresets, FlatGouraudAndPhongDifferSideBySide) {
