@@ -275,7 +275,8 @@ TEST(Texture, MipLevelsRiseFromNearToFarOnTheRecedingPlane) {
     for (size_t i = 1; i < levels.size(); ++i) ASSERT_GE(levels[i], levels[i - 1]) << "row " << i << " from the bottom";
     std::set<int> distinct(levels.begin(), levels.end());
     EXPECT_GE(distinct.size(), 5u);
-    EXPECT_LE(levels.front(), 1);
+    // Issue #24: level 0 (red) shows too, nearest the camera, where a texel covers a pixel or more.
+    EXPECT_EQ(levels.front(), 0);
 }
 
 double regionVariance(const Image& img, int y0, int y1) {
