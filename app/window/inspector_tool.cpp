@@ -1,8 +1,12 @@
 #include "window/inspector_tool.h"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include <epoxy/gl.h>
+
+#include "geometry/transforms.h"
 
 namespace sp {
 
@@ -16,10 +20,29 @@ void InspectorTool::unpin() {
     pinned_.reset();
     result_.reset();
     probed_scene_.reset();
+    anchor_.reset();
+}
+
+std::optional<std::pair<int, int>> InspectorTool::reprojected(const Scene& scene, const FrameInput& frame) const {
+    if (!anchor_) return std::nullopt;
+    const float aspect = float(frame.width) / float(std::max(frame.height, 1));
+    const glm::vec4 clip = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera) * glm::vec4(*anchor_, 1.0f);
+    if (!(clip.w > 0.0f)) return std::nullopt;
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    const int x = int(std::floor((ndc.x + 1.0f) * 0.5f * float(frame.width))), y = int(std::floor((ndc.y + 1.0f) * 0.5f * float(frame.height)));
+    if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return std::nullopt;
+    return std::pair{frame.origin_x + x, y};
 }
 
 bool InspectorTool::update(Renderer& renderer, const Scene& scene, const FrameInput& frame) {
     if (!pinned_) return false;
+    // The view moved or changed shape since the probe: the pin follows its surface point.
+    if (probed_scene_ && (frame.origin_x != probed_origin_x_ || frame.width != probed_w_ || frame.height != probed_h_)) {
+        if (auto moved = reprojected(scene, frame)) {
+            pinned_ = *moved;
+            stale_ = true;
+        }
+    }
     if (!stale_ && probed_scene_ && *probed_scene_ == scene && probed_w_ == frame.width && probed_h_ == frame.height)
         return false;
     const auto [x, y] = *pinned_;
@@ -48,6 +71,9 @@ bool InspectorTool::update(Renderer& renderer, const Scene& scene, const FrameIn
     probed_scene_ = scene;
     probed_w_ = frame.width;
     probed_h_ = frame.height;
+    probed_origin_x_ = frame.origin_x;
+    if (result_->hit == "object") anchor_ = result_->p;
+    else anchor_.reset();
     if (stale_) {
         // Said on the terminal too: what the panel shows, in one line (and for the window tests).
         const Inspection& r = *result_;
@@ -55,6 +81,7 @@ bool InspectorTool::update(Renderer& renderer, const Scene& scene, const FrameIn
                   << ", final " << r.final_255[0] << "," << r.final_255[1] << "," << r.final_255[2];
         if (r.framebuffer)
             std::cerr << ", framebuffer " << (*r.framebuffer)[0] << "," << (*r.framebuffer)[1] << "," << (*r.framebuffer)[2];
+        if (r.hit == "object") std::cerr << ", p " << formatVector(r.p);
         std::cerr << std::endl;
     }
     stale_ = false;

@@ -518,3 +518,45 @@ camera = "turntable"
 
 }  // namespace
 }  // namespace sp::test
+
+namespace sp::test {
+namespace {
+
+// The last "inspector: pixel X,Y: ..., p (x, y, z)" line of the log: the pixel and the surface point.
+bool lastProbe(const std::string& log, int& x, int& y, glm::vec3& p) {
+    const size_t at = log.rfind("inspector: pixel ");
+    if (at == std::string::npos) return false;
+    const size_t pp = log.find(", p (", at);
+    return pp != std::string::npos && std::sscanf(log.c_str() + at, "inspector: pixel %d,%d", &x, &y) == 2 &&
+           std::sscanf(log.c_str() + pp, ", p (%f, %f, %f)", &p.x, &p.y, &p.z) == 3;
+}
+
+// Issue #24: docking moves the view; a pinned probe stays on its surface point (it used to probe the same
+// window pixel again, another point of the sphere), and so does undocking.
+TEST(Window, APinnedProbeFollowsItsSurfacePointWhenThePanelsDock) {
+    std::string preset = presetFile("pin_dock.toml", "[mesh]\nsource = \"sphere\"\nresolution = 64\n");
+    PlaygroundWindow w({"--preset", preset});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    settle();
+    w.key("i");
+    settle(0.3);
+    w.click(700, 330);
+    settle(1.0);
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0, x2 = 0, y2 = 0;
+    glm::vec3 p0, p1, p2;
+    ASSERT_TRUE(lastProbe(w.readLog(), x0, y0, p0)) << w.readLog();
+    w.key("d");
+    settle(1.0);
+    ASSERT_TRUE(lastProbe(w.readLog(), x1, y1, p1)) << w.readLog();
+    EXPECT_NE(x1, x0) << "the view moved right of the panels: the point is elsewhere on the screen";
+    // A pixel of a unit sphere about 300 pixels across is under 0.01 world units.
+    EXPECT_LT(glm::length(p1 - p0), 0.02f) << "docked, the probe is on another surface point";
+    w.key("d");
+    settle(1.0);
+    ASSERT_TRUE(lastProbe(w.readLog(), x2, y2, p2)) << w.readLog();
+    EXPECT_LT(glm::length(p2 - p0), 0.02f) << "undocked, the probe is on another surface point";
+    EXPECT_EQ(w.close(), 0);
+}
+
+}  // namespace
+}  // namespace sp::test
