@@ -51,7 +51,7 @@ void DebugOverlays::drawGizmos(const Scene& scene, const FrameInput& frame, Prog
         lines.insert(lines.end(), l.begin(), l.end());
     }
     const float aspect = float(frame.width) / float(std::max(frame.height, 1));
-    gizmos_.draw(*p, lines, projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera));
+    gizmos_.draw(*p, lines, projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera), gizmoLineWidth(frame.height));
     restoreRasterState();
 }
 
@@ -95,7 +95,7 @@ void DebugOverlays::drawObserver(const Scene& scene, const FrameInput& frame, Pr
     const float inset_aspect = float(r.width) / float(std::max(r.height, 1));
     glViewport(r.x, r.y, r.width, r.height);
     gizmos_.draw(*p, frustumLines(scene.camera, aspect),
-                 projectionMatrix(observed.camera, inset_aspect) * viewMatrix(observed.camera));
+                 projectionMatrix(observed.camera, inset_aspect) * viewMatrix(observed.camera), gizmoLineWidth(frame.height));
     restoreRasterState();
     glViewport(frame.origin_x, frame.origin_y, frame.width, frame.height);
     if (had_scissor) glScissor(box[0], box[1], box[2], box[3]);

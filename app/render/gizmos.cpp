@@ -114,15 +114,23 @@ CameraSettings observerCamera(const CameraSettings& main, float aspect) {
 
 InsetRect observerInset(int origin_x, int origin_y, int width, int height) {
     InsetRect r;
-    r.width = std::max(16, width / 3);
-    r.height = std::max(16, height / 3);
+    r.width = std::max(16, width * 2 / 5);
+    r.height = std::max(16, height * 2 / 5);
     r.x = origin_x + width - r.width - 8;
     r.y = origin_y + 8;
     return r;
 }
 
-void GizmoRenderer::draw(const CachedProgram& program, const std::vector<GizmoLine>& lines, const glm::mat4& vp) {
+float gizmoLineWidth(int frame_height) {
+    GLfloat range[2] = {1.0f, 1.0f};
+    glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+    return std::clamp(std::round(float(frame_height) / 540.0f), 2.0f, std::max(range[1], 1.0f));
+}
+
+void GizmoRenderer::draw(const CachedProgram& program, const std::vector<GizmoLine>& lines, const glm::mat4& vp,
+                         float width) {
     if (lines.empty()) return;
+    glLineWidth(width);
     if (!vao_) {
         vao_ = gl::makeVertexArray("gizmo lines");
         buffer_ = gl::makeBuffer("gizmo lines");
@@ -159,6 +167,7 @@ void GizmoRenderer::draw(const CachedProgram& program, const std::vector<GizmoLi
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
     glBindVertexArray(0);
+    glLineWidth(1.0f);
 }
 
 }  // namespace sp

@@ -41,17 +41,25 @@ std::vector<GizmoLine> frustumLines(const CameraSettings& camera, float aspect);
 // camera's right and above it, far enough back to hold the frustum and the target.
 CameraSettings observerCamera(const CameraSettings& main, float aspect);
 
-// The observer inset in a frame: the bottom-right third, 8 pixels in, as a GL rectangle (origin bottom-left).
+// The observer inset in a frame: two fifths of its width and height at the bottom right, 8 pixels in, as a
+// GL rectangle (origin bottom-left); large enough at projector distance for the frustum's planes to read.
 struct InsetRect {
     int x = 0, y = 0, width = 0, height = 0;
     bool contains(int px, int py) const { return px >= x && py >= y && px < x + width && py < y + height; }
 };
 InsetRect observerInset(int origin_x, int origin_y, int width, int height);
 
+// The gizmos' line width for a frame `frame_height` pixels tall: 2 pixels up to 810 rows, then one more
+// every 540 (a 4K frame 4), within what the driver draws (GL_ALIASED_LINE_WIDTH_RANGE); 1-pixel lines
+// vanish on a projector.
+float gizmoLineWidth(int frame_height);
+
 class GizmoRenderer {
 public:
     // Draws the lines with the gizmo program (shaders/gizmo.*) through `view_projection`.
-    void draw(const CachedProgram& program, const std::vector<GizmoLine>& lines, const glm::mat4& view_projection);
+    // `width`: the lines' width in pixels (gizmoLineWidth).
+    void draw(const CachedProgram& program, const std::vector<GizmoLine>& lines, const glm::mat4& view_projection,
+              float width = 2.0f);
 
 private:
     gl::Buffer buffer_;

@@ -386,7 +386,7 @@ void declareSceneTables(Schema& s) {
                  "a line in each enabled light's colour from the light to the selected object's origin (headless: "
                  "objects.0): the direction -u_l from the object's centre")
         .boolean("observer", &DebugSettings::observer,
-                 "an inset in the view's bottom-right corner (a third of its size): the scene from a second camera "
+                 "an inset in the view's bottom-right corner (two fifths of its width and height): the scene from a second camera "
                  "beside and above the main one, with the main camera's frustum: the near plane yellow, the far "
                  "plane orange (cut at 1.6 times the camera's distance to its target when it lies beyond, then drawn "
                  "dashed), the edges from the eye white; O toggles it")

@@ -72,16 +72,16 @@ TEST(Gizmos, TheObserverInsetShowsTheSceneAndTheFrustumAndTheInspectorSaysSo) {
     RunResult r = runPlayground({"--headless", "--preset", path, "--out", png, "--probe", "600,500", "--probe", "100,100"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     Image im = loadPng(png);
-    // The inset: 266 x 200 at GL (526, 8), so rows 392..591 and columns 526..791 of the PNG; a light frame
+    // The inset: 320 x 240 at GL (472, 8), so rows 352..591 and columns 472..791 of the PNG; a light frame
     // 2 pixels wide around it.
-    glm::vec3 frame = im.at(524, 500);
+    glm::vec3 frame = im.at(470, 500);
     EXPECT_NEAR(frame.r, 0.85f, 0.02f) << "no frame left of the inset";
     glm::vec3 below = im.at(600, 593);
     EXPECT_NEAR(below.g, 0.85f, 0.02f) << "no frame under the inset";
     // Inside: the sphere (its orange) and the frustum's yellow near plane or white edges.
     int orange = 0, lines = 0;
-    for (int y = 392; y < 592; ++y)
-        for (int x = 526; x < 792; ++x) {
+    for (int y = 352; y < 592; ++y)
+        for (int x = 472; x < 792; ++x) {
             const glm::vec3 c = im.at(x, y);
             // The lit sphere (0.8, 0.5, 0.3), not the orange (1, 0.55, 0.1) or yellow (1, 0.9, 0.2) lines.
             orange += (c.r > 0.2f && c.r < 0.9f && c.g < 0.8f * c.r && c.b < 0.6f * c.r) ? 1 : 0;

@@ -91,11 +91,11 @@ TEST(Gizmos, LightLinesRunFromEachEnabledLightToTheObject) {
     EXPECT_EQ(axisLines()[0].b, glm::vec3(kAxisLength, 0, 0));
 }
 
-TEST(Gizmos, TheInsetIsTheBottomRightThird) {
+TEST(Gizmos, TheInsetIsTwoFifthsAtTheBottomRight) {
     const InsetRect r = observerInset(100, 0, 1200, 600);
-    EXPECT_EQ(r.width, 400);
-    EXPECT_EQ(r.height, 200);
-    EXPECT_EQ(r.x, 100 + 1200 - 400 - 8);
+    EXPECT_EQ(r.width, 480);
+    EXPECT_EQ(r.height, 240);
+    EXPECT_EQ(r.x, 100 + 1200 - 480 - 8);
     EXPECT_EQ(r.y, 8);
     EXPECT_TRUE(r.contains(r.x, r.y));
     EXPECT_FALSE(r.contains(r.x - 1, r.y));
