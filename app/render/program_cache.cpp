@@ -322,6 +322,11 @@ const CachedProgram* ProgramCache::get(const ProgramVariant& variant, std::vecto
     return it->second.program.get();
 }
 
+std::vector<std::string> ProgramCache::filesOf(const std::string& key) const {
+    auto it = entries_.find(key);
+    return it == entries_.end() ? std::vector<std::string>{} : it->second.files;
+}
+
 const CachedProgram* ProgramCache::find(const std::string& key) const {
     auto it = entries_.find(key);
     return it == entries_.end() ? nullptr : it->second.program.get();

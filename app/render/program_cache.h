@@ -124,6 +124,8 @@ public:
 
     // Every file a program was built from or looked for: what to watch.
     std::set<std::string> files() const;
+    // Those of the variant of `key` (ProgramVariant::key()), in the order they were read; empty if none.
+    std::vector<std::string> filesOf(const std::string& key) const;
 
     // Which files a variant is built from.
     std::vector<std::pair<GLenum, std::string>> stageFiles(const ProgramVariant& variant) const;

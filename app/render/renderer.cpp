@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 
@@ -396,6 +397,23 @@ void Renderer::reloadAll() {
     programs_.rebuildAll();
     texture_cache_.forgetAll();
     skybox_.reloadAll();
+}
+
+std::vector<std::string> Renderer::programFiles(size_t object) const {
+    if (object >= objects_.size() || !objects_[object].variant) return {};
+    std::vector<std::string> out;
+    auto add = [&](const std::string& f) {
+        if (f.empty()) return;
+        const std::string p = std::filesystem::absolute(f).lexically_normal().string();
+        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    };
+    const auto stages = programs_.stageFiles(*objects_[object].variant);
+    for (const auto& [stage, path] : stages)
+        if (stage == GL_FRAGMENT_SHADER) add(path);
+    for (const auto& [stage, path] : stages)
+        if (stage != GL_FRAGMENT_SHADER) add(path);
+    for (const std::string& f : programs_.filesOf(objects_[object].program_key)) add(f);
+    return out;
 }
 
 std::set<std::string> Renderer::watchedFiles() const {

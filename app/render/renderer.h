@@ -136,6 +136,9 @@ public:
     void reloadAll();
     // Every file the current programs, meshes and textures came from (or looked for).
     std::set<std::string> watchedFiles() const;
+    // The files an object's program is built from, for the shader editor: its fragment shader, then its
+    // other stages, then each file they include; empty for no such object.
+    std::vector<std::string> programFiles(size_t object) const;
     // The custom program's own uniforms, for the UI; empty for built-in models.
     std::vector<CustomUniform> customUniforms();
     uint64_t programBuilds() const { return programs_.builds(); }

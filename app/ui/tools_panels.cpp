@@ -181,6 +181,7 @@ void drawShortcutsWindow(bool* open) {
         {"Ctrl+S", "save the open preset"},
         {"Esc", "cancel a model load; else quit (asking first about unsaved changes)"},
         {"F1", "this list"},
+        {"E", "the shader editor: the selected object's shaders on screen, Ctrl+S to save and see them"},
         {"left drag", "orbit (on the split's divider: move it)"},
         {"right / middle drag", "pan"},
         {"wheel", "zoom"},

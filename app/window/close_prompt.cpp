@@ -47,9 +47,9 @@ Scene withCameraOf(Scene scene, const Scene& other) {
 
 }  // namespace
 
-bool hasUnsavedChanges(const WindowState& s) {
-    return !(withCameraOf(s.scene, s.loaded) == s.loaded);
-}
+bool hasUnsavedPresetChanges(const WindowState& s) { return !(withCameraOf(s.scene, s.loaded) == s.loaded); }
+
+bool hasUnsavedChanges(const WindowState& s) { return hasUnsavedPresetChanges(s) || s.editor.unsaved(); }
 
 std::string unsavedKeys(const WindowState& s) {
     const std::vector<std::string> now = presetLines(withCameraOf(s.scene, s.loaded)), then = presetLines(s.loaded);
@@ -66,7 +66,9 @@ std::string unsavedKeys(const WindowState& s) {
     std::string out;
     for (size_t i = 0; i < order.size() && i < 6; ++i) out += (i ? ", " : "") + order[i];
     if (order.size() > 6) out += ", and " + std::to_string(order.size() - 6) + " more";
-    return out.empty() ? "the objects" : out;
+    if (out.empty() && hasUnsavedPresetChanges(s)) out = "the objects";
+    if (s.editor.unsaved()) out += (out.empty() ? "" : "; ") + std::string("the shader editor's edits of ") + s.editor.unsavedFiles();
+    return out;
 }
 
 void ClosePrompt::ask(const WindowState& s) {

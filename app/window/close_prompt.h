@@ -12,6 +12,8 @@
 namespace sp {
 
 // Whether the scene differs from the preset file it came from, the camera aside.
+bool hasUnsavedPresetChanges(const WindowState& s);
+// That, or the shader editor holds edits not saved.
 bool hasUnsavedChanges(const WindowState& s);
 
 // The keys of the preset that differ, for the prompt: "shading.model, fog.enabled" (at most a few).

@@ -41,6 +41,7 @@ void handleKeys(WindowState& s, const std::vector<KeyPress>& keys, bool imgui_wa
             case GLFW_KEY_Z: s.scene.debug.magnify = s.scene.debug.magnify ? 0 : 4; break;
             case GLFW_KEY_PAGE_DOWN: s.lesson_step = 1; continue;
             case GLFW_KEY_F1: s.show_shortcuts = !s.show_shortcuts; continue;
+            case GLFW_KEY_E: s.open_editor = true; continue;
             case GLFW_KEY_PAGE_UP: s.lesson_step = -1; continue;
             case GLFW_KEY_F12: screenshot_requested = true; continue;
             case GLFW_KEY_F5: s.reload_all = true; continue;

@@ -34,6 +34,7 @@ void LiveReload::take(WindowState& s, Renderer& renderer, const std::vector<Over
     }
     for (const FileWatcher::Change& c : settled) {
         std::cerr << "reload: " << c.path << (c.exists ? "" : " (gone)") << "\n";
+        if (c.exists) s.editor.fileChanged(c.path);
         if (c.path == s.preset_path) {
             if (c.exists) loadInto(s, s.preset_path, overrides);
             else s.presets.message = s.preset_path + ": the preset file is gone; the scene stays";

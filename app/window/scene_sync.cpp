@@ -11,6 +11,7 @@ namespace sp {
 
 bool SceneSync::prepare(WindowState& s, Renderer& renderer) {
     PrepareReport report = renderer.prepare(s.scene, presetDir(s));
+    s.shader_errors = report.shader_errors;
     s.problems.clear();
     for (const auto& e : report.asset_errors)
         s.problems.push_back({describeKeyProblem(s.preset_locations, s.preset_path, e.key, e.message), {}});

@@ -317,6 +317,12 @@ void WindowApp::drawPanels(const LoadingStatus& loading, bool& cancel_load) {
     s_.view_x = 0;
     s_.view_w = s_.fb_w;
     if (s_.show_ui) drawUi(s_, opt_.overrides);
+    if (s_.open_editor) {
+        // E: the selected object's program, its fragment shader first.
+        s_.editor.open(renderer_->programFiles(size_t(std::max(s_.selected, 0))));
+        s_.open_editor = false;
+    }
+    if (s_.show_ui) s_.editor.draw(s_.shader_errors);
     if (s_.show_shortcuts) drawShortcutsWindow(&s_.show_shortcuts);
     if (s_.show_ui && s_.scene.animation.duration > 0.0f) {
         const float to_ui = 1.0f / std::max(s_.fb_scale, 1e-3f);  // framebuffer pixels to ImGui's units
@@ -327,8 +333,11 @@ void WindowApp::drawPanels(const LoadingStatus& loading, bool& cancel_load) {
     drawSplitOverlay(s_, s_.fb_w, s_.fb_h);
     switch (prompt_.draw(prompt_keys_)) {
         case ClosePrompt::Answer::Save:
-            saveTo(s_, s_.preset_path);
-            if (s_.presets.message_is_error) {
+            if (hasUnsavedPresetChanges(s_)) saveTo(s_, s_.preset_path);
+            if (!s_.editor.saveAll()) {
+                std::cerr << "the shader editor could not save " << s_.editor.unsavedFiles() << "\n";
+                prompt_.ask(s_);
+            } else if (s_.presets.message_is_error) {
                 std::cerr << s_.presets.message << "\n";
                 prompt_.ask(s_);  // not saved: ask again (the Presets panel says why)
             } else {

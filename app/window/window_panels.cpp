@@ -116,6 +116,8 @@ bool toolbar(WindowState& s) {
     if (button("Dock (D)", s.docked)) s.docked = !s.docked;
     next("Keys (F1)");
     if (button("Keys (F1)", s.show_shortcuts)) s.show_shortcuts = !s.show_shortcuts;
+    next("Edit shader (E)");
+    if (button("Edit shader (E)", s.editor.isOpen())) s.open_editor = true;
     return changed;
 }
 

@@ -13,6 +13,7 @@
 #include "scene/scene.h"
 #include "ui/panels.h"
 #include "window/inspector_tool.h"
+#include "window/shader_editor.h"
 #include "window/playback.h"
 #include "window/vertex_tool.h"
 
@@ -48,6 +49,9 @@ struct WindowState {
     InspectorTool inspector;                   // I, then a click: the pixel inspector (inspector_tool.h)
     VertexTool vertex;                         // V, then a click: the vertex tracer (vertex_tool.h)
     bool show_matrices = false;                // M: the Matrices panel of the selected object
+    ShaderEditor editor;                       // E: the selected object's shaders on screen (shader_editor.h)
+    bool open_editor = false;                  // E or its button this frame: open it on the selected object
+    std::vector<gl::Diagnostic> shader_errors; // the last prepare()'s, for the editor's marks
     int fb_w = 0, fb_h = 0;                    // the frame's size, for the panels that show its numbers
     float fb_scale = 1.0f;                     // framebuffer pixels per window unit
     // [compare]: the split view (C toggles it). The right-hand scene is the preset's with compare.right

@@ -379,3 +379,60 @@ TEST(HostileReload, StaleTemporariesBesideThePresetAreSweptAtStart) {
 
 }  // namespace
 }  // namespace sp::test
+
+// Issue #24: the shader editor (E), live coding in front of a class.
+namespace sp::test {
+namespace {
+
+// The colour at a point of the view left of the editor panel (which opens over the right half).
+glm::vec3 leftOfTheEditor(PlaygroundWindow& w) {
+    Image img = w.photograph();
+    return img.empty() ? glm::vec3(-1) : img.at(560, 420);
+}
+
+double waitForColourAt(PlaygroundWindow& w, const glm::vec3& want, double limit) {
+    const auto start = Clock::now();
+    for (;;) {
+        const double t = std::chrono::duration<double>(Clock::now() - start).count();
+        if (near(leftOfTheEditor(w), want)) return t;
+        if (t > limit) return -1.0;
+        settle(0.05);
+    }
+}
+
+TEST(ShaderEditor, TypedAndSavedItShowsAnErrorKeepsTheLastGoodPictureAndNothingIsLost) {
+    ShaderProject p("editor");
+    PlaygroundWindow w({"--preset", p.preset});
+    ASSERT_TRUE(w.ok()) << w.readLog();
+    ASSERT_GE(waitForColourAt(w, {0.2f, 0.4f, 0.6f}, 15.0), 0.0) << w.readLog();
+    w.key("e");
+    settle(0.5);
+    // Into the text box (the panel's right half, below its tab and find rows), all of it replaced.
+    w.click(900, 260);
+    settle(0.3);
+    w.hold("ctrl+a");
+    const std::string red = "#version 330 core\nlayout(location = 0) out vec4 FragColor;\n"
+                            "void main() { FragColor = vec4(0.9, 0.2, 0.1, 1.0); }\n";
+    w.type(red);
+    settle(0.3);
+    w.hold("ctrl+s");
+    EXPECT_GE(waitForColourAt(w, {0.9f, 0.2f, 0.1f}, 15.0), 0.0) << "the save did not show\n" << w.readLog();
+    EXPECT_EQ(readText(p.frag), red) << "the file is what was typed";
+    // A syntax error: marked with its line on the terminal as in the panel; the last good picture stays.
+    w.hold("ctrl+a");
+    w.type("#version 330 core\nlayout(location = 0) out vec4 FragColor;\nvoid main() { FragColor = nope; }\n");
+    w.hold("ctrl+s");
+    settle(1.5);
+    EXPECT_NE(w.readLog().find("solid.frag:3: "), std::string::npos) << w.readLog();
+    EXPECT_TRUE(near(leftOfTheEditor(w), {0.9f, 0.2f, 0.1f})) << "the last good program stopped drawing";
+    // Typed, not saved, then Esc (ImGui alone would put the text back): closing asks about the edits.
+    w.type("// still here\n");
+    w.hold("Escape");
+    settle(0.3);
+    EXPECT_EQ(w.close(20.0, "d"), 0);
+    EXPECT_NE(w.readLog().find("the shader editor's edits of solid.frag"), std::string::npos) << w.readLog();
+    EXPECT_EQ(readText(p.frag).find("still here"), std::string::npos) << "discarded, not saved";
+}
+
+}  // namespace
+}  // namespace sp::test

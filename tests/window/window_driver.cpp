@@ -4,7 +4,9 @@
 #include <csignal>
 #include <cstdio>
 #include <fcntl.h>
+#include <algorithm>
 #include <fstream>
+#include <vector>
 #include <sys/wait.h>
 #include <thread>
 
@@ -88,6 +90,36 @@ PlaygroundWindow::~PlaygroundWindow() {
 
 void PlaygroundWindow::key(const std::string& keysym) {
     std::system(("timeout 10 xdotool key --window " + std::to_string(window_id_) + " " + keysym).c_str());
+}
+
+void PlaygroundWindow::type(const std::string& text) {
+    const std::string file = scratchDir("window_typing") + "/typed_" + std::to_string(window_id_) + ".txt";
+    size_t at = 0;
+    while (at <= text.size()) {
+        const size_t end = std::min(text.find('\n', at), text.size());
+        if (end > at) {
+            std::ofstream(file, std::ios::binary | std::ios::trunc) << text.substr(at, end - at);
+            std::system(("timeout 60 xdotool type --delay 8 --window " + std::to_string(window_id_) + " --file '" + file + "'")
+                            .c_str());
+        }
+        if (end == text.size()) break;
+        hold("Return");
+        at = end + 1;
+    }
+}
+
+void PlaygroundWindow::hold(const std::string& chord) {
+    std::string down, up;
+    size_t at = 0;
+    std::vector<std::string> keys;
+    while (at <= chord.size()) {
+        const size_t plus = std::min(chord.find('+', at), chord.size());
+        keys.push_back(chord.substr(at, plus - at));
+        at = plus + 1;
+    }
+    for (const std::string& k : keys) down += " keydown " + k;
+    for (auto it = keys.rbegin(); it != keys.rend(); ++it) up += " keyup " + *it;
+    std::system(("timeout 10 xdotool" + down + " sleep 0.12" + up).c_str());
 }
 
 void PlaygroundWindow::click(int x, int y) {

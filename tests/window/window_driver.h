@@ -19,6 +19,11 @@ public:
     bool ok() const { return window_id_ != 0; }
     long residentKiB() const;  // VmRSS of the playground process, -1 if gone
     void key(const std::string& keysym);  // xdotool key names: "1", "Escape", "ctrl+s"
+    // Typed as keys (xdotool type), each newline a Return held for a frame: Dear ImGui 1.86 reads key
+    // state once a frame, so a press and release between two frames is lost (characters are queued).
+    void type(const std::string& text);
+    // A chord held for a frame, for the same reason: "ctrl+a", "ctrl+s".
+    void hold(const std::string& chord);
     void click(int x, int y);             // window coordinates
     void drag(int x, int y, int dx, int dy, int button = 1);  // press at (x,y), move by (dx,dy), release
     void resize(int width, int height);
