@@ -463,15 +463,16 @@ visible = false
     w.key("o");
     settle();
     Image observer = w.photograph();
-    // The inset: the bottom-right third, 8 pixels in (426 x 240 at x 846, rows 472..711), framed in light grey.
-    glm::vec3 frame = observer.at(845, 600);
+    // The inset: two fifths at the bottom right, 8 pixels in (512 x 288 at x 760, rows 424..711), framed in
+    // light grey.
+    glm::vec3 frame = observer.at(759, 600);
     EXPECT_NEAR(frame.r, 0.85f, 0.03f) << "no observer frame after O";
     w.key("o");
     w.key("g");
     settle();
     Image off = w.photograph();
     EXPECT_FALSE(redAt(off, 760, 360));
-    EXPECT_LT(off.at(845, 600).r, 0.1f);
+    EXPECT_LT(off.at(759, 600).r, 0.1f);
     EXPECT_EQ(w.close(), 0);  // the gizmos were toggled: the prompt asks, and the driver discards
 }
 
