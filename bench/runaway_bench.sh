@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The window while a runaway shader is tried (issue #23): a custom program on the 131,072-triangle
+# The window while a runaway shader is tried (issue #23): a custom program on the 130,560-triangle
 # sphere at 1280x720, drawn continuously (--log-frame-times). One second in, its fragment shader is
 # saved as a loop of 32 statements that llvmpipe runs 65,535 times a fragment; once the window says
 # it is rejected, the working shader is saved again. The window's slowest frame and median, from the
