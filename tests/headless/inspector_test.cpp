@@ -376,7 +376,8 @@ TEST(Inspector, NormalMappingAndParallaxAreShownStepByStep) {
             EXPECT_NEAR(drawn[c], mapped_n[c], 2e-3) << "the shader's mapped normal";
         }
     }
-    const std::vector<Probe> shifted = probe(sourceDir() + "/presets/parallax_offset.toml", {{640, 360}, {700, 420}});
+    // The left half: parallax_offset compares offset (left) with occlusion (right).
+    const std::vector<Probe> shifted = probe(sourceDir() + "/presets/parallax_offset.toml", {{400, 420}, {520, 540}});
     for (const Probe& p : shifted) {
         SCOPED_TRACE(p.text);
         ASSERT_TRUE(p.entry.contains("parallax"));
