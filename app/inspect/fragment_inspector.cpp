@@ -25,6 +25,8 @@ std::string formatVector(const glm::vec3& v) {
     return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + ")";
 }
 
+std::string formatVector(const glm::vec2& v) { return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ")"; }
+
 namespace {
 
 std::array<int, 3> to255(const glm::vec3& c) {
@@ -191,8 +193,8 @@ void inspectSky(const ProbeSample& s, Inspection& r) {
     k.texel = sky.lookup.texel;
     k.texel_color = sky.texel_color;
     k.formula = "d = normalize((P R)⁻¹ (x_ndc, y_ndc, 1, 1)) = " + formatVector(sky.direction) + "; face " + k.face +
-                " (its largest |component|), (s, t) = (" + formatNumber(k.st.x) + ", " + formatNumber(k.st.y) +
-                "), texel (" + std::to_string(k.texel.x) + ", " + std::to_string(k.texel.y) + ") of " +
+                " (its largest |component|), (s, t) = " + formatVector(k.st) + ", texel (" + std::to_string(k.texel.x) +
+                ", " + std::to_string(k.texel.y) + ") of " +
                 std::to_string(k.face_size) + " x " + std::to_string(k.face_size);
     r.notes.push_back("the skybox: the cube map in the direction d through the pixel's centre");
     r.final_color = glm::clamp(s.probe_color, 0.0f, 1.0f);
@@ -548,8 +550,6 @@ glm::mat3 probedTangentFrame(const ProbeSample& s) {
     return glm::mat3(t, s.handedness * glm::cross(n, t), n);
 }
 
-std::string vec2Of(const glm::vec2& v) { return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ")"; }
-
 void inspectNormalMap(const ProbeSample& s, Inspection& r) {
     NormalMapInspection k;
     const glm::mat3 tbn = probedTangentFrame(s);
@@ -585,16 +585,16 @@ void inspectParallax(const Scene& scene, const SceneObject& obj, const ProbeSamp
     const std::string v = "V_t = TBN^T (p_eye - p) / |p_eye - p| = " + formatVector(k.v_tangent);
     if (s.program.parallax == ParallaxMode::Offset) {
         k.formula = "h = " + formatNumber(k.h) + " (the height map at uv), " + v + "; offset = h s V_t.xy / V_t.z = " +
-                    formatNumber(k.h) + " x " + formatNumber(k.scale) + " x " + vec2Of(glm::vec2(k.v_tangent)) + " / " +
-                    formatNumber(k.v_tangent.z) + " = " + vec2Of(k.offset) + "; uv' = uv + offset = " + vec2Of(s.uv);
+                    formatNumber(k.h) + " x " + formatNumber(k.scale) + " x " + formatVector(glm::vec2(k.v_tangent)) + " / " +
+                    formatNumber(k.v_tangent.z) + " = " + formatVector(k.offset) + "; uv' = uv + offset = " + formatVector(s.uv);
     } else {
         k.layers = ps.steps;
         const float step = glm::length(reach) / float(std::max(ps.steps, 1));
         k.layers_down = step > 0.0f ? glm::length(s.uv_in + reach - s.uv) / step : 0.0f;
         k.formula = v + "; " + std::to_string(k.layers) + " layers from uv_top = uv + s V_t.xy / V_t.z = " +
-                    vec2Of(s.uv_in + reach) + " down to uv, a step of " + formatNumber(step) + " in uv; the march stopped " +
+                    formatVector(s.uv_in + reach) + " down to uv, a step of " + formatNumber(step) + " in uv; the march stopped " +
                     formatNumber(k.layers_down) + " layers down" + (k.mode == "occlusion" ? " (between two layers: interpolated)" : "") +
-                    ", at uv' = " + vec2Of(s.uv) + ", offset " + vec2Of(k.offset) + "; h there = " + formatNumber(k.h);
+                    ", at uv' = " + formatVector(s.uv) + ", offset " + formatVector(k.offset) + "; h there = " + formatNumber(k.h);
     }
     r.parallax = k;
 }

@@ -166,6 +166,7 @@ VertexTrace traceVertex(const MatrixChain& m, const glm::vec3& local, const glm:
 // Numbers as the panel and the formulas print them: 3 significant digits, "(a, b, c)" for vectors.
 std::string formatNumber(float v);
 std::string formatVector(const glm::vec3& v);
+std::string formatVector(const glm::vec2& v);  // "(x, y)"
 // The projection matrix in the notes' form with θ = fov_y and r = W / H named, then their numbers.
 std::string projectionFormula(const CameraSettings& c, int frame_width, int frame_height);
 

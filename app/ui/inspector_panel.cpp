@@ -28,8 +28,6 @@ void row(const char* label, const std::string& value) {
     wrappedFormula(shownText(value), valueColumn(7.5f));
 }
 
-std::string vec2Text(const glm::vec2& v) { return "(" + formatNumber(v.x) + ", " + formatNumber(v.y) + ")"; }
-
 void swatch(const char* id, const std::array<int, 3>& c) {
     ImGui::ColorButton(id, ImVec4(float(c[0]) / 255.0f, float(c[1]) / 255.0f, float(c[2]) / 255.0f, 1.0f),
                        ImGuiColorEditFlags_NoTooltip, ImVec2(ImGui::GetFrameHeight(), ImGui::GetFrameHeight()));
@@ -72,7 +70,7 @@ void geometrySection(const Inspection& r) {
     row("n interpolated", formatVector(r.n_interp));
     row("n", formatVector(r.n));
     row("u_v", formatVector(r.u_v));
-    row("uv", vec2Text(r.uv_in) + (r.uv != r.uv_in ? " -> " + vec2Text(r.uv) + " (parallax)" : ""));
+    row("uv", formatVector(r.uv_in) + (r.uv != r.uv_in ? " -> " + formatVector(r.uv) + " (parallax)" : ""));
     row("texel", formatVector(r.texel) + (r.specular_scale != 1.0f ? ", specular map " + formatNumber(r.specular_scale) : ""));
     if (r.mip.sampled) {
         ImGui::TextDisabled("mip");
@@ -178,7 +176,7 @@ InspectorAction drawInspectorPanel(const InspectorView& view) {
             row("direction d", formatVector(k->direction));
             row("cube face", k->face + " of " + std::to_string(k->face_size) + " x " + std::to_string(k->face_size));
             row("texel", "(" + std::to_string(k->texel.x) + ", " + std::to_string(k->texel.y) + ") at (s, t) = " +
-                             vec2Text(k->st) + (k->texel_color ? ", colour " + formatVector(*k->texel_color) : ""));
+                             formatVector(k->st) + (k->texel_color ? ", colour " + formatVector(*k->texel_color) : ""));
             row("formula", k->formula);
         }
     }

@@ -126,15 +126,11 @@ bool ShaderEditor::saveAll() {
 
 void ShaderEditor::drawFind(Tab& tab) {
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 12.0f);
+    int no_find = -1;  // the find box itself moves no cursor
+    BoxState box{&find_, &no_find, 0};
     const bool enter = ImGui::InputTextWithHint("##find", "find", &find_[0], find_.size() + 1,
                                                 ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackResize,
-                                                [](ImGuiInputTextCallbackData* d) {
-                                                    auto* s = static_cast<std::string*>(d->UserData);
-                                                    s->resize(size_t(d->BufTextLen));
-                                                    d->Buf = s->data();
-                                                    return 0;
-                                                },
-                                                &find_);
+                                                boxCallback, &box);
     ImGui::SameLine();
     if ((ImGui::Button("Next") || enter) && !find_.empty()) {
         // After the selection (or the cursor) of the last find, wrapping to the start.
